@@ -1,0 +1,37 @@
+//! Bit–rock torque: regularised velocity-weakening friction (MODEL.md section 3). This
+//! weakening is what drives torsional stick-slip.
+
+use crate::math::{exp_neg, tanh_sat};
+
+/// Constants of the bit–rock law, SI.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BitLaw {
+    /// WOB × bit radius (N·m).
+    pub wob_times_radius: f64,
+    /// Static coefficient.
+    pub mu_sb: f64,
+    /// Coulomb coefficient.
+    pub mu_cb: f64,
+    /// Velocity-decrease constant (s/rad).
+    pub gamma_b: f64,
+    /// Regularisation speed (rad/s).
+    pub w_reg: f64,
+}
+
+impl BitLaw {
+    /// Friction coefficient μ_b(ω).
+    #[inline]
+    pub fn coefficient(&self, w: f64) -> f64 {
+        (self.mu_cb + (self.mu_sb - self.mu_cb) * exp_neg(-self.gamma_b * w.abs()))
+            * tanh_sat(w / self.w_reg)
+    }
+
+    /// Torque resisting the bit's rotation, T_bit = WOB · r_b · μ_b(φ̇) (N·m).
+    #[inline]
+    pub fn torque(&self, phi_dot: f64) -> f64 {
+        if self.wob_times_radius == 0.0 {
+            return 0.0;
+        }
+        self.wob_times_radius * self.coefficient(phi_dot)
+    }
+}

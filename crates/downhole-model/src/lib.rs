@@ -1,0 +1,94 @@
+//! # downhole-model
+//!
+//! The dynamics of a bottom-hole-assembly (BHA) span rotating in a deviated borehole: a
+//! four-degree-of-freedom Lagrangian rotor–stator model with penalty wall contact, Stribeck
+//! wall friction, velocity-weakening bit torque, fluid added mass and damping and a PI top
+//! drive, integrated with fixed-step fourth-order Runge–Kutta. The reference is the
+//! project's `MODEL.md`; `docs/MODEL-NOTES.md` records where this code refines it.
+//!
+//! ## Conventions
+//!
+//! - **Units**: SI everywhere inside (m, kg, s, rad, N, N·m). Only three public parameters
+//!   are not SI, and their names say so: `alpha_deg` (degrees), `wob_kn` (kilonewtons) and
+//!   `rpm` (revolutions per minute).
+//! - **Frame**: the cross-section plane at the contact section, origin on the hole axis,
+//!   looking **downhole**. `y` points to the **high side**; `x` completes the frame so that
+//!   the drilling rotation is **positive** (it turns +x toward +y). Gravity's in-plane part
+//!   points to −y.
+//! - **Angles**: whirl angle ψ = atan2(y, x); the low side is ψ = −90°. The angle from the low
+//!   side is β = wrap(ψ + 90°) in (−180°, 180°]. A rotor rolling on the wall without slip
+//!   whirls backward (against the spin) and climbs the wall on the β < 0 side.
+//! - **Signs**: torques on the BHA are positive in the drilling direction, except
+//!   [`Sample::bit_torque`], which is the magnitude of the torque *resisting* rotation
+//!   (positive while drilling), as drillers read it. [`Sample::wall_torque`] is the wall
+//!   friction torque on the BHA (negative while the collar turns forward on the wall).
+//! - **State**: `s = (x, y, φ, θ, vx, vy, φ̇, θ̇, ξ)` ([`State`]); default initial state all
+//!   zeros.
+//!
+//! ## Use
+//!
+//! ```
+//! use downhole_model::{Params, Simulation, MetricsWindow};
+//! let mut sim = Simulation::new(Params::default()).unwrap();
+//! let mut window = MetricsWindow::new(10_000);
+//! for _ in 0..1000 {
+//!     sim.step_n(10);          // 1 ms of simulated time
+//!     window.push(&sim.sample());
+//! }
+//! sim.set_param("rpm", 120.0).unwrap(); // live change, the state carries on
+//! let m = window.metrics();
+//! assert!(m.contact_fraction > 0.9); // horizontal well: the collar lies on the low side
+//! ```
+//!
+//! ## Features
+//!
+//! - `std` (default): standard-library float maths.
+//! - `libm`: pure-Rust float maths; required without `std`, and with `std` it forces the
+//!   `libm` backend so native and WebAssembly trajectories are bit-identical.
+//! - `serde`: serialisation of parameters and metrics.
+//!
+//! The crate is `no_std` (with `alloc`) without `std`; stepping never allocates.
+
+#![cfg_attr(not(feature = "std"), no_std)]
+
+extern crate alloc;
+
+mod bit;
+mod contact;
+mod derived;
+mod dynamics;
+mod fluid;
+mod integrator;
+mod math;
+mod metrics;
+mod params;
+mod phase;
+mod presets;
+mod simulation;
+mod state;
+mod top_drive;
+
+pub use bit::BitLaw;
+pub use contact::{WallContact, WallLaw};
+pub use derived::{Derived, G};
+pub use dynamics::{Model, Sample};
+pub use fluid::FluidLaw;
+pub use integrator::rk4_step;
+pub use metrics::{
+    BIT_STICK_THRESHOLD, LateralState, Metrics, MetricsWindow, ROLL_SLIP_THRESHOLD,
+    TorsionalState,
+};
+pub use params::{NameBuf, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, spec};
+pub use phase::{
+    IMPACT_FORCE_RATIO, IMPACT_HOLD_S, IMPACT_MIN_FLIGHT_S, MotionPhase, PhaseTracker,
+    SLIP_BACK_MIN_SPEED,
+};
+pub use presets::{PRESETS, Preset, preset};
+pub use simulation::Simulation;
+pub use state::{STATE_LEN, State};
+pub use top_drive::TopDrive;
+
+/// Wrap an angle in degrees into (−180°, 180°].
+pub fn wrap_deg(a: f64) -> f64 {
+    math::wrap_deg(a)
+}

@@ -1,0 +1,334 @@
+//! Window metrics of MODEL.md section 5 and the lateral / torsional state classifier.
+//!
+//! [`MetricsWindow`] keeps a ring buffer of compact samples of fixed capacity (allocated once,
+//! at construction): pushing a sample never allocates, memory is bounded whatever the run
+//! length, and [`MetricsWindow::metrics`] summarises the samples currently held.
+
+use crate::dynamics::Sample;
+use crate::math::floor;
+use alloc::vec::Vec;
+use core::f64::consts::PI;
+use core::fmt;
+
+/// |slip velocity| below which a contact sample counts as rolling without slip (m/s).
+pub const ROLL_SLIP_THRESHOLD: f64 = 5e-3;
+/// Bit speed below which a sample counts as bit stick (rad/s).
+pub const BIT_STICK_THRESHOLD: f64 = 0.1;
+
+/// One sample as the window keeps it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct WindowSample {
+    beta_deg: f32,
+    in_contact: bool,
+    rolling: bool,
+    phi_dot: f64,
+    abs_wall_torque: f64,
+    psi_unwrapped: f64,
+}
+
+/// A sliding window of samples with bounded memory.
+#[derive(Clone, Debug)]
+pub struct MetricsWindow {
+    buf: Vec<WindowSample>,
+    capacity: usize,
+    head: usize,
+    len: usize,
+    last_psi: Option<f64>,
+    psi_unwrapped: f64,
+}
+
+/// The section-5 metrics over a window.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct Metrics {
+    /// Number of samples summarised.
+    pub samples: usize,
+    /// Share of samples with F_n > 0.
+    pub contact_fraction: f64,
+    /// Share of contact samples with |v_slip| < 5 mm/s (0 when there is no contact).
+    pub roll_fraction: f64,
+    /// 98th minus 2nd percentile of β over contact samples (°; 0 without contact).
+    pub fan_span_deg: f64,
+    /// Median of β over contact samples (°; 0 without contact).
+    pub fan_center_deg: f64,
+    /// Net change of unwrapped ψ / 2π, positive with the spin.
+    pub whirl_revs: f64,
+    /// Share of samples with φ̇ < 0.1 rad/s.
+    pub bit_stick_fraction: f64,
+    /// Stick-slip index (max φ̇ − min φ̇) / (2 mean φ̇); 0 when mean φ̇ ≤ 0.
+    pub ssi: f64,
+    /// Mean bit speed (rad/s).
+    pub mean_phi_dot: f64,
+    /// Minimum bit speed (rad/s).
+    pub min_phi_dot: f64,
+    /// Maximum bit speed (rad/s).
+    pub max_phi_dot: f64,
+    /// Mean |wall friction torque| (N·m).
+    pub mean_abs_wall_torque: f64,
+}
+
+impl MetricsWindow {
+    /// A window holding at most `capacity` samples (at least 1).
+    pub fn new(capacity: usize) -> Self {
+        let capacity = capacity.max(1);
+        Self {
+            buf: alloc::vec![WindowSample::default(); capacity],
+            capacity,
+            head: 0,
+            len: 0,
+            last_psi: None,
+            psi_unwrapped: 0.0,
+        }
+    }
+
+    /// Capacity in samples.
+    pub fn capacity(&self) -> usize {
+        self.capacity
+    }
+
+    /// Samples currently held.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// True when no sample is held.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Forget every sample.
+    pub fn clear(&mut self) {
+        self.head = 0;
+        self.len = 0;
+        self.last_psi = None;
+        self.psi_unwrapped = 0.0;
+    }
+
+    /// Add a sample, dropping the oldest when full. The whirl angle is unwrapped between
+    /// consecutive pushes, so push often enough that ψ moves less than half a turn between
+    /// two of them.
+    pub fn push(&mut self, s: &Sample) {
+        if let Some(last) = self.last_psi {
+            let mut d = s.psi - last;
+            d -= 2.0 * PI * floor((d + PI) / (2.0 * PI));
+            self.psi_unwrapped += d;
+        } else {
+            self.psi_unwrapped = s.psi;
+        }
+        self.last_psi = Some(s.psi);
+        let in_contact = s.in_contact();
+        let w = WindowSample {
+            beta_deg: s.beta.to_degrees() as f32,
+            in_contact,
+            rolling: in_contact && s.slip_velocity.abs() < ROLL_SLIP_THRESHOLD,
+            phi_dot: s.state.phi_dot,
+            abs_wall_torque: s.wall_torque.abs(),
+            psi_unwrapped: self.psi_unwrapped,
+        };
+        let idx = (self.head + self.len) % self.capacity;
+        self.buf[idx] = w;
+        if self.len < self.capacity {
+            self.len += 1;
+        } else {
+            self.head = (self.head + 1) % self.capacity;
+        }
+    }
+
+    fn iter(&self) -> impl Iterator<Item = &WindowSample> + '_ {
+        (0..self.len).map(move |i| &self.buf[(self.head + i) % self.capacity])
+    }
+
+    /// Summarise the samples held. Allocates one scratch buffer for the percentiles.
+    pub fn metrics(&self) -> Metrics {
+        if self.len == 0 {
+            return Metrics::default();
+        }
+        let n = self.len as f64;
+        let mut contact = 0usize;
+        let mut rolling = 0usize;
+        let mut stick = 0usize;
+        let mut sum_w = 0.0;
+        let mut min_w = f64::INFINITY;
+        let mut max_w = f64::NEG_INFINITY;
+        let mut sum_wall = 0.0;
+        let mut betas: Vec<f32> = Vec::with_capacity(self.len);
+        for w in self.iter() {
+            if w.in_contact {
+                contact += 1;
+                betas.push(w.beta_deg);
+                if w.rolling {
+                    rolling += 1;
+                }
+            }
+            if w.phi_dot < BIT_STICK_THRESHOLD {
+                stick += 1;
+            }
+            sum_w += w.phi_dot;
+            min_w = min_w.min(w.phi_dot);
+            max_w = max_w.max(w.phi_dot);
+            sum_wall += w.abs_wall_torque;
+        }
+        let mean_w = sum_w / n;
+        let first = self.buf[self.head].psi_unwrapped;
+        let last = self.buf[(self.head + self.len - 1) % self.capacity].psi_unwrapped;
+        let spin_sign = if mean_w < 0.0 { -1.0 } else { 1.0 };
+        let (fan_span_deg, fan_center_deg) = if betas.is_empty() {
+            (0.0, 0.0)
+        } else {
+            betas.sort_unstable_by(f32::total_cmp);
+            let p = |q: f64| f64::from(percentile_sorted(&betas, q));
+            (p(0.98) - p(0.02), p(0.5))
+        };
+        Metrics {
+            samples: self.len,
+            contact_fraction: contact as f64 / n,
+            roll_fraction: if contact > 0 { rolling as f64 / contact as f64 } else { 0.0 },
+            fan_span_deg,
+            fan_center_deg,
+            whirl_revs: spin_sign * (last - first) / (2.0 * PI),
+            bit_stick_fraction: stick as f64 / n,
+            ssi: if mean_w > 1e-9 { (max_w - min_w) / (2.0 * mean_w) } else { 0.0 },
+            mean_phi_dot: mean_w,
+            min_phi_dot: min_w,
+            max_phi_dot: max_w,
+            mean_abs_wall_torque: sum_wall / n,
+        }
+    }
+}
+
+/// Nearest-rank percentile of a sorted, non-empty slice, `q` in [0, 1].
+fn percentile_sorted(sorted: &[f32], q: f64) -> f32 {
+    let idx = floor(q * (sorted.len() - 1) as f64 + 0.5) as usize;
+    sorted[idx.min(sorted.len() - 1)]
+}
+
+/// Lateral motion state over a window (MODEL.md section 5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum LateralState {
+    /// Off the wall: contact fraction < 0.01.
+    PureRotation,
+    /// At least one net whirl revolution per window in the spin direction.
+    ForwardWhirl,
+    /// At least one net whirl revolution per window against the spin.
+    BackwardWhirl,
+    /// Intermittent contact (0.01 ≤ contact < 0.9) or a fan wider than 90°.
+    Tumbling,
+    /// On the wall, alternating rolling and slipping over a fan of at least 10°.
+    StickSlip,
+    /// On the wall, rolling without slip more than 95 % of the time.
+    Creeping,
+    /// On the wall, slipping more than 95 % of the time.
+    Sliding,
+}
+
+impl LateralState {
+    /// Every lateral state, in classification order.
+    pub const ALL: [LateralState; 7] = [
+        Self::PureRotation,
+        Self::ForwardWhirl,
+        Self::BackwardWhirl,
+        Self::Tumbling,
+        Self::StickSlip,
+        Self::Creeping,
+        Self::Sliding,
+    ];
+
+    /// The label exactly as MODEL.md spells it.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Self::PureRotation => "pure rotation",
+            Self::ForwardWhirl => "forward whirl",
+            Self::BackwardWhirl => "backward whirl",
+            Self::Tumbling => "tumbling",
+            Self::StickSlip => "stick-slip",
+            Self::Creeping => "creeping",
+            Self::Sliding => "sliding",
+        }
+    }
+
+    /// Classify window metrics. Rules are applied in MODEL.md's order. One case MODEL.md
+    /// leaves open (on the wall, 0.05 ≤ roll ≤ 0.95 but fan < 10°: stick and slip without
+    /// travelling) is called creeping when roll ≥ 0.5 and sliding otherwise.
+    pub fn classify(m: &Metrics) -> Self {
+        if m.contact_fraction < 0.01 {
+            Self::PureRotation
+        } else if m.whirl_revs >= 1.0 {
+            Self::ForwardWhirl
+        } else if m.whirl_revs <= -1.0 {
+            Self::BackwardWhirl
+        } else if m.contact_fraction < 0.9 || m.fan_span_deg > 90.0 {
+            Self::Tumbling
+        } else if m.roll_fraction > 0.95 {
+            Self::Creeping
+        } else if m.roll_fraction < 0.05 {
+            Self::Sliding
+        } else if m.fan_span_deg >= 10.0 {
+            Self::StickSlip
+        } else if m.roll_fraction >= 0.5 {
+            Self::Creeping
+        } else {
+            Self::Sliding
+        }
+    }
+}
+
+impl fmt::Display for LateralState {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// Torsional state of the bit over a window (MODEL.md section 5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TorsionalState {
+    /// The bit stops (φ̇ < 0.1 rad/s) at least once in the window.
+    BitStickSlip,
+    /// Bit speed varies by less than ±20 % of its mean (SSI < 0.2).
+    Smooth,
+    /// Bit speed varies more than that, without stopping.
+    TorsionalOscillation,
+}
+
+impl TorsionalState {
+    /// Every torsional state.
+    pub const ALL: [TorsionalState; 3] =
+        [Self::BitStickSlip, Self::Smooth, Self::TorsionalOscillation];
+
+    /// The label exactly as MODEL.md spells it.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Self::BitStickSlip => "bit stick-slip",
+            Self::Smooth => "smooth",
+            Self::TorsionalOscillation => "torsional oscillation",
+        }
+    }
+
+    /// Classify window metrics.
+    pub fn classify(m: &Metrics) -> Self {
+        if m.bit_stick_fraction > 0.0 {
+            Self::BitStickSlip
+        } else if m.ssi < 0.2 {
+            Self::Smooth
+        } else {
+            Self::TorsionalOscillation
+        }
+    }
+}
+
+impl fmt::Display for TorsionalState {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl Metrics {
+    /// Lateral state of these metrics.
+    pub fn lateral_state(&self) -> LateralState {
+        LateralState::classify(self)
+    }
+
+    /// Torsional state of these metrics.
+    pub fn torsional_state(&self) -> TorsionalState {
+        TorsionalState::classify(self)
+    }
+}

@@ -1,0 +1,387 @@
+//! Model parameters: public names, defaults, units, valid ranges and validation.
+//!
+//! The table [`PARAM_SPECS`] is the single source of truth: the CLI (`--set`, `downhole
+//! params`), scenario files, URL query keys and the app's fields all go through
+//! [`Params::set`] / [`Params::validate`], so every front end reports the same error text.
+
+use core::fmt;
+
+/// Which group a parameter belongs to (used to lay out the app's advanced panel and the
+/// parameter table).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub enum ParamGroup {
+    /// Inclination, WOB, rotary speed: what the driller moves.
+    Operation,
+    /// Hole and collar geometry, material.
+    Geometry,
+    /// Drilling fluid: density, drag, damping, swirl.
+    Fluid,
+    /// Borehole wall contact and friction.
+    Wall,
+    /// Torsional chain: BHA, pipe, top drive and its controller.
+    Torsion,
+    /// Bit–rock interaction.
+    Bit,
+    /// Numerical integration.
+    Numerics,
+}
+
+impl ParamGroup {
+    /// Human-readable group title.
+    pub const fn title(self) -> &'static str {
+        match self {
+            Self::Operation => "Operation",
+            Self::Geometry => "Geometry and material",
+            Self::Fluid => "Drilling fluid",
+            Self::Wall => "Wall contact and friction",
+            Self::Torsion => "Torsional chain and top drive",
+            Self::Bit => "Bit-rock interaction",
+            Self::Numerics => "Numerics",
+        }
+    }
+}
+
+/// Description of one public parameter.
+#[derive(Clone, Copy, Debug)]
+pub struct ParamSpec {
+    /// Public name (CLI `--set name=value`, URL query key, scenario file key).
+    pub name: &'static str,
+    /// Default value, in the unit of [`ParamSpec::unit`].
+    pub default: f64,
+    /// Unit of the value as entered (SI unless the name says otherwise: `_deg`, `_kn`, `rpm`).
+    pub unit: &'static str,
+    /// Smallest allowed value (inclusive).
+    pub min: f64,
+    /// Largest allowed value (inclusive).
+    pub max: f64,
+    /// One-line meaning.
+    pub meaning: &'static str,
+    /// Group for display.
+    pub group: ParamGroup,
+    get: fn(&Params) -> f64,
+    set: fn(&mut Params, f64),
+}
+
+impl ParamSpec {
+    /// Read this parameter from a parameter set.
+    pub fn get(&self, p: &Params) -> f64 {
+        (self.get)(p)
+    }
+
+    /// Check a value against this parameter's range (not against cross-parameter constraints).
+    pub fn check(&self, value: f64) -> Result<(), ParamError> {
+        if !value.is_finite() || value < self.min || value > self.max {
+            return Err(ParamError::OutOfRange {
+                name: self.name,
+                value,
+                min: self.min,
+                max: self.max,
+                unit: self.unit,
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Why a parameter value was rejected.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParamError {
+    /// No parameter has this name.
+    Unknown {
+        /// The name that was given (truncated to 48 bytes).
+        name: NameBuf,
+    },
+    /// The value is non-finite or outside the allowed range.
+    OutOfRange {
+        /// Parameter name.
+        name: &'static str,
+        /// Rejected value.
+        value: f64,
+        /// Allowed minimum.
+        min: f64,
+        /// Allowed maximum.
+        max: f64,
+        /// Unit of the value.
+        unit: &'static str,
+    },
+    /// A value that is in its own range but violates a relation with another parameter.
+    Inconsistent {
+        /// Parameter name.
+        name: &'static str,
+        /// Rejected value.
+        value: f64,
+        /// The relation that must hold, e.g. `collar_od < hole_d = 0.2159`.
+        rule: &'static str,
+        /// The other parameter's value.
+        other: f64,
+    },
+}
+
+/// A short, fixed-capacity copy of a user-supplied name (no allocation needed in `no_std`).
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub struct NameBuf {
+    len: u8,
+    bytes: [u8; 48],
+}
+
+impl NameBuf {
+    /// Copy (and if needed truncate on a char boundary) a name.
+    pub fn new(s: &str) -> Self {
+        let mut end = s.len().min(48);
+        while !s.is_char_boundary(end) {
+            end -= 1;
+        }
+        let mut bytes = [0u8; 48];
+        bytes[..end].copy_from_slice(&s.as_bytes()[..end]);
+        Self { len: end as u8, bytes }
+    }
+
+    /// The stored name.
+    pub fn as_str(&self) -> &str {
+        core::str::from_utf8(&self.bytes[..self.len as usize]).unwrap_or("?")
+    }
+}
+
+impl fmt::Debug for NameBuf {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self.as_str(), f)
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Unknown { name } => write!(
+                f,
+                "unknown parameter '{}' (run `downhole params` for the list)",
+                name.as_str()
+            ),
+            Self::OutOfRange { name, value, min, max, unit } => write!(
+                f,
+                "parameter '{name}' = {value} is outside the allowed range {min} to {max} {unit}"
+            ),
+            Self::Inconsistent { name, value, rule, other } => {
+                write!(f, "parameter '{name}' = {value} is not allowed: needs {rule} (= {other})")
+            }
+        }
+    }
+}
+
+impl core::error::Error for ParamError {}
+
+macro_rules! params {
+    ($( $(#[doc = $doc:expr])* $name:ident : $default:expr, $unit:expr, [$min:expr, $max:expr], $group:ident, $meaning:expr; )*) => {
+        /// Every model parameter, in the unit its public name implies (SI unless the name
+        /// ends in `_deg`, `_kn` or is `rpm`). Defaults are those of MODEL.md section 2.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+        #[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
+        pub struct Params {
+            $( $(#[doc = $doc])* pub $name: f64, )*
+        }
+
+        impl Default for Params {
+            fn default() -> Self {
+                Self { $( $name: $default, )* }
+            }
+        }
+
+        /// The parameter table: name, default, unit, range, meaning, group, in MODEL.md order.
+        pub static PARAM_SPECS: &[ParamSpec] = &[
+            $( ParamSpec {
+                name: stringify!($name),
+                default: $default,
+                unit: $unit,
+                min: $min,
+                max: $max,
+                meaning: $meaning,
+                group: ParamGroup::$group,
+                get: |p| p.$name,
+                set: |p, v| p.$name = v,
+            }, )*
+        ];
+    };
+}
+
+params! {
+    /// Well inclination (°): 0 vertical, 90 horizontal.
+    alpha_deg: 90.0, "deg", [0.0, 90.0], Operation, "well inclination (0 vertical, 90 horizontal)";
+    /// Weight on bit (kN).
+    wob_kn: 100.0, "kN", [0.0, 400.0], Operation, "weight on bit";
+    /// Top-drive speed set point (rev/min).
+    rpm: 60.0, "rpm", [0.0, 300.0], Operation, "top-drive speed set point";
+    /// Hole diameter (m).
+    hole_d: 0.2159, "m", [0.1, 0.7], Geometry, "hole diameter (8.5 in)";
+    /// Collar outer diameter (m).
+    collar_od: 0.1651, "m", [0.05, 0.65], Geometry, "collar outer diameter (6.5 in)";
+    /// Collar bore (m).
+    collar_id: 0.0714, "m", [0.0, 0.3], Geometry, "collar bore (2.8125 in)";
+    /// Span length between stabilisers, L (m).
+    span: 12.0, "m", [2.0, 40.0], Geometry, "span length between stabilisers";
+    /// Young's modulus (Pa).
+    youngs: 210e9, "Pa", [1e10, 5e11], Geometry, "Young's modulus of the collar";
+    /// Steel density (kg/m³).
+    rho_steel: 7850.0, "kg/m3", [2000.0, 20000.0], Geometry, "steel density";
+    /// Mud density (kg/m³).
+    rho_mud: 1200.0, "kg/m3", [0.0, 2500.0], Fluid, "mud density";
+    /// Drag coefficient of the quadratic fluid drag.
+    drag_cd: 1.0, "-", [0.0, 5.0], Fluid, "drag coefficient of the quadratic fluid drag";
+    /// Lateral viscous damping ratio (structural + fluid).
+    zeta_lat: 0.05, "-", [0.0, 1.0], Fluid, "lateral viscous damping ratio (structural + fluid)";
+    /// Fluid swirl ratio λ of the cross-coupled fluid force.
+    fluid_swirl: 0.0, "-", [0.0, 0.5], Fluid, "fluid swirl ratio of the cross-coupled fluid force";
+    /// Mass eccentricity (unbalance) e (m).
+    ecc: 0.003, "m", [0.0, 0.02], Geometry, "mass eccentricity (unbalance)";
+    /// Wall contact stiffness (N/m).
+    k_wall: 2e7, "N/m", [1e5, 1e9], Wall, "wall contact stiffness";
+    /// Contact damping ratio.
+    zeta_wall: 0.2, "-", [0.0, 1.0], Wall, "wall contact damping ratio";
+    /// Static wall friction coefficient.
+    mu_s: 0.5, "-", [0.0, 1.5], Wall, "static wall friction coefficient";
+    /// Kinetic wall friction coefficient (at most `mu_s`).
+    mu_k: 0.3, "-", [0.0, 1.5], Wall, "kinetic wall friction coefficient (at most mu_s)";
+    /// Stribeck velocity of wall friction (m/s).
+    v_stribeck: 0.05, "m/s", [1e-4, 1.0], Wall, "Stribeck velocity of wall friction";
+    /// Regularisation velocity of wall friction (m/s).
+    v_reg: 1e-3, "m/s", [1e-6, 0.1], Wall, "regularisation velocity of wall friction";
+    /// Torsional inertia of the BHA plus one third of the pipe, J_b (kg·m²).
+    j_bha: 200.0, "kg m2", [1.0, 1e4], Torsion, "torsional inertia of BHA plus a third of the pipe";
+    /// Torsional stiffness of the drill pipe, k_t (N·m/rad).
+    k_tors: 317.0, "N m/rad", [1.0, 1e6], Torsion, "torsional stiffness of the drill pipe";
+    /// Internal torsional damping of the pipe, c_t (N·m·s/rad).
+    c_tors: 5.0, "N m s/rad", [0.0, 1e5], Torsion, "internal torsional damping of the pipe";
+    /// Viscous torque coefficient on the rotating string, c_phi (N·m·s/rad).
+    c_visc: 60.0, "N m s/rad", [0.0, 1e5], Torsion, "viscous torque on the rotating string";
+    /// Top-drive inertia J_t (kg·m²).
+    j_td: 1000.0, "kg m2", [1.0, 1e5], Torsion, "top-drive inertia";
+    /// Top-drive PI proportional gain (N·m·s/rad).
+    kp: 5000.0, "N m s/rad", [0.0, 1e6], Torsion, "top-drive PI proportional gain";
+    /// Top-drive PI integral gain (N·m/rad).
+    ki: 1000.0, "N m/rad", [0.0, 1e6], Torsion, "top-drive PI integral gain";
+    /// Bit radius (m).
+    bit_r: 0.108, "m", [0.02, 0.5], Bit, "bit radius (8.5 in bit)";
+    /// Static bit-rock friction coefficient.
+    mu_sb: 0.8, "-", [0.0, 2.0], Bit, "static bit-rock friction coefficient";
+    /// Coulomb bit-rock friction coefficient (at most `mu_sb`).
+    mu_cb: 0.5, "-", [0.0, 2.0], Bit, "Coulomb bit-rock friction coefficient (at most mu_sb)";
+    /// Velocity-decrease constant of bit friction (s/rad).
+    gamma_b: 0.9, "s/rad", [0.0, 20.0], Bit, "velocity-decrease constant of bit friction";
+    /// Regularisation speed of bit friction (rad/s).
+    w_reg: 0.01, "rad/s", [1e-4, 1.0], Bit, "regularisation speed of bit friction";
+    /// Integration step (s).
+    dt: 1e-4, "s", [1e-6, 1e-3], Numerics, "integration step";
+}
+
+/// Look up a parameter's specification by its public name.
+pub fn spec(name: &str) -> Option<&'static ParamSpec> {
+    PARAM_SPECS.iter().find(|s| s.name == name)
+}
+
+impl Params {
+    /// Read a parameter by public name.
+    pub fn get(&self, name: &str) -> Result<f64, ParamError> {
+        spec(name).map(|s| s.get(self)).ok_or(ParamError::Unknown { name: NameBuf::new(name) })
+    }
+
+    /// Set a parameter by public name after checking its range and its relations with the
+    /// other parameters. On error `self` is unchanged.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        let s = spec(name).ok_or(ParamError::Unknown { name: NameBuf::new(name) })?;
+        s.check(value)?;
+        let mut next = *self;
+        (s.set)(&mut next, value);
+        next.check_relations(Some(s.name))?;
+        *self = next;
+        Ok(())
+    }
+
+    /// Set a parameter by public name, checking only its own range; relations between
+    /// parameters are checked by [`Params::validate`] once all values are in (use this when
+    /// several related values arrive together, e.g. from a scenario file).
+    pub fn set_unchecked_relations(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        let s = spec(name).ok_or(ParamError::Unknown { name: NameBuf::new(name) })?;
+        s.check(value)?;
+        (s.set)(self, value);
+        Ok(())
+    }
+
+    /// Check every parameter against its range and every relation between parameters.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for s in PARAM_SPECS {
+            s.check(s.get(self))?;
+        }
+        self.check_relations(None)
+    }
+
+    /// Relations between parameters. `changed` names the parameter just set, so the error
+    /// blames it rather than its partner.
+    fn check_relations(&self, changed: Option<&'static str>) -> Result<(), ParamError> {
+        // (a, b, rule): a must be less than b (strictly when `strict`).
+        let rules: [(&'static str, f64, &'static str, f64, &'static str, bool); 4] = [
+            ("collar_od", self.collar_od, "hole_d", self.hole_d, "collar_od < hole_d", true),
+            ("collar_id", self.collar_id, "collar_od", self.collar_od, "collar_id < collar_od", true),
+            ("mu_k", self.mu_k, "mu_s", self.mu_s, "mu_k <= mu_s", false),
+            ("mu_cb", self.mu_cb, "mu_sb", self.mu_sb, "mu_cb <= mu_sb", false),
+        ];
+        for (a, va, b, vb, rule, strict) in rules {
+            let ok = if strict { va < vb } else { va <= vb };
+            if !ok {
+                return Err(if changed == Some(b) {
+                    ParamError::Inconsistent { name: b, value: vb, rule, other: va }
+                } else {
+                    ParamError::Inconsistent { name: a, value: va, rule, other: vb }
+                });
+            }
+        }
+        // Unbalance must stay well inside the clearance.
+        let clearance = 0.5 * (self.hole_d - self.collar_od);
+        if self.ecc >= clearance {
+            return Err(ParamError::Inconsistent {
+                name: "ecc",
+                value: self.ecc,
+                rule: "ecc < radial clearance (hole_d - collar_od)/2",
+                other: clearance,
+            });
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_match_table() {
+        let p = Params::default();
+        p.validate().expect("defaults valid");
+        for s in PARAM_SPECS {
+            assert_eq!(s.get(&p), s.default, "{}", s.name);
+            assert!(s.min <= s.default && s.default <= s.max, "{}", s.name);
+        }
+        assert_eq!(PARAM_SPECS.len(), 33);
+    }
+
+    #[test]
+    fn set_rejects_out_of_range_and_leaves_params_unchanged() {
+        let mut p = Params::default();
+        let e = p.set("rpm", 900.0).unwrap_err();
+        assert!(matches!(e, ParamError::OutOfRange { name: "rpm", .. }));
+        assert_eq!(p, Params::default());
+        assert!(p.set("rpm", f64::NAN).is_err());
+        assert!(p.set("rpm", f64::INFINITY).is_err());
+        assert!(matches!(p.set("nope", 1.0), Err(ParamError::Unknown { .. })));
+        p.set("rpm", 120.0).unwrap();
+        assert_eq!(p.rpm, 120.0);
+    }
+
+    #[test]
+    fn relations_blame_the_changed_parameter() {
+        let mut p = Params::default();
+        let e = p.set("hole_d", 0.15).unwrap_err();
+        assert!(matches!(e, ParamError::Inconsistent { name: "hole_d", .. }), "{e:?}");
+        let e = p.set("mu_k", 0.9).unwrap_err();
+        assert!(matches!(e, ParamError::Inconsistent { name: "mu_k", .. }), "{e:?}");
+    }
+}

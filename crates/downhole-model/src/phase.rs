@@ -1,0 +1,140 @@
+//! Instantaneous motion phase: where in the creep / slip-back / impact cycle the rotor is,
+//! for every sample, so the cycle the source paper describes can be followed live.
+//!
+//! Rules, applied to each sample in time order by a [`PhaseTracker`]:
+//!
+//! | phase | rule |
+//! |---|---|
+//! | off the wall | F_n = 0 |
+//! | impact | contact regained after at least [`IMPACT_MIN_FLIGHT_S`] off the wall, for the first [`IMPACT_HOLD_S`] of contact, while F_n exceeds [`IMPACT_FORCE_RATIO`] × the quasi-static wall load (the normal-force spike) |
+//! | creeping | on the wall, \|v_slip\| < 5 mm/s: rolling without slip, toward the rolling side |
+//! | slipping back | on the wall, slipping, the centre moving back toward the low side (β·u < 0 with \|u\| ≥ [`SLIP_BACK_MIN_SPEED`], u the tangential centre speed) |
+//! | sliding | on the wall, slipping, not moving back |
+
+use crate::dynamics::Sample;
+use crate::metrics::ROLL_SLIP_THRESHOLD;
+use core::fmt;
+
+/// Minimum flight time before a new contact counts as an impact (s).
+pub const IMPACT_MIN_FLIGHT_S: f64 = 2e-3;
+/// How long after contact onset a sample can still be an impact (s).
+pub const IMPACT_HOLD_S: f64 = 0.02;
+/// Normal force over the quasi-static wall load that makes a contact an impact.
+pub const IMPACT_FORCE_RATIO: f64 = 1.5;
+/// Tangential centre speed above which slipping counts as moving back (m/s).
+pub const SLIP_BACK_MIN_SPEED: f64 = 1e-3;
+
+/// The instantaneous motion phase.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MotionPhase {
+    /// Not touching the wall.
+    OffWall,
+    /// Rolling up the wall without slip.
+    Creeping,
+    /// Slipping and falling back toward the low side.
+    SlippingBack,
+    /// Slipping along the wall without falling back.
+    Sliding,
+    /// Contact just regained with a normal-force spike.
+    Impact,
+}
+
+impl MotionPhase {
+    /// Every phase.
+    pub const ALL: [MotionPhase; 5] =
+        [Self::OffWall, Self::Creeping, Self::SlippingBack, Self::Sliding, Self::Impact];
+
+    /// Label for display and output.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Self::OffWall => "off the wall",
+            Self::Creeping => "creeping",
+            Self::SlippingBack => "slipping back",
+            Self::Sliding => "sliding",
+            Self::Impact => "impact",
+        }
+    }
+
+    /// Index into [`MotionPhase::ALL`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+}
+
+impl fmt::Display for MotionPhase {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// Tracks contact onsets to tell impacts from steady contact.
+#[derive(Clone, Copy, Debug)]
+pub struct PhaseTracker {
+    /// Quasi-static wall load used to recognise a spike (N).
+    reference_load: f64,
+    last_contact_end: f64,
+    contact_start: Option<f64>,
+    in_impact: bool,
+}
+
+impl PhaseTracker {
+    /// A tracker for a wall whose quasi-static load is about `reference_load` (N); use the
+    /// in-plane gravity load W_s sin α, floored so a vertical well still has a scale.
+    pub fn new(reference_load: f64) -> Self {
+        Self {
+            reference_load: reference_load.max(1.0),
+            last_contact_end: f64::NEG_INFINITY,
+            contact_start: None,
+            in_impact: false,
+        }
+    }
+
+    /// Forget the contact history.
+    pub fn reset(&mut self) {
+        *self = Self::new(self.reference_load);
+    }
+
+    /// Change the reference load (after a live parameter change), keeping the history.
+    pub fn set_reference_load(&mut self, reference_load: f64) {
+        self.reference_load = reference_load.max(1.0);
+    }
+
+    /// Classify the next sample (samples must come in time order).
+    pub fn update(&mut self, s: &Sample) -> MotionPhase {
+        if !s.in_contact() {
+            if self.contact_start.take().is_some() {
+                self.last_contact_end = s.t;
+            }
+            self.in_impact = false;
+            return MotionPhase::OffWall;
+        }
+        let start = match self.contact_start {
+            Some(t0) => t0,
+            None => {
+                self.contact_start = Some(s.t);
+                self.in_impact = s.t - self.last_contact_end >= IMPACT_MIN_FLIGHT_S;
+                s.t
+            }
+        };
+        if self.in_impact {
+            if s.t - start <= IMPACT_HOLD_S
+                && s.normal_force > IMPACT_FORCE_RATIO * self.reference_load
+            {
+                return MotionPhase::Impact;
+            }
+            if s.t - start > IMPACT_HOLD_S {
+                self.in_impact = false;
+            }
+        }
+        if s.slip_velocity.abs() < ROLL_SLIP_THRESHOLD {
+            return MotionPhase::Creeping;
+        }
+        // Tangential centre speed u = t·v with t = (−y, x)/r; β grows with u.
+        let u = if s.r > 0.0 { (s.state.vy * s.state.x - s.state.vx * s.state.y) / s.r } else { 0.0 };
+        if s.beta * u < 0.0 && u.abs() >= SLIP_BACK_MIN_SPEED {
+            MotionPhase::SlippingBack
+        } else {
+            MotionPhase::Sliding
+        }
+    }
+}

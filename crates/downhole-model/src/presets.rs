@@ -1,0 +1,92 @@
+//! Named scenarios that teach something. Each preset is a set of overrides on the defaults.
+
+use crate::params::Params;
+
+/// A named scenario.
+#[derive(Clone, Copy, Debug)]
+pub struct Preset {
+    /// Short machine name (CLI `--preset`, URL `preset=`).
+    pub id: &'static str,
+    /// Display title.
+    pub title: &'static str,
+    /// What it shows, in a sentence or two.
+    pub description: &'static str,
+    /// Parameter overrides on the defaults: (public name, value).
+    pub overrides: &'static [(&'static str, f64)],
+}
+
+impl Preset {
+    /// The full parameter set of this preset.
+    pub fn params(&self) -> Params {
+        let mut p = Params::default();
+        for &(name, value) in self.overrides {
+            // Presets are checked by a unit test; a bad entry is skipped rather than panicking.
+            let _ = p.set_unchecked_relations(name, value);
+        }
+        p
+    }
+}
+
+/// Every preset, the default first.
+pub static PRESETS: &[Preset] = &[
+    Preset {
+        id: "horizontal",
+        title: "Horizontal section",
+        description: "90 deg, 60 rpm, 100 kN: the collar lies on the low side, creeps up the wall \
+                      while the bit sticks, slips back when gravity wins; the bit stick-slips.",
+        overrides: &[("alpha_deg", 90.0), ("rpm", 60.0), ("wob_kn", 100.0)],
+    },
+    Preset {
+        id: "build60",
+        title: "Build section, 60 deg",
+        description: "60 deg: less of the weight presses on the wall, so less wall friction.",
+        overrides: &[("alpha_deg", 60.0), ("rpm", 60.0), ("wob_kn", 100.0)],
+    },
+    Preset {
+        id: "build30",
+        title: "Build section, 30 deg",
+        description: "30 deg: close to the inclination where the span lifts off the low side.",
+        overrides: &[("alpha_deg", 30.0), ("rpm", 60.0), ("wob_kn", 100.0)],
+    },
+    Preset {
+        id: "vertical",
+        title: "Vertical well",
+        description: "0 deg: no weight presses the collar on the wall; it rotates centred \
+                      (pure rotation) while the bit still stick-slips.",
+        overrides: &[("alpha_deg", 0.0), ("rpm", 60.0), ("wob_kn", 100.0)],
+    },
+    Preset {
+        id: "smooth",
+        title: "Smooth drilling",
+        description: "90 deg, 150 rpm, 60 kN: faster rotation and less WOB cure bit stick-slip; \
+                      the collar slides on the low side.",
+        overrides: &[("alpha_deg", 90.0), ("rpm", 150.0), ("wob_kn", 60.0)],
+    },
+    Preset {
+        id: "swirl_whirl",
+        title: "Forward whirl (fluid swirl)",
+        description: "Vertical well with a swirling mud flow: the cross-coupled fluid force \
+                      feeds a forward whirl that throws the collar around the hole.",
+        overrides: &[
+            ("alpha_deg", 0.0),
+            ("rpm", 120.0),
+            ("wob_kn", 60.0),
+            ("fluid_swirl", 0.5),
+            ("zeta_lat", 0.02),
+            ("mu_s", 0.1),
+            ("mu_k", 0.05),
+        ],
+    },
+    Preset {
+        id: "near_buckling",
+        title: "High WOB near buckling",
+        description: "WOB close to the span's Euler load: the lateral stiffness collapses and \
+                      the collar is pressed hard into the wall.",
+        overrides: &[("alpha_deg", 90.0), ("rpm", 60.0), ("wob_kn", 380.0)],
+    },
+];
+
+/// Look up a preset by id.
+pub fn preset(id: &str) -> Option<&'static Preset> {
+    PRESETS.iter().find(|p| p.id == id)
+}
