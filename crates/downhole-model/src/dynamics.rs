@@ -125,9 +125,10 @@ impl Model {
         let centrifugal = d.me * s.phi_dot * s.phi_dot;
         let fx = centrifugal * cos_phi - d.k_eff * s.x + wall.force.x + fluid.x;
         let fy = centrifugal * sin_phi - d.k_eff * s.y - d.gravity_load + wall.force.y + fluid.y;
-        let fphi = t_string - self.params.c_visc * s.phi_dot - d.gravity_load * self.params.ecc * cos_phi
-            + wall.torque
-            - t_bit;
+        let fphi =
+            t_string - self.params.c_visc * s.phi_dot - d.gravity_load * self.params.ecc * cos_phi
+                + wall.torque
+                - t_bit;
         let ftheta = t_motor - t_string;
 
         // Closed-form solve of the 3×3 block

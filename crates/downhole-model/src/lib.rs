@@ -75,8 +75,7 @@ pub use dynamics::{Model, Sample};
 pub use fluid::FluidLaw;
 pub use integrator::rk4_step;
 pub use metrics::{
-    BIT_STICK_THRESHOLD, LateralState, Metrics, MetricsWindow, ROLL_SLIP_THRESHOLD,
-    TorsionalState,
+    BIT_STICK_THRESHOLD, LateralState, Metrics, MetricsWindow, ROLL_SLIP_THRESHOLD, TorsionalState,
 };
 pub use params::{NameBuf, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, spec};
 pub use phase::{

@@ -320,7 +320,14 @@ impl Params {
         // (a, b, rule): a must be less than b (strictly when `strict`).
         let rules: [(&'static str, f64, &'static str, f64, &'static str, bool); 4] = [
             ("collar_od", self.collar_od, "hole_d", self.hole_d, "collar_od < hole_d", true),
-            ("collar_id", self.collar_id, "collar_od", self.collar_od, "collar_id < collar_od", true),
+            (
+                "collar_id",
+                self.collar_id,
+                "collar_od",
+                self.collar_od,
+                "collar_id < collar_od",
+                true,
+            ),
             ("mu_k", self.mu_k, "mu_s", self.mu_s, "mu_k <= mu_s", false),
             ("mu_cb", self.mu_cb, "mu_sb", self.mu_sb, "mu_cb <= mu_sb", false),
         ];

@@ -130,7 +130,8 @@ impl PhaseTracker {
             return MotionPhase::Creeping;
         }
         // Tangential centre speed u = t·v with t = (−y, x)/r; β grows with u.
-        let u = if s.r > 0.0 { (s.state.vy * s.state.x - s.state.vx * s.state.y) / s.r } else { 0.0 };
+        let u =
+            if s.r > 0.0 { (s.state.vy * s.state.x - s.state.vx * s.state.y) / s.r } else { 0.0 };
         if s.beta * u < 0.0 && u.abs() >= SLIP_BACK_MIN_SPEED {
             MotionPhase::SlippingBack
         } else {
