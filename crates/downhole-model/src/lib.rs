@@ -53,6 +53,7 @@
 
 extern crate alloc;
 
+mod batch;
 mod bit;
 mod contact;
 mod derived;
@@ -68,6 +69,7 @@ mod simulation;
 mod state;
 mod top_drive;
 
+pub use batch::{METRICS_INTERVAL_S, RunError, RunSummary, health_check, run};
 pub use bit::BitLaw;
 pub use contact::{WallContact, WallLaw};
 pub use derived::{Derived, G};
