@@ -1,1 +1,121 @@
-fn main() {}
+//! # `downhole`: batch runs and sweeps of the Downhole drill-string model
+//!
+//! The command-line front end of [`downhole_model`]: the same physics as the lab, run in
+//! batch.
+//!
+//! ## Commands
+//!
+//! - `downhole run [--alpha DEG] [--rpm RPM] [--wob KN] [--preset NAME] [--set name=value]...
+//!   [--scenario FILE] [--duration S] [--every N] --out FILE.csv [--summary]`: integrate one
+//!   scenario from the default initial state (default 30 s) and write the time series, one
+//!   row every `N` steps (default 10) from t = 0, with the header
+//!   `t,x,y,phi,theta,vx,vy,phi_dot,theta_dot,xi,normal_force,slip_velocity,string_torque,bit_torque,wall_torque,motor_torque`
+//!   (SI units). `--summary` prints one JSON object: the MODEL.md section-5 metrics over the
+//!   second half of the run (top-level keys `contact_fraction`, `roll_fraction`, ...),
+//!   `lateral_state`, `torsional_state`, `steps`, `duration_s`, `steps_per_second` (wall
+//!   clock of the integration, CSV writing excluded), `phase_fractions` (share of the run in
+//!   each instantaneous motion phase), `max_penetration` (m) and `params` (every parameter
+//!   by public name).
+//! - `downhole sweep --x NAME=START:END:STEP --y NAME=START:END:STEP [--preset ..]
+//!   [--scenario ..] [--set ...] [--duration S] [--jobs N] --out map.csv`: every cell of the
+//!   grid (both ends inclusive) simulated in parallel (default 20 s per cell), one row per
+//!   cell, `--y` outer and `--x` inner. Columns: the two swept parameters, then
+//!   `contact_fraction, roll_fraction, fan_span_deg, fan_center_deg, whirl_revs,
+//!   bit_stick_fraction, ssi, lateral_state, torsional_state`. A diverged cell has empty
+//!   metrics and the state `diverged`; the sweep still exits 0 with a warning.
+//! - `downhole params [--format table|markdown|json]`: every parameter with its default, unit,
+//!   range and meaning.
+//!
+//! ## Parameter precedence
+//!
+//! Later wins: defaults < `--preset` < `--scenario` file (its `preset` key first, then its
+//! values) < `--set` (in order) < `--alpha` / `--rpm` / `--wob`; for `sweep` the grid axes
+//! come last. Each value is range-checked when it arrives; the relations between parameters
+//! (`collar_od < hole_d`, `mu_k <= mu_s`, ...) once all are in.
+//!
+//! ## Scenario files
+//!
+//! TOML (`.toml`) or JSON (`.json`), by extension. One flat table of public parameter names
+//! to numbers, any subset, plus an optional `preset` key:
+//!
+//! ```toml
+//! preset = "horizontal"   # optional, applied first
+//! alpha_deg = 60
+//! rpm = 80.0
+//! ```
+//!
+//! Unknown keys, non-numeric values and out-of-range values are rejected with the file, the
+//! key, the value and the allowed range. Examples live in `assets/scenarios/`.
+//!
+//! ## Exit status
+//!
+//! | status | meaning |
+//! |---|---|
+//! | 0 | success |
+//! | 1 | an I/O failure after the input was accepted (nothing is left at `--out`) |
+//! | 2 | bad input: unknown parameter or preset, out-of-range or non-finite value, malformed `--set` or grid, bad scenario file, unknown flag; a one-line `error: ...` on stderr and no output file |
+//! | 3 | `run` diverged numerically: the rows before the failure are kept in `--out` |
+
+mod cli;
+mod error;
+mod grid;
+mod output;
+mod params_cmd;
+mod run_cmd;
+mod scenario;
+mod sweep_cmd;
+
+use clap::Parser;
+use clap::error::ErrorKind;
+use cli::{Cli, Command};
+use error::CliResult;
+use std::process::ExitCode;
+
+/// The first paragraph of a clap error, joined into one line.
+fn one_line(text: &str) -> String {
+    text.trim_start()
+        .split("\n\n")
+        .next()
+        .unwrap_or_default()
+        .lines()
+        .map(str::trim)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn dispatch(cli: &Cli) -> CliResult<()> {
+    match &cli.command {
+        Command::Run(a) => run_cmd::execute(a),
+        Command::Sweep(a) => sweep_cmd::execute(a),
+        Command::Params(a) => params_cmd::execute(a),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            return match e.kind() {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                    print!("{e}");
+                    ExitCode::SUCCESS
+                }
+                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    eprint!("{e}");
+                    ExitCode::from(2)
+                }
+                _ => {
+                    eprintln!("{} (see `downhole --help`)", one_line(&e.to_string()));
+                    ExitCode::from(2)
+                }
+            };
+        }
+    };
+    match dispatch(&cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(e.exit_code() as u8)
+        }
+    }
+}

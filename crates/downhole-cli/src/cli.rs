@@ -1,0 +1,138 @@
+//! Command-line argument structures (clap derive).
+//!
+//! Parameter values (`--set`, the shorthands, grid axes) are taken as strings here and parsed
+//! in [`crate::scenario`] / [`crate::grid`], so every bad value is reported the same way: one
+//! line naming the key, the value and the allowed range.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+const PRECEDENCE: &str = "\
+Parameter precedence (later wins):
+  1. defaults (see `downhole params`)
+  2. --preset NAME
+  3. --scenario FILE (its own `preset = \"...\"` key is applied first, then its values)
+  4. --set name=value (in the order given)
+  5. the shorthands --alpha, --rpm, --wob
+Relations between parameters (collar_od < hole_d, mu_k <= mu_s, ...) are checked once all
+layers are applied.
+
+Scenario files: TOML (.toml) or JSON (.json), chosen by extension, flat keys holding any
+subset of the parameters by public name, e.g.
+  preset = \"smooth\"      # optional, applied first
+  alpha_deg = 60
+  rpm = 120.0
+Unknown keys, non-numeric values and out-of-range values are errors.
+
+Presets: horizontal, build60, build30, vertical, smooth, swirl_whirl, near_buckling.
+
+Exit status: 0 success, 1 I/O failure while writing, 2 bad input (nothing written),
+3 numerical divergence (rows computed so far are kept).";
+
+/// `downhole`: batch runs and parameter sweeps of the Downhole drill-string model.
+#[derive(Debug, Parser)]
+#[command(name = "downhole", version, about, after_long_help = PRECEDENCE, after_help = PRECEDENCE)]
+pub struct Cli {
+    /// The subcommand to run.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Integrate one scenario and write its time series to a CSV file.
+    Run(RunArgs),
+    /// Simulate every cell of a two-parameter grid in parallel; one CSV row per cell.
+    Sweep(SweepArgs),
+    /// List every model parameter with its default, unit, range and meaning.
+    Params(ParamsArgs),
+}
+
+/// Where a scenario's parameters come from (shared by `run` and `sweep`).
+#[derive(Debug, Args, Clone, Default)]
+pub struct ParamSources {
+    /// Start from a named preset (see the list below).
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
+    /// Scenario file (.toml or .json) with any subset of the parameters.
+    #[arg(long, value_name = "FILE")]
+    pub scenario: Option<PathBuf>,
+    /// Set one parameter by public name; repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// Arguments of `downhole run`.
+#[derive(Debug, Args)]
+#[command(after_help = PRECEDENCE)]
+pub struct RunArgs {
+    /// Well inclination, shorthand for --set alpha_deg=DEG.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub alpha: Option<String>,
+    /// Top-drive speed, shorthand for --set rpm=RPM.
+    #[arg(long, value_name = "RPM", allow_hyphen_values = true)]
+    pub rpm: Option<String>,
+    /// Weight on bit, shorthand for --set wob_kn=KN.
+    #[arg(long, value_name = "KN", allow_hyphen_values = true)]
+    pub wob: Option<String>,
+    /// Preset, scenario file and --set values.
+    #[command(flatten)]
+    pub sources: ParamSources,
+    /// Simulated duration (s).
+    #[arg(long, value_name = "S", default_value_t = 30.0, allow_hyphen_values = true)]
+    pub duration: f64,
+    /// Write one CSV row every N integration steps (the first row is at t = 0).
+    #[arg(long, value_name = "N", default_value_t = 10)]
+    pub every: u64,
+    /// Output CSV file (written to a temporary file first, renamed when complete).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: PathBuf,
+    /// Print a JSON summary (second-half metrics, states, parameters, speed) to stdout.
+    #[arg(long)]
+    pub summary: bool,
+}
+
+/// Arguments of `downhole sweep`.
+#[derive(Debug, Args)]
+#[command(after_help = PRECEDENCE)]
+pub struct SweepArgs {
+    /// First axis: NAME=START:END:STEP, inclusive of both ends (inner loop of the rows).
+    #[arg(long, value_name = "NAME=START:END:STEP", allow_hyphen_values = true)]
+    pub x: String,
+    /// Second axis: NAME=START:END:STEP, inclusive of both ends (outer loop of the rows).
+    #[arg(long, value_name = "NAME=START:END:STEP", allow_hyphen_values = true)]
+    pub y: String,
+    /// Preset, scenario file and --set values (the axes override them).
+    #[command(flatten)]
+    pub sources: ParamSources,
+    /// Simulated duration of each cell (s); metrics are over its second half.
+    #[arg(long, value_name = "S", default_value_t = 20.0, allow_hyphen_values = true)]
+    pub duration: f64,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+    /// Output CSV file (written to a temporary file first, renamed when complete).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: PathBuf,
+}
+
+/// Output format of `downhole params`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum ParamsFormat {
+    /// Aligned plain-text table.
+    #[default]
+    Table,
+    /// Markdown table (for the README).
+    Markdown,
+    /// JSON array of objects.
+    Json,
+}
+
+/// Arguments of `downhole params`.
+#[derive(Debug, Args)]
+pub struct ParamsArgs {
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = ParamsFormat::Table)]
+    pub format: ParamsFormat,
+}

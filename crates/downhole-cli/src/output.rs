@@ -1,0 +1,94 @@
+//! Atomic CSV output: rows go to a temporary file in the destination's directory, which is
+//! renamed onto the destination only by [`AtomicCsv::persist`]. Dropping an [`AtomicCsv`]
+//! without persisting it deletes the temporary file, so a failed command leaves nothing behind.
+
+use crate::error::{CliError, CliResult};
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+use tempfile::NamedTempFile;
+
+/// A CSV file being written atomically.
+pub struct AtomicCsv {
+    writer: csv::Writer<BufWriter<NamedTempFile>>,
+    dest: PathBuf,
+    rows: u64,
+}
+
+/// Check that `dest` can be an output file: not a directory, in a directory that exists.
+/// Done before any work so a bad `--out` is reported as bad input.
+pub fn check_dest(dest: &Path) -> CliResult<()> {
+    if dest.is_dir() {
+        return Err(CliError::Input(format!("--out '{}' is a directory", dest.display())));
+    }
+    let dir = parent_dir(dest);
+    if !dir.is_dir() {
+        return Err(CliError::Input(format!(
+            "--out '{}': directory '{}' does not exist",
+            dest.display(),
+            dir.display()
+        )));
+    }
+    Ok(())
+}
+
+/// The directory a path lives in (`.` for a bare file name).
+fn parent_dir(dest: &Path) -> &Path {
+    match dest.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    }
+}
+
+fn io_err(dest: &Path, e: impl std::fmt::Display) -> CliError {
+    CliError::Io(format!("cannot write '{}': {e}", dest.display()))
+}
+
+impl AtomicCsv {
+    /// Create the temporary file next to `dest` and write the header.
+    pub fn create(dest: &Path, header: &[&str]) -> CliResult<Self> {
+        check_dest(dest)?;
+        let tmp = NamedTempFile::new_in(parent_dir(dest)).map_err(|e| {
+            CliError::Input(format!(
+                "--out '{}': cannot create a file in '{}': {e}",
+                dest.display(),
+                parent_dir(dest).display()
+            ))
+        })?;
+        let mut writer = csv::Writer::from_writer(BufWriter::new(tmp));
+        writer.write_record(header).map_err(|e| io_err(dest, e))?;
+        Ok(Self { writer, dest: dest.to_path_buf(), rows: 0 })
+    }
+
+    /// Append one row.
+    pub fn write_row<I, T>(&mut self, fields: I) -> CliResult<()>
+    where
+        I: IntoIterator<Item = T>,
+        T: AsRef<[u8]>,
+    {
+        self.writer.write_record(fields).map_err(|e| io_err(&self.dest, e))?;
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Append one row of numbers (written in shortest round-trip form).
+    pub fn write_numbers(&mut self, fields: &[f64]) -> CliResult<()> {
+        self.writer.serialize(fields).map_err(|e| io_err(&self.dest, e))?;
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Data rows written so far (the header not counted).
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    /// Flush and rename the temporary file onto the destination.
+    pub fn persist(self) -> CliResult<PathBuf> {
+        let dest = self.dest;
+        let buf = self.writer.into_inner().map_err(|e| io_err(&dest, e.error()))?;
+        let tmp = buf.into_inner().map_err(|e| io_err(&dest, e.error()))?;
+        tmp.as_file().sync_all().map_err(|e| io_err(&dest, e))?;
+        tmp.persist(&dest).map_err(|e| io_err(&dest, e.error))?;
+        Ok(dest)
+    }
+}

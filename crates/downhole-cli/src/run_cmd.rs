@@ -1,0 +1,204 @@
+//! `downhole run`: integrate one scenario, write its time series, optionally print a JSON
+//! summary.
+
+use crate::cli::RunArgs;
+use crate::error::{CliError, CliResult};
+use crate::output::{AtomicCsv, check_dest};
+use crate::scenario::{assemble, finish};
+use downhole_model::{Metrics, MotionPhase, Params, RunError, RunSummary, Sample};
+use serde::Serialize;
+use serde::ser::{SerializeMap, Serializer};
+use std::time::{Duration, Instant};
+
+/// The CSV header of `downhole run`, in SI units.
+pub const RUN_HEADER: [&str; 16] = [
+    "t",
+    "x",
+    "y",
+    "phi",
+    "theta",
+    "vx",
+    "vy",
+    "phi_dot",
+    "theta_dot",
+    "xi",
+    "normal_force",
+    "slip_velocity",
+    "string_torque",
+    "bit_torque",
+    "wall_torque",
+    "motor_torque",
+];
+
+/// One CSV row of a sample, in [`RUN_HEADER`] order.
+pub fn sample_row(s: &Sample) -> [f64; 16] {
+    let st = &s.state;
+    [
+        s.t,
+        st.x,
+        st.y,
+        st.phi,
+        st.theta,
+        st.vx,
+        st.vy,
+        st.phi_dot,
+        st.theta_dot,
+        st.xi,
+        s.normal_force,
+        s.slip_velocity,
+        s.string_torque,
+        s.bit_torque,
+        s.wall_torque,
+        s.motor_torque,
+    ]
+}
+
+/// Largest accepted `--duration` (s), the model's own limit.
+pub const MAX_DURATION_S: f64 = 1e6;
+
+/// Check a `--duration` value: finite, at least one step, at most [`MAX_DURATION_S`].
+pub fn check_duration(duration: f64, dt: f64) -> CliResult<()> {
+    if !(duration.is_finite() && duration >= dt && duration <= MAX_DURATION_S) {
+        return Err(CliError::Input(format!(
+            "--duration = {duration} is outside the allowed range {dt} (one step dt) to {MAX_DURATION_S} s"
+        )));
+    }
+    Ok(())
+}
+
+/// Shares of the whole run spent in each motion phase, serialised as an object keyed by
+/// [`MotionPhase::as_str`].
+#[derive(Debug, Clone, Copy)]
+pub struct PhaseFractions(pub [f64; 5]);
+
+impl PhaseFractions {
+    /// Fractions from the summary's phase counts (all zero when nothing was counted).
+    pub fn from_counts(counts: &[u64; 5]) -> Self {
+        let total: u64 = counts.iter().sum();
+        let mut f = [0.0; 5];
+        if total > 0 {
+            for (fi, &c) in f.iter_mut().zip(counts) {
+                *fi = c as f64 / total as f64;
+            }
+        }
+        Self(f)
+    }
+}
+
+impl Serialize for PhaseFractions {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(MotionPhase::ALL.len()))?;
+        for phase in MotionPhase::ALL {
+            map.serialize_entry(phase.as_str(), &self.0[phase.index()])?;
+        }
+        map.end()
+    }
+}
+
+/// The JSON object printed by `--summary`.
+#[derive(Debug, Serialize)]
+pub struct SummaryJson<'a> {
+    /// Second-half metrics, flattened to top-level keys with their MODEL.md names.
+    #[serde(flatten)]
+    pub metrics: &'a Metrics,
+    /// Lateral state label, as MODEL.md spells it.
+    pub lateral_state: &'static str,
+    /// Torsional state label, as MODEL.md spells it.
+    pub torsional_state: &'static str,
+    /// Steps integrated.
+    pub steps: u64,
+    /// Simulated duration (s).
+    pub duration_s: f64,
+    /// Integration speed: steps over the wall-clock time of the run, CSV writing excluded.
+    pub steps_per_second: f64,
+    /// Share of the run in each instantaneous motion phase.
+    pub phase_fractions: PhaseFractions,
+    /// Largest penetration into the wall over the run (m).
+    pub max_penetration: f64,
+    /// Every parameter, by public name.
+    pub params: &'a Params,
+}
+
+impl<'a> SummaryJson<'a> {
+    /// Build the summary of a finished run.
+    pub fn new(summary: &'a RunSummary, params: &'a Params, elapsed: Duration) -> Self {
+        let secs = elapsed.as_secs_f64();
+        Self {
+            metrics: &summary.metrics,
+            lateral_state: summary.lateral_state.as_str(),
+            torsional_state: summary.torsional_state.as_str(),
+            steps: summary.steps,
+            duration_s: summary.duration_s,
+            steps_per_second: if secs > 0.0 { summary.steps as f64 / secs } else { 0.0 },
+            phase_fractions: PhaseFractions::from_counts(&summary.phase_counts),
+            max_penetration: summary.max_penetration,
+            params,
+        }
+    }
+}
+
+/// Assemble the parameters of `downhole run` (precedence: defaults < preset < scenario <
+/// --set < shorthands) and check them.
+pub fn run_params(args: &RunArgs) -> CliResult<Params> {
+    let mut shorthands = Vec::new();
+    for (flag, name, value) in [
+        ("--alpha", "alpha_deg", &args.alpha),
+        ("--rpm", "rpm", &args.rpm),
+        ("--wob", "wob_kn", &args.wob),
+    ] {
+        if let Some(v) = value {
+            shorthands.push((flag, name, v.as_str()));
+        }
+    }
+    finish(assemble(&args.sources, &shorthands)?)
+}
+
+/// Execute `downhole run`.
+pub fn execute(args: &RunArgs) -> CliResult<()> {
+    let params = run_params(args)?;
+    check_duration(args.duration, params.dt)?;
+    if args.every == 0 {
+        return Err(CliError::Input(
+            "--every = 0 is outside the allowed range 1 or more steps".into(),
+        ));
+    }
+    check_dest(&args.out)?;
+    let mut out = AtomicCsv::create(&args.out, &RUN_HEADER)?;
+    let mut write_err: Option<CliError> = None;
+    let mut in_callback = Duration::ZERO;
+    let start = Instant::now();
+    let result = downhole_model::run(&params, args.duration, args.every, |s| {
+        let t0 = Instant::now();
+        if write_err.is_none()
+            && let Err(e) = out.write_numbers(&sample_row(s))
+        {
+            write_err = Some(e);
+        }
+        in_callback += t0.elapsed();
+    });
+    let elapsed = start.elapsed().saturating_sub(in_callback);
+    if let Some(e) = write_err {
+        return Err(e);
+    }
+    match result {
+        Ok(summary) => {
+            out.persist()?;
+            if args.summary {
+                let json =
+                    serde_json::to_string_pretty(&SummaryJson::new(&summary, &params, elapsed))
+                        .map_err(|e| CliError::Io(format!("cannot format the summary: {e}")))?;
+                println!("{json}");
+            }
+            Ok(())
+        }
+        Err(RunError::Diverged { t, reason }) => {
+            let rows = out.rows();
+            let dest = out.persist()?;
+            Err(CliError::Diverged(format!(
+                "integration diverged at t = {t:.4} s: {reason}; the {rows} rows before it were written to '{}'",
+                dest.display()
+            )))
+        }
+        Err(e) => Err(CliError::Input(e.to_string())),
+    }
+}
