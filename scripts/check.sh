@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Command 2: every check and test of the project, failing fast with a clear message.
+#   install-deps, cargo fmt, clippy (host and wasm32), cargo test (unit, integration, property,
+#   kittest snapshots), the no_std build for x86_64-unknown-none, trunk build --release, and the
+#   headless-Chromium end-to-end tests in tests/e2e.
+# Prints a header and the elapsed seconds for every section and a summary at the end.
+# Usage: bash scripts/check.sh
+set -euo pipefail
+LOG_TAG=check
+# shellcheck source=scripts/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+cd "$ROOT"
+
+export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
+total_start=$SECONDS
+summary=()
+
+print_summary() {
+  printf '\n==== check summary (seconds) ====\n'
+  local line
+  for line in "${summary[@]}"; do printf '  %s\n' "$line"; done
+  printf '  %-44s %5d s\n' "total" "$((SECONDS - total_start))"
+}
+
+# section NAME COMMAND...: run one step with a header and its elapsed time; stop at a failure.
+section() {
+  local name="$1"; shift
+  printf '\n==== %s ====\n$ %s\n' "$name" "$*"
+  local t0=$SECONDS rc=0
+  "$@" || rc=$?
+  local dt=$((SECONDS - t0))
+  if [ "$rc" -ne 0 ]; then
+    summary+=("$(printf '%-44s %5d s  FAILED (exit %d)' "$name" "$dt" "$rc")")
+    print_summary
+    printf '\ncheck FAILED in section "%s" (exit %d, after %d s): see its output above.\n' "$name" "$rc" "$dt" >&2
+    exit "$rc"
+  fi
+  summary+=("$(printf '%-44s %5d s  ok' "$name" "$dt")")
+  printf -- '---- %s: ok (%d s)\n' "$name" "$dt"
+}
+
+e2e() {
+  [ -f "$ROOT/dist/index.html" ] || { echo "dist/index.html missing: trunk build did not produce the bundle" >&2; return 1; }
+  node --test --test-concurrency=1 "$ROOT"/tests/e2e/*.test.js
+}
+
+section "install missing dependencies"        bash "$ROOT/scripts/install-deps.sh"
+section "cargo fmt --check"                    cargo fmt --all --check
+section "clippy (host, all targets)"           cargo clippy --workspace --all-targets -- -D warnings
+section "clippy (downhole-app, wasm32)"        cargo clippy -p downhole-app --target wasm32-unknown-unknown -- -D warnings
+section "cargo test (workspace)"               cargo test --workspace
+section "no_std build (x86_64-unknown-none)"   cargo build -p downhole-model --no-default-features --features libm --target x86_64-unknown-none
+section "trunk build --release"                trunk build --release
+section "e2e tests (headless Chromium)"        e2e
+
+print_summary
+printf '\ncheck passed: all sections ok.\n'

@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# Installs what Downhole's build and tests need and is missing, and nothing else.
+# Starting point: a fresh Debian machine with Rust (rustup), Node.js 20 and npm.
+#   - rustup targets wasm32-unknown-unknown and x86_64-unknown-none
+#   - Trunk 0.21.14                       (cargo install --locked)
+#   - wasm-bindgen-cli == the wasm-bindgen version in Cargo.lock (cargo install, no --locked)
+#   - Debian chromium + mesa-vulkan-drivers (apt-get update, then install)
+#   - tests/e2e node modules (playwright-core) with npm ci from the committed lock file
+#   - scripts/tools node modules (binaryen's wasm-opt), only if web/index.html wants wasm-opt
+# Each step is skipped when what it installs is already there, so a second run takes seconds.
+# Usage: bash scripts/install-deps.sh
+set -euo pipefail
+LOG_TAG=install-deps
+# shellcheck source=scripts/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+cd "$ROOT"
+
+start=$SECONDS
+installed=()
+
+command -v cargo >/dev/null 2>&1 || die "cargo not found: install Rust with rustup first (https://rustup.rs)"
+
+# ---- rustup targets -------------------------------------------------------------------------
+sysroot="$(rustc --print sysroot)"
+for target in "${RUST_TARGETS[@]}"; do
+  if [ -d "$sysroot/lib/rustlib/$target/lib" ]; then
+    log "rust target $target: present"
+  else
+    command -v rustup >/dev/null 2>&1 || die "rust target $target is missing and rustup is not installed"
+    log "installing rust target $target (rustup target add)"
+    rustup target add "$target"
+    installed+=("rust target $target")
+  fi
+done
+
+# ---- Trunk ----------------------------------------------------------------------------------
+have_trunk="$(trunk --version 2>/dev/null || true)"
+if [ "$have_trunk" = "trunk $TRUNK_VERSION" ]; then
+  log "trunk $TRUNK_VERSION: present"
+else
+  log "installing trunk $TRUNK_VERSION (found: ${have_trunk:-none}); about 8 minutes on 2 cores"
+  t0=$SECONDS
+  # --locked: without it a newer lightningcss alpha is picked and fails to compile.
+  cargo install trunk --version "$TRUNK_VERSION" --locked --force
+  log "trunk installed in $((SECONDS - t0)) s"
+  installed+=("trunk $TRUNK_VERSION")
+fi
+
+# ---- wasm-bindgen-cli -----------------------------------------------------------------------
+wbg="$(wasm_bindgen_lock_version)"
+if [ -z "$wbg" ]; then
+  log "wasm-bindgen: not in Cargo.lock, skipping wasm-bindgen-cli"
+else
+  have_wbg="$(wasm-bindgen --version 2>/dev/null || true)"
+  if [ "$have_wbg" = "wasm-bindgen $wbg" ]; then
+    log "wasm-bindgen-cli $wbg: present (matches Cargo.lock)"
+  else
+    log "installing wasm-bindgen-cli $wbg to match Cargo.lock (found: ${have_wbg:-none}); about 4 minutes"
+    t0=$SECONDS
+    # No --locked: one of its locked dependency versions is not served by the registry.
+    cargo install wasm-bindgen-cli --version "$wbg" --force
+    log "wasm-bindgen-cli installed in $((SECONDS - t0)) s"
+    installed+=("wasm-bindgen-cli $wbg")
+  fi
+  # Trunk downloads wasm-bindgen from the internet unless Trunk.toml pins the installed one.
+  if [ -f "$ROOT/Trunk.toml" ]; then
+    pinned="$(sed -n 's/^[[:space:]]*wasm_bindgen[[:space:]]*=[[:space:]]*"\([^"]*\)".*/\1/p' "$ROOT/Trunk.toml" | head -n1)"
+    if [ -n "$pinned" ] && [ "$pinned" != "$wbg" ]; then
+      die "Trunk.toml pins wasm_bindgen = \"$pinned\" but Cargo.lock has wasm-bindgen $wbg: make them equal"
+    fi
+  fi
+fi
+
+# ---- Debian packages: chromium (e2e tests), mesa-vulkan-drivers (lavapipe for kittest wgpu) --
+deb_installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'; }
+missing_debs=()
+for pkg in "${APT_PACKAGES[@]}"; do
+  if deb_installed "$pkg"; then log "debian package $pkg: present"; else missing_debs+=("$pkg"); fi
+done
+node_major="$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)"
+if ! command -v npm >/dev/null 2>&1 || [ "$node_major" -lt 18 ]; then
+  log "node/npm missing or too old (node major: $node_major): adding Debian nodejs + npm"
+  missing_debs+=(nodejs npm)
+fi
+if [ "${#missing_debs[@]}" -gt 0 ]; then
+  log "installing Debian packages: ${missing_debs[*]} (apt-get update first)"
+  t0=$SECONDS
+  export DEBIAN_FRONTEND=noninteractive
+  as_root apt-get update -q
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing_debs[@]}" </dev/null
+  log "Debian packages installed in $((SECONDS - t0)) s"
+  installed+=("debian: ${missing_debs[*]}")
+fi
+[ -x "$CHROMIUM_BIN" ] || die "$CHROMIUM_BIN not found after installing chromium"
+
+# ---- node modules ---------------------------------------------------------------------------
+# npm ci from a committed package-lock.json; a stamp with the lock file's hash makes re-runs free.
+npm_ci() {
+  local dir="$1" what="$2" stamp="$1/node_modules/.downhole-lock.sha256"
+  [ -f "$dir/package-lock.json" ] || die "$dir/package-lock.json is missing"
+  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$(file_sha "$dir/package-lock.json")" ]; then
+    log "$what: present (node modules match package-lock.json)"
+    return
+  fi
+  log "installing $what (npm ci in ${dir#"$ROOT"/})"
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  file_sha "$dir/package-lock.json" >"$stamp"
+  installed+=("$what")
+}
+npm_ci "$ROOT/tests/e2e" "e2e node modules (playwright-core)"
+if needs_wasm_opt; then
+  npm_ci "$ROOT/scripts/tools" "wasm-opt (npm binaryen)"
+  log "wasm-opt: $(wasm-opt --version)"
+else
+  log "wasm-opt: not needed (web/index.html sets data-wasm-opt=\"0\", or there is no web/index.html)"
+fi
+
+if [ "${#installed[@]}" -eq 0 ]; then
+  log "everything already present ($((SECONDS - start)) s)"
+else
+  log "installed: $(IFS=';'; echo "${installed[*]}") ($((SECONDS - start)) s)"
+fi

@@ -1,0 +1,48 @@
+# shellcheck shell=bash
+# Common environment for scripts/install-deps.sh, scripts/serve.sh and scripts/check.sh.
+# Sourced, not executed. Sets ROOT and PATH and defines small helpers.
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export ROOT
+
+# cargo-installed tools (trunk, wasm-bindgen) and the npm wasm-opt (binaryen), if installed.
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$ROOT/scripts/tools/node_modules/.bin:$PATH"
+
+# The pinned tool versions. wasm-bindgen-cli is not pinned here: it must equal the
+# wasm-bindgen crate version in Cargo.lock (see wasm_bindgen_lock_version).
+TRUNK_VERSION="0.21.14"
+RUST_TARGETS=(wasm32-unknown-unknown x86_64-unknown-none)
+APT_PACKAGES=(chromium mesa-vulkan-drivers)
+CHROMIUM_BIN="${CHROMIUM_BIN:-/usr/bin/chromium}"
+
+log() { printf '[%s] %s\n' "${LOG_TAG:-downhole}" "$*"; }
+die() { printf '[%s] ERROR: %s\n' "${LOG_TAG:-downhole}" "$*" >&2; exit 1; }
+
+# Run a command as root: directly when we are root (CI, this machine), through
+# `sudo -n` otherwise, or fail with a message saying what to run by hand.
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then
+    "$@"
+  elif command -v sudo >/dev/null 2>&1; then
+    sudo -n "$@" || die "'$*' needs root: run it as root (or set up password-less sudo) and retry"
+  else
+    die "'$*' needs root and sudo is not installed: run it as root and retry"
+  fi
+}
+
+# The wasm-bindgen crate version locked in Cargo.lock ("" if there is none).
+wasm_bindgen_lock_version() {
+  awk '
+    $0 == "name = \"wasm-bindgen\"" { getline; if ($1 == "version") { gsub(/"/, "", $3); print $3; exit } }
+  ' "$ROOT/Cargo.lock" 2>/dev/null || true
+}
+
+# 0 when the web bundle needs wasm-opt: web/index.html exists and does not set data-wasm-opt="0".
+needs_wasm_opt() {
+  local html="$ROOT/web/index.html"
+  [ -f "$html" ] || return 1
+  ! grep -Eq "data-wasm-opt=[\"']0[\"']" "$html"
+}
+
+# sha256 of a file, for the "already installed from this lock file" stamps.
+file_sha() { sha256sum "$1" | cut -d' ' -f1; }
