@@ -1,0 +1,640 @@
+//! The eframe app: top bar, play area (cross-section, phase portrait, torque trace) and the
+//! control panel; stepping the lab within a per-frame time budget.
+
+use std::collections::BTreeMap;
+
+use downhole_model::{PARAM_SPECS, PRESETS, ParamGroup, Params, preset};
+use egui::{Color32, RichText, Slider, Ui, vec2};
+
+use crate::clock::now_s;
+use crate::colors;
+use crate::lab::{Lab, METRICS_WINDOW_S};
+use crate::shared::{Command, Shared, SharedHandle};
+use crate::teaching;
+use crate::units::Units;
+use crate::url_params::{parse_query, to_query};
+use crate::views::{self, CrossOptions, Projection, TRACE_WINDOWS};
+
+/// Physics time budget per frame (s): past it the simulation slows down instead of
+/// freezing the page.
+pub const PHYSICS_BUDGET_S: f64 = 0.008;
+/// Width below which the layout becomes one scrolling column (points).
+pub const NARROW_WIDTH: f32 = 900.0;
+/// Simulation speeds offered.
+pub const SPEEDS: [f64; 7] = [0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0];
+
+/// How the app is started.
+#[derive(Clone, Debug, Default)]
+pub struct AppOptions {
+    /// The URL query (`?alpha_deg=60&...`), or empty.
+    pub query: String,
+    /// Test mode: exactly this many model steps per frame while playing, whatever the clock
+    /// says (deterministic snapshots); wall-clock figures are then not shown.
+    pub fixed_steps_per_frame: Option<u64>,
+    /// Shared state for an outside API (created when `None`).
+    pub shared: Option<SharedHandle>,
+}
+
+/// The app.
+pub struct DownholeApp {
+    /// The running experiment.
+    pub lab: Lab,
+    /// Display units.
+    pub units: Units,
+    /// Selected preset (None after the user changed parameters off a preset... kept as last).
+    pub preset: Option<&'static str>,
+    /// Notices shown in the banner (URL and parameter problems).
+    pub notices: Vec<String>,
+    /// Last error per parameter from the advanced panel or the sliders.
+    pub param_errors: BTreeMap<&'static str, String>,
+    /// Projection of the phase portrait.
+    pub projection: Projection,
+    /// Cross-section options.
+    pub cross: CrossOptions,
+    /// Trace window (s).
+    pub trace_window_s: f64,
+    /// Dark theme.
+    pub dark: bool,
+    /// Projector mode (larger zoom).
+    pub projector: bool,
+    /// Frames rendered.
+    pub frames: u64,
+    /// Smoothed frames per second.
+    pub fps: f64,
+    /// Smoothed real-time factor.
+    pub realtime_factor: f64,
+    /// Smoothed physics time per frame (ms).
+    pub physics_ms: f64,
+    /// Smoothed UI time per frame (ms), without rendering.
+    pub ui_ms: f64,
+    /// Last status line of an action (export, share).
+    pub action_note: String,
+    fixed_steps: Option<u64>,
+    shared: SharedHandle,
+    last_frame: Option<f64>,
+    last_query: String,
+    style_applied: Option<(bool, bool)>,
+}
+
+impl DownholeApp {
+    /// Create the app.
+    pub fn new(ctx: &egui::Context, opts: AppOptions) -> Self {
+        let q = parse_query(&opts.query);
+        let (lab, err) = Lab::new(q.params);
+        let mut notices = q.notices;
+        notices.extend(err);
+        let shared = opts.shared.unwrap_or_default();
+        let mut app = Self {
+            lab,
+            units: Units::Si,
+            preset: q
+                .preset
+                .or_else(|| PRESETS.iter().find(|p| p.params() == q.params).map(|p| p.id)),
+            notices,
+            param_errors: BTreeMap::new(),
+            projection: Projection::Orbit,
+            cross: CrossOptions::default(),
+            trace_window_s: 10.0,
+            dark: true,
+            projector: false,
+            frames: 0,
+            fps: 0.0,
+            realtime_factor: 0.0,
+            physics_ms: 0.0,
+            ui_ms: 0.0,
+            action_note: String::new(),
+            fixed_steps: opts.fixed_steps_per_frame,
+            shared,
+            last_frame: None,
+            last_query: String::new(),
+            style_applied: None,
+        };
+        app.apply_style(ctx);
+        app.publish_status();
+        app
+    }
+
+    /// The shared state handle (status + command queue).
+    pub fn shared(&self) -> SharedHandle {
+        self.shared.clone()
+    }
+
+    fn apply_style(&mut self, ctx: &egui::Context) {
+        if self.style_applied == Some((self.dark, self.projector)) {
+            return;
+        }
+        self.style_applied = Some((self.dark, self.projector));
+        ctx.set_theme(if self.dark { egui::Theme::Dark } else { egui::Theme::Light });
+        ctx.all_styles_mut(|s| {
+            use egui::{FontFamily, FontId, TextStyle};
+            s.text_styles = [
+                (TextStyle::Small, FontId::new(12.5, FontFamily::Proportional)),
+                (TextStyle::Body, FontId::new(15.5, FontFamily::Proportional)),
+                (TextStyle::Button, FontId::new(15.5, FontFamily::Proportional)),
+                (TextStyle::Heading, FontId::new(21.0, FontFamily::Proportional)),
+                (TextStyle::Monospace, FontId::new(14.5, FontFamily::Monospace)),
+            ]
+            .into();
+            s.spacing.slider_width = 150.0;
+            s.spacing.interact_size.y = 26.0;
+            s.spacing.button_padding = vec2(8.0, 4.0);
+        });
+        ctx.set_zoom_factor(if self.projector { 1.3 } else { 1.0 });
+    }
+
+    /// Apply a parameter change from any control; errors are kept for display.
+    pub fn set_param(&mut self, name: &'static str, value: f64) {
+        match self.lab.set_param(name, value) {
+            Ok(()) => {
+                self.param_errors.remove(name);
+            }
+            Err(e) => {
+                self.param_errors.insert(name, e);
+            }
+        }
+    }
+
+    /// Load a preset by id (parameters only; the motion carries on).
+    pub fn load_preset(&mut self, id: &str) -> Result<(), String> {
+        let p = preset(id).ok_or_else(|| format!("unknown preset '{id}'"))?;
+        self.lab.set_params(p.params())?;
+        self.preset = Some(p.id);
+        self.param_errors.clear();
+        Ok(())
+    }
+
+    /// Drain the outside command queue.
+    fn drain_commands(&mut self) {
+        let cmds = std::mem::take(&mut self.shared.borrow_mut().commands);
+        for c in cmds {
+            match c {
+                Command::Set(name, v) => {
+                    if let Err(e) = self.lab.set_param(&name, v) {
+                        self.notices.push(e);
+                    }
+                }
+                Command::Pause => self.lab.paused = true,
+                Command::Play => self.lab.paused = false,
+                Command::Reset => self.lab.reset(),
+            }
+        }
+    }
+
+    fn publish_status(&self) {
+        let mut sh = self.shared.borrow_mut();
+        let Shared { status, .. } = &mut *sh;
+        status.t = self.lab.time();
+        status.params = *self.lab.params();
+        status.lateral_state = self.lab.lateral_state().as_str().to_owned();
+        status.torsional_state = self.lab.torsional_state().as_str().to_owned();
+        status.motion_phase = self.lab.phase().as_str().to_owned();
+        status.fps = self.fps;
+        status.realtime_factor = self.realtime_factor;
+        status.paused = self.lab.paused;
+        status.notices.clone_from(&self.notices);
+        status.frames = self.frames;
+    }
+
+    /// Run one frame's physics.
+    fn step_physics(&mut self) {
+        let t_start = now_s();
+        let wall_dt = self.last_frame.map(|t| t_start - t).unwrap_or(0.0);
+        self.last_frame = Some(t_start);
+        let adv = match self.fixed_steps {
+            Some(n) if !self.lab.paused => self.lab.advance_steps(n),
+            Some(_) => Default::default(),
+            None => self.lab.advance(wall_dt, &|| now_s() - t_start > PHYSICS_BUDGET_S),
+        };
+        let phys = now_s() - t_start;
+        if self.fixed_steps.is_none() && wall_dt > 0.0 {
+            let a = (wall_dt / 0.5).min(1.0);
+            self.fps += a * (1.0 / wall_dt - self.fps);
+            self.realtime_factor += a * (adv.sim_s / wall_dt - self.realtime_factor);
+            self.physics_ms += a * (phys * 1e3 - self.physics_ms);
+        }
+    }
+
+    fn keyboard(&mut self, ui: &Ui) {
+        if ui.ctx().egui_wants_keyboard_input() {
+            return;
+        }
+        let (space, r) = ui.input_mut(|i| {
+            (
+                i.consume_key(egui::Modifiers::NONE, egui::Key::Space),
+                i.consume_key(egui::Modifiers::NONE, egui::Key::R),
+            )
+        });
+        if space {
+            self.lab.paused = !self.lab.paused;
+        }
+        if r {
+            self.lab.reset();
+        }
+    }
+
+    fn top_bar(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.heading(RichText::new("Downhole").strong());
+            ui.separator();
+            let label = if self.lab.paused { "▶ Play" } else { "⏸ Pause" };
+            if ui.button(label).on_hover_text("Space").clicked() {
+                self.lab.paused = !self.lab.paused;
+            }
+            if ui
+                .add_enabled(self.lab.paused, egui::Button::new("Step"))
+                .on_hover_text("Advance 10 ms of simulated time (while paused)")
+                .clicked()
+            {
+                self.lab.single_step();
+            }
+            if ui.button("Reset").on_hover_text("Back to t = 0 (R)").clicked() {
+                self.lab.reset();
+            }
+            ui.label("speed");
+            egui::ComboBox::from_id_salt("speed")
+                .selected_text(format!("{}×", self.lab.speed))
+                .show_ui(ui, |ui| {
+                    for s in SPEEDS {
+                        ui.selectable_value(&mut self.lab.speed, s, format!("{s}×"));
+                    }
+                });
+            ui.label("preset");
+            let title = self.preset.and_then(preset).map(|p| p.title).unwrap_or("custom");
+            let mut chosen = None;
+            egui::ComboBox::from_id_salt("preset").selected_text(title).width(200.0).show_ui(
+                ui,
+                |ui| {
+                    for p in PRESETS {
+                        if ui
+                            .selectable_label(self.preset == Some(p.id), p.title)
+                            .on_hover_text(p.description)
+                            .clicked()
+                        {
+                            chosen = Some(p.id);
+                        }
+                    }
+                },
+            );
+            if let Some(id) = chosen
+                && let Err(e) = self.load_preset(id)
+            {
+                self.notices.push(e);
+            }
+            ui.separator();
+            ui.label("units");
+            ui.selectable_value(&mut self.units, Units::Si, "SI");
+            ui.selectable_value(&mut self.units, Units::Field, "Field");
+            ui.separator();
+            if ui
+                .selectable_label(self.projector, "Projector")
+                .on_hover_text("Larger text")
+                .clicked()
+            {
+                self.projector = !self.projector;
+            }
+            if ui.button(if self.dark { "Light" } else { "Dark" }).on_hover_text("Theme").clicked()
+            {
+                self.dark = !self.dark;
+            }
+            if ui.button("Share link").on_hover_text("Copy a link with these parameters").clicked()
+            {
+                let q = to_query(self.lab.params());
+                let url = crate::platform::share_url(&q);
+                ui.ctx().copy_text(url.clone());
+                self.action_note = format!("copied: {url}");
+            }
+            if ui.button("Export CSV").on_hover_text("The recorded trace (last 40 s)").clicked() {
+                self.action_note =
+                    crate::platform::save_text("downhole-trace.csv", &self.lab.trace_csv());
+            }
+            ui.separator();
+            ui.label(RichText::new(format!("t = {:.2} s", self.lab.time())).monospace().strong());
+            if self.fixed_steps.is_none() {
+                ui.label(
+                    RichText::new(format!(
+                        "{:.0} fps · {:.2}× real time · physics {:.1} ms · UI {:.1} ms",
+                        self.fps, self.realtime_factor, self.physics_ms, self.ui_ms
+                    ))
+                    .small(),
+                );
+            } else {
+                ui.label(RichText::new("test clock").small());
+            }
+        });
+        if !self.action_note.is_empty() {
+            ui.horizontal(|ui| {
+                ui.label(RichText::new(&self.action_note).small());
+                if ui.small_button("✕").clicked() {
+                    self.action_note.clear();
+                }
+            });
+        }
+    }
+
+    fn notices_banner(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new("⚠").color(colors::NOTICE).strong());
+            ui.vertical(|ui| {
+                for n in &self.notices {
+                    ui.label(RichText::new(n).color(if self.dark {
+                        colors::NOTICE
+                    } else {
+                        Color32::from_rgb(0x80, 0x50, 0)
+                    }));
+                }
+            });
+            if ui.button("Dismiss").clicked() {
+                self.notices.clear();
+            }
+        });
+    }
+
+    fn operation_sliders(&mut self, ui: &mut Ui) {
+        let p = *self.lab.params();
+        let units = self.units;
+        let mut alpha = p.alpha_deg;
+        let r = ui
+            .add(Slider::new(&mut alpha, 0.0..=90.0).text("Inclination").step_by(1.0).suffix(" °"));
+        if r.on_hover_text("Well inclination: 0 vertical, 90 horizontal").changed() {
+            self.set_param("alpha_deg", alpha);
+        }
+        let mut wob = p.wob_kn;
+        let conv = units.param("kN");
+        let r = ui.add(
+            Slider::new(&mut wob, 0.0..=250.0)
+                .text("WOB")
+                .step_by(1.0)
+                .custom_formatter(move |v, _| format!("{:.1} {}", conv.show(v), conv.unit))
+                .custom_parser(move |s| {
+                    s.trim()
+                        .trim_end_matches(conv.unit)
+                        .trim()
+                        .parse::<f64>()
+                        .ok()
+                        .map(|v| conv.back(v))
+                }),
+        );
+        if r.on_hover_text("Weight on bit").changed() {
+            self.set_param("wob_kn", wob);
+        }
+        let mut rpm = p.rpm;
+        let r = ui.add(
+            Slider::new(&mut rpm, 0.0..=250.0).text("Rotary speed").step_by(1.0).suffix(" rpm"),
+        );
+        if r.on_hover_text("Top-drive speed set point").changed() {
+            self.set_param("rpm", rpm);
+        }
+        for name in ["alpha_deg", "wob_kn", "rpm"] {
+            if let Some(e) = self.param_errors.get(name) {
+                ui.colored_label(colors::WALL, e);
+            }
+        }
+    }
+
+    fn metrics_readout(&mut self, ui: &mut Ui) {
+        let lat = self.lab.lateral_state();
+        let tor = self.lab.torsional_state();
+        ui.label(RichText::new(format!("STATE: {}", lat.as_str())).size(22.0).strong());
+        ui.label(
+            RichText::new(format!("bit: {}", tor.as_str())).size(18.0).strong().color(colors::BIT),
+        );
+        let m = *self.lab.metrics();
+        egui::Grid::new("metrics").num_columns(2).spacing([16.0, 2.0]).show(ui, |ui| {
+            let rows: [(&str, String, &str); 6] = [
+                (
+                    "contact",
+                    format!("{:.0} %", 100.0 * m.contact_fraction),
+                    "share of the last 5 s on the wall",
+                ),
+                (
+                    "fan",
+                    format!("{:.0}° around {:.0}°", m.fan_span_deg, m.fan_center_deg),
+                    "2nd–98th percentile span and median of β (from the low side) while in contact",
+                ),
+                (
+                    "roll",
+                    format!("{:.2}", m.roll_fraction),
+                    "share of contact time rolling without slip",
+                ),
+                ("SSI", format!("{:.2}", m.ssi), "stick-slip index of the bit speed"),
+                (
+                    "whirl",
+                    format!("{:+.2} rev", m.whirl_revs),
+                    "net whirl revolutions in the window, + with the spin",
+                ),
+                (
+                    "bit stuck",
+                    format!("{:.0} %", 100.0 * m.bit_stick_fraction),
+                    "share of time the bit is stopped",
+                ),
+            ];
+            for (k, v, tip) in rows {
+                ui.label(k).on_hover_text(tip);
+                ui.label(RichText::new(v).monospace());
+                ui.end_row();
+            }
+        });
+        ui.label(
+            RichText::new(format!(
+                "metrics over the last {METRICS_WINDOW_S} s · now: {} ({})",
+                self.lab.phase().as_str(),
+                teaching::phase(self.lab.phase())
+            ))
+            .small(),
+        );
+        ui.add_space(4.0);
+        ui.label(teaching::lateral(lat));
+        ui.add_space(2.0);
+        ui.label(teaching::torsional(tor));
+    }
+
+    fn advanced(&mut self, ui: &mut Ui) {
+        egui::CollapsingHeader::new("Advanced parameters").default_open(false).show(ui, |ui| {
+            if ui.button("All to defaults").clicked() {
+                if let Err(e) = self.lab.set_params(Params::default()) {
+                    self.notices.push(e);
+                }
+                self.param_errors.clear();
+            }
+            let groups = [
+                ParamGroup::Operation,
+                ParamGroup::Geometry,
+                ParamGroup::Fluid,
+                ParamGroup::Wall,
+                ParamGroup::Torsion,
+                ParamGroup::Bit,
+                ParamGroup::Numerics,
+            ];
+            for g in groups {
+                egui::CollapsingHeader::new(g.title()).id_salt(g.title()).show(ui, |ui| {
+                    egui::Grid::new(g.title()).num_columns(3).show(ui, |ui| {
+                        for s in PARAM_SPECS.iter().filter(|s| s.group == g) {
+                            let conv = self.units.param(s.unit);
+                            ui.label(s.name).on_hover_text(s.meaning);
+                            let mut v = conv.show(s.get(self.lab.params()));
+                            let speed = (conv.show(s.max) - conv.show(s.min)).abs() / 500.0;
+                            let r =
+                                ui.add(egui::DragValue::new(&mut v).speed(speed).max_decimals(6));
+                            let r = r.on_hover_text(format!(
+                                "{} (allowed {} to {} {})",
+                                s.meaning,
+                                conv.show(s.min),
+                                conv.show(s.max),
+                                conv.unit
+                            ));
+                            if r.changed() {
+                                self.set_param(s.name, conv.back(v));
+                            }
+                            ui.label(conv.unit);
+                            ui.end_row();
+                            if let Some(e) = self.param_errors.get(s.name) {
+                                ui.label("");
+                                ui.colored_label(colors::WALL, e);
+                                ui.end_row();
+                            }
+                        }
+                    });
+                });
+            }
+        });
+    }
+
+    fn view_options(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label("clearance ×");
+            ui.add(Slider::new(&mut self.cross.exaggeration, 1.0..=3.0).step_by(0.5))
+                .on_hover_text("Exaggerate the clearance so small motions show (1 = to scale)");
+            ui.checkbox(&mut self.cross.show_wear, "wall wear");
+            if ui.small_button("reset wear").clicked() {
+                self.lab.reset_wear();
+            }
+        });
+    }
+
+    fn controls(&mut self, ui: &mut Ui) {
+        ui.add_space(4.0);
+        self.operation_sliders(ui);
+        ui.separator();
+        self.metrics_readout(ui);
+        ui.separator();
+        self.view_options(ui);
+        self.advanced(ui);
+        ui.add_space(8.0);
+        ui.label(RichText::new("Space: play/pause · R: reset").small().weak());
+    }
+
+    fn portrait_header(&mut self, ui: &mut Ui) {
+        ui.horizontal(|ui| {
+            ui.label(RichText::new("Phase portrait").strong());
+            egui::ComboBox::from_id_salt("projection")
+                .selected_text(self.projection.label())
+                .show_ui(ui, |ui| {
+                    for p in Projection::ALL {
+                        ui.selectable_value(&mut self.projection, p, p.label());
+                    }
+                });
+        });
+    }
+
+    fn trace_header(&mut self, ui: &mut Ui) {
+        ui.horizontal(|ui| {
+            ui.label(RichText::new("Torque and speed").strong());
+            ui.label("window");
+            for w in TRACE_WINDOWS {
+                ui.selectable_value(&mut self.trace_window_s, w, format!("{w} s"));
+            }
+        });
+    }
+
+    fn wide_layout(&mut self, ui: &mut Ui) {
+        egui::Panel::right("controls").resizable(false).exact_size(350.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
+        });
+        egui::CentralPanel::default().show(ui, |ui| {
+            let avail = ui.available_size();
+            let top_h = (avail.y * 0.56).max(200.0);
+            let half = (avail.x - 8.0) * 0.5;
+            ui.horizontal(|ui| {
+                ui.vertical(|ui| {
+                    views::cross_section(ui, &self.lab, &self.cross, vec2(half, top_h));
+                });
+                ui.vertical(|ui| {
+                    self.portrait_header(ui);
+                    let h = top_h - 30.0;
+                    views::phase_portrait(
+                        ui,
+                        &self.lab,
+                        self.projection,
+                        self.units,
+                        vec2(half, h),
+                    );
+                });
+            });
+            ui.add_space(4.0);
+            self.trace_header(ui);
+            let h = ui.available_height();
+            views::torque_trace(
+                ui,
+                &self.lab,
+                self.units,
+                self.trace_window_s,
+                vec2(ui.available_width(), h),
+            );
+        });
+    }
+
+    fn narrow_layout(&mut self, ui: &mut Ui) {
+        egui::CentralPanel::default().show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                let w = ui.available_width();
+                views::cross_section(ui, &self.lab, &self.cross, vec2(w, w.min(420.0)));
+                self.controls(ui);
+                ui.separator();
+                self.portrait_header(ui);
+                views::phase_portrait(ui, &self.lab, self.projection, self.units, vec2(w, 260.0));
+                self.trace_header(ui);
+                views::torque_trace(ui, &self.lab, self.units, self.trace_window_s, vec2(w, 360.0));
+            });
+        });
+    }
+}
+
+impl eframe::App for DownholeApp {
+    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
+        let t0 = now_s();
+        self.drain_commands();
+        self.keyboard(ui);
+        self.step_physics();
+        let t_ui = now_s();
+        self.apply_style(&ui.ctx().clone());
+
+        egui::Panel::top("top_bar").show(ui, |ui| {
+            ui.add_space(2.0);
+            self.top_bar(ui);
+            ui.add_space(2.0);
+        });
+        if !self.notices.is_empty() {
+            egui::Panel::top("notices").show(ui, |ui| self.notices_banner(ui));
+        }
+        if ui.available_width() < NARROW_WIDTH {
+            self.narrow_layout(ui);
+        } else {
+            self.wide_layout(ui);
+        }
+
+        self.frames += 1;
+        if self.fixed_steps.is_none() && t0 > 0.0 {
+            let a = 0.1;
+            self.ui_ms += a * ((now_s() - t_ui) * 1e3 - self.ui_ms);
+        }
+        self.publish_status();
+        let q = to_query(self.lab.params());
+        if q != self.last_query {
+            crate::platform::replace_url_query(&q);
+            self.last_query = q;
+        }
+        if !self.lab.paused {
+            ui.ctx().request_repaint();
+        }
+    }
+}

@@ -1,0 +1,435 @@
+//! The running experiment behind the screen: the model's [`Simulation`], a bounded trace of
+//! recorded samples, the 5-second metrics window, the motion-phase tracker and the wall-wear
+//! histogram. No drawing here, and no physics either: everything shown comes from the model.
+
+use std::collections::VecDeque;
+
+use downhole_model::{
+    LateralState, Metrics, MetricsWindow, MotionPhase, Params, PhaseTracker, Sample, Simulation,
+    TorsionalState,
+};
+
+/// Simulated time between two recorded samples (s).
+pub const RECORD_INTERVAL_S: f64 = 1e-3;
+/// Length of the metrics window (s of simulated time), MODEL.md's default for the app.
+pub const METRICS_WINDOW_S: f64 = 5.0;
+/// Length of the recorded trace (s of simulated time).
+pub const TRACE_S: f64 = 40.0;
+/// Simulated time advanced by one press of "Step" (s).
+pub const STEP_S: f64 = 0.01;
+/// Number of angular sectors of the wall-wear histogram.
+pub const WEAR_SECTORS: usize = 36;
+/// Longest wall-clock frame that is made up for (s): after a stall the simulation
+/// continues instead of racing to catch up.
+pub const MAX_FRAME_S: f64 = 0.1;
+
+/// One recorded sample: the CSV columns plus what the views need.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Rec {
+    /// The model's observables.
+    pub s: Sample,
+    /// Motion phase at this sample.
+    pub phase: Option<MotionPhase>,
+}
+
+/// How a frame's stepping went.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Advance {
+    /// Model steps taken.
+    pub steps: u64,
+    /// Simulated time advanced (s).
+    pub sim_s: f64,
+    /// True when the time budget ran out before the simulation caught up.
+    pub budget_hit: bool,
+}
+
+/// The experiment.
+pub struct Lab {
+    sim: Simulation,
+    window: MetricsWindow,
+    tracker: PhaseTracker,
+    trace: VecDeque<Rec>,
+    trace_cap: usize,
+    metrics: Metrics,
+    phase: MotionPhase,
+    wear: [f64; WEAR_SECTORS],
+    /// Simulated time still owed to the wall clock (s).
+    debt: f64,
+    /// Whether time runs.
+    pub paused: bool,
+    /// Simulation speed: simulated seconds per wall-clock second.
+    pub speed: f64,
+}
+
+impl Lab {
+    /// A lab for these parameters. Invalid parameters fall back to the defaults (and the
+    /// error is returned alongside so it can be shown).
+    pub fn new(params: Params) -> (Self, Option<String>) {
+        let (sim, err) = match Simulation::new(params) {
+            Ok(s) => (s, None),
+            Err(e) => (
+                Simulation::new(Params::default()).unwrap_or_else(|_| unreachable_default()),
+                Some(e.to_string()),
+            ),
+        };
+        let window_cap = (METRICS_WINDOW_S / RECORD_INTERVAL_S).round() as usize;
+        let trace_cap = (TRACE_S / RECORD_INTERVAL_S).round() as usize;
+        let tracker = PhaseTracker::new(sim.model().derived.gravity_load);
+        let mut lab = Self {
+            sim,
+            window: MetricsWindow::new(window_cap),
+            tracker,
+            trace: VecDeque::with_capacity(trace_cap),
+            trace_cap,
+            metrics: Metrics::default(),
+            phase: MotionPhase::OffWall,
+            wear: [0.0; WEAR_SECTORS],
+            debt: 0.0,
+            paused: false,
+            speed: 1.0,
+        };
+        lab.record();
+        (lab, err)
+    }
+
+    /// The simulation.
+    pub fn sim(&self) -> &Simulation {
+        &self.sim
+    }
+
+    /// The parameters in use.
+    pub fn params(&self) -> &Params {
+        self.sim.params()
+    }
+
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.sim.time()
+    }
+
+    /// Metrics over the last [`METRICS_WINDOW_S`].
+    pub fn metrics(&self) -> &Metrics {
+        &self.metrics
+    }
+
+    /// Lateral state over the window.
+    pub fn lateral_state(&self) -> LateralState {
+        self.metrics.lateral_state()
+    }
+
+    /// Torsional state over the window.
+    pub fn torsional_state(&self) -> TorsionalState {
+        self.metrics.torsional_state()
+    }
+
+    /// Current motion phase.
+    pub fn phase(&self) -> MotionPhase {
+        self.phase
+    }
+
+    /// The recorded trace, oldest first.
+    pub fn trace(&self) -> &VecDeque<Rec> {
+        &self.trace
+    }
+
+    /// The latest sample.
+    pub fn latest(&self) -> Sample {
+        self.trace.back().map(|r| r.s).unwrap_or_else(|| self.sim.sample())
+    }
+
+    /// Friction work done on the wall per angular sector (J); sector `i` covers whirl angles
+    /// ψ from `i·360°/N − 180°` upward.
+    pub fn wear(&self) -> &[f64; WEAR_SECTORS] {
+        &self.wear
+    }
+
+    /// Forget the wall-wear histogram.
+    pub fn reset_wear(&mut self) {
+        self.wear = [0.0; WEAR_SECTORS];
+    }
+
+    /// Model steps between two recorded samples.
+    fn record_steps(&self) -> u64 {
+        ((RECORD_INTERVAL_S / self.sim.params().dt).round() as u64).max(1)
+    }
+
+    fn record(&mut self) {
+        let s = self.sim.sample();
+        if !s.state.is_finite() {
+            return;
+        }
+        self.phase = self.tracker.update(&s);
+        self.window.push(&s);
+        if let Some(prev) = self.trace.back() {
+            // Friction power on the wall |F_f · v_slip| over the record interval.
+            let dt = s.t - prev.s.t;
+            if dt > 0.0 && s.friction_force > 0.0 {
+                let a = (s.psi + std::f64::consts::PI) / std::f64::consts::TAU;
+                let i = ((a * WEAR_SECTORS as f64) as usize).min(WEAR_SECTORS - 1);
+                self.wear[i] += s.friction_force * s.slip_velocity.abs() * dt;
+            }
+        }
+        if self.trace.len() >= self.trace_cap {
+            self.trace.pop_front();
+        }
+        self.trace.push_back(Rec { s, phase: Some(self.phase) });
+    }
+
+    /// Take `n` model steps, recording every [`RECORD_INTERVAL_S`].
+    fn run_steps(&mut self, mut n: u64, deadline: Option<&dyn Fn() -> bool>) -> (u64, bool) {
+        let chunk = self.record_steps();
+        let mut done = 0;
+        while n > 0 {
+            // Align to the record grid so samples stay evenly spaced.
+            let into = self.sim.steps() % chunk;
+            let k = (chunk - into).min(n);
+            self.sim.step_n(k);
+            n -= k;
+            done += k;
+            if self.sim.steps() % chunk == 0 {
+                self.record();
+            }
+            if let Some(over) = deadline
+                && over()
+            {
+                return (done, n > 0);
+            }
+        }
+        (done, false)
+    }
+
+    /// Recompute the window metrics (call once per frame).
+    pub fn refresh_metrics(&mut self) {
+        self.metrics = self.window.metrics();
+    }
+
+    /// Advance for one frame of `wall_dt` seconds: `speed × wall_dt` of simulated time,
+    /// unless `over_budget()` says the frame's time budget is spent; the time not simulated
+    /// then is dropped (the simulation slows down instead of freezing the page).
+    pub fn advance(&mut self, wall_dt: f64, over_budget: &dyn Fn() -> bool) -> Advance {
+        if self.paused {
+            self.debt = 0.0;
+            return Advance::default();
+        }
+        let dt = self.sim.params().dt;
+        self.debt += self.speed * wall_dt.clamp(0.0, MAX_FRAME_S);
+        let n = (self.debt / dt).floor().max(0.0) as u64;
+        let t0 = self.sim.time();
+        let (steps, hit) = self.run_steps(n, Some(over_budget));
+        self.debt = if hit { 0.0 } else { (self.debt - steps as f64 * dt).max(0.0) };
+        self.refresh_metrics();
+        Advance { steps, sim_s: self.sim.time() - t0, budget_hit: hit }
+    }
+
+    /// Advance exactly `n` model steps, whatever the clock says (tests, single step).
+    pub fn advance_steps(&mut self, n: u64) -> Advance {
+        let t0 = self.sim.time();
+        let (steps, _) = self.run_steps(n, None);
+        self.refresh_metrics();
+        Advance { steps, sim_s: self.sim.time() - t0, budget_hit: false }
+    }
+
+    /// One press of "Step": [`STEP_S`] of simulated time.
+    pub fn single_step(&mut self) -> Advance {
+        let n = (STEP_S / self.sim.params().dt).round().max(1.0) as u64;
+        self.advance_steps(n)
+    }
+
+    /// Change one parameter live by public name (the model validates it); the state
+    /// carries on. On error nothing changes and the model's message is returned.
+    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), String> {
+        self.sim.set_param(name, value).map_err(|e| e.to_string())?;
+        self.tracker.set_reference_load(self.sim.model().derived.gravity_load);
+        Ok(())
+    }
+
+    /// Replace every parameter live (e.g. a preset); the state carries on.
+    pub fn set_params(&mut self, params: Params) -> Result<(), String> {
+        self.sim.set_params(params).map_err(|e| e.to_string())?;
+        self.tracker.set_reference_load(self.sim.model().derived.gravity_load);
+        Ok(())
+    }
+
+    /// Back to t = 0 and the initial state, keeping the parameters; clears the trace, the
+    /// metrics window and the wall-wear histogram.
+    pub fn reset(&mut self) {
+        self.sim.reset();
+        self.window.clear();
+        self.tracker.reset();
+        self.trace.clear();
+        self.wear = [0.0; WEAR_SECTORS];
+        self.debt = 0.0;
+        self.record();
+        self.refresh_metrics();
+    }
+
+    /// The recorded trace as CSV, the CLI's columns.
+    pub fn trace_csv(&self) -> String {
+        let mut out = String::with_capacity(self.trace.len() * 200);
+        out.push_str(
+            "t,x,y,phi,theta,vx,vy,phi_dot,theta_dot,xi,normal_force,slip_velocity,\
+             string_torque,bit_torque,wall_torque,motor_torque\n",
+        );
+        for r in &self.trace {
+            let s = &r.s;
+            let st = &s.state;
+            let cols = [
+                s.t,
+                st.x,
+                st.y,
+                st.phi,
+                st.theta,
+                st.vx,
+                st.vy,
+                st.phi_dot,
+                st.theta_dot,
+                st.xi,
+                s.normal_force,
+                s.slip_velocity,
+                s.string_torque,
+                s.bit_torque,
+                s.wall_torque,
+                s.motor_torque,
+            ];
+            let line: Vec<String> = cols.iter().map(|v| format!("{v}")).collect();
+            out.push_str(&line.join(","));
+            out.push('\n');
+        }
+        out
+    }
+}
+
+/// The defaults are valid (the model crate tests this); never reached.
+fn unreachable_default() -> Simulation {
+    let mut p = Params::default();
+    p.dt = 1e-4;
+    match Simulation::new(p) {
+        Ok(s) => s,
+        Err(e) => panic!("model defaults rejected: {e}"),
+    }
+}
+
+/// Min/max decimation for plotting: the points `(t, v)` (in time order) between `t0` and
+/// `t1` are bucketed into `columns` equal time columns, and each column keeps its minimum
+/// and its maximum, in the order they occurred. Long traces then draw as fast as short ones
+/// and no peak is lost.
+pub fn decimate(
+    points: impl Iterator<Item = (f64, f64)>,
+    t0: f64,
+    t1: f64,
+    columns: usize,
+) -> Vec<[f64; 2]> {
+    let columns = columns.max(1);
+    let width = (t1 - t0).max(1e-12);
+    let mut out = Vec::with_capacity(2 * columns + 2);
+    let mut cur: Option<(usize, (f64, f64), (f64, f64))> = None;
+    let flush = |out: &mut Vec<[f64; 2]>, lo: (f64, f64), hi: (f64, f64)| {
+        if lo == hi {
+            out.push([lo.0, lo.1]);
+        } else if lo.0 <= hi.0 {
+            out.push([lo.0, lo.1]);
+            out.push([hi.0, hi.1]);
+        } else {
+            out.push([hi.0, hi.1]);
+            out.push([lo.0, lo.1]);
+        }
+    };
+    for (t, v) in points {
+        if t < t0 || t > t1 || !v.is_finite() {
+            continue;
+        }
+        let col = (((t - t0) / width) * columns as f64) as usize;
+        match &mut cur {
+            Some((c, lo, hi)) if *c == col => {
+                if v < lo.1 {
+                    *lo = (t, v);
+                }
+                if v > hi.1 {
+                    *hi = (t, v);
+                }
+            }
+            _ => {
+                if let Some((_, lo, hi)) = cur.take() {
+                    flush(&mut out, lo, hi);
+                }
+                cur = Some((col, (t, v), (t, v)));
+            }
+        }
+    }
+    if let Some((_, lo, hi)) = cur {
+        flush(&mut out, lo, hi);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimation_keeps_extremes_and_bounds_size() {
+        let pts: Vec<(f64, f64)> =
+            (0..100_000).map(|i| (i as f64 * 1e-4, (i as f64 * 0.01).sin())).collect();
+        let d = decimate(pts.iter().copied(), 0.0, 10.0, 500);
+        assert!(d.len() <= 1000, "{}", d.len());
+        let max = d.iter().map(|p| p[1]).fold(f64::MIN, f64::max);
+        let min = d.iter().map(|p| p[1]).fold(f64::MAX, f64::min);
+        assert!(max > 0.9999 && min < -0.9999);
+        assert!(d.windows(2).all(|w| w[0][0] <= w[1][0]), "time order kept");
+        let few = decimate([(1.0, 2.0), (2.0, f64::NAN), (20.0, 1.0)].into_iter(), 0.0, 10.0, 5);
+        assert_eq!(few, vec![[1.0, 2.0]]);
+    }
+
+    #[test]
+    fn stepping_records_on_a_fixed_grid_and_reset_clears() {
+        let (mut lab, err) = Lab::new(Params::default());
+        assert!(err.is_none());
+        let a = lab.advance_steps(1000);
+        assert_eq!(a.steps, 1000);
+        assert!((lab.time() - 0.1).abs() < 1e-12);
+        assert_eq!(lab.trace().len(), 101, "t = 0 plus one sample per ms");
+        assert!(lab.metrics().samples > 0);
+        lab.reset();
+        assert_eq!(lab.time(), 0.0);
+        assert_eq!(lab.trace().len(), 1);
+    }
+
+    #[test]
+    fn paused_lab_does_not_advance_and_budget_slows_down() {
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.paused = true;
+        assert_eq!(lab.advance(0.05, &|| false).steps, 0);
+        lab.paused = false;
+        let a = lab.advance(0.05, &|| false);
+        assert_eq!(a.steps, 500);
+        // A budget that is always spent: one record chunk per frame, the rest is dropped.
+        let a = lab.advance(0.05, &|| true);
+        assert!(a.budget_hit && a.steps == 10, "{a:?}");
+        // Huge stalls are clamped.
+        let a = lab.advance(100.0, &|| false);
+        assert_eq!(a.steps, 1000);
+    }
+
+    #[test]
+    fn set_param_validates_with_the_model_text() {
+        let (mut lab, _) = Lab::new(Params::default());
+        assert!(lab.set_param("rpm", 150.0).is_ok());
+        assert_eq!(lab.params().rpm, 150.0);
+        let e = lab.set_param("rpm", 1e9).unwrap_err();
+        assert!(e.contains("0 to 300"), "{e}");
+        assert!(lab.set_param("bogus", 1.0).is_err());
+        assert_eq!(lab.params().rpm, 150.0);
+    }
+
+    #[test]
+    fn csv_has_the_cli_columns() {
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.advance_steps(50);
+        let csv = lab.trace_csv();
+        let mut lines = csv.lines();
+        let header = lines.next().unwrap();
+        assert_eq!(header.split(',').count(), 16);
+        assert!(header.starts_with("t,x,y,phi,theta,vx,vy"));
+        assert_eq!(lines.count(), lab.trace().len());
+    }
+}

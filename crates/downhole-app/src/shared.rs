@@ -1,0 +1,171 @@
+//! State shared between the app and the outside world (the `window.downhole` JS API on the
+//! web): a status snapshot written every frame and a queue of commands the app drains at the
+//! start of every frame. Plain Rust, so it is tested natively.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use downhole_model::Params;
+
+/// A request from outside the app.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    /// Set a parameter (already validated against [`Status::params`]).
+    Set(String, f64),
+    /// Stop the clock.
+    Pause,
+    /// Start the clock.
+    Play,
+    /// Back to t = 0.
+    Reset,
+}
+
+/// What the app reports every frame.
+#[derive(Clone, Debug, Default)]
+pub struct Status {
+    /// Simulated time (s).
+    pub t: f64,
+    /// Parameters in use (updated at once by an accepted `set`).
+    pub params: Params,
+    /// Lateral state label (MODEL.md spelling).
+    pub lateral_state: String,
+    /// Torsional state label (MODEL.md spelling).
+    pub torsional_state: String,
+    /// Motion phase label.
+    pub motion_phase: String,
+    /// Frames per second (smoothed).
+    pub fps: f64,
+    /// Simulated seconds per wall-clock second (smoothed).
+    pub realtime_factor: f64,
+    /// Whether the clock is stopped.
+    pub paused: bool,
+    /// The notices currently shown.
+    pub notices: Vec<String>,
+    /// Frames rendered so far.
+    pub frames: u64,
+}
+
+/// Escape a string for JSON.
+fn json_str(s: &str) -> String {
+    let mut o = String::with_capacity(s.len() + 2);
+    o.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => o.push_str("\\\""),
+            '\\' => o.push_str("\\\\"),
+            '\n' => o.push_str("\\n"),
+            '\r' => o.push_str("\\r"),
+            '\t' => o.push_str("\\t"),
+            c if (c as u32) < 0x20 => o.push_str(&format!("\\u{:04x}", c as u32)),
+            c => o.push(c),
+        }
+    }
+    o.push('"');
+    o
+}
+
+/// A finite number for JSON (`null` otherwise).
+fn json_num(v: f64) -> String {
+    if v.is_finite() { format!("{v}") } else { "null".to_owned() }
+}
+
+impl Status {
+    /// The status as a JSON object string.
+    pub fn to_json(&self) -> String {
+        let notices: Vec<String> = self.notices.iter().map(|n| json_str(n)).collect();
+        format!(
+            "{{\"t\":{},\"alpha_deg\":{},\"wob_kn\":{},\"rpm\":{},\"lateral_state\":{},\
+             \"torsional_state\":{},\"motion_phase\":{},\"fps\":{},\"realtime_factor\":{},\
+             \"paused\":{},\"notices\":[{}],\"frames\":{}}}",
+            json_num(self.t),
+            json_num(self.params.alpha_deg),
+            json_num(self.params.wob_kn),
+            json_num(self.params.rpm),
+            json_str(&self.lateral_state),
+            json_str(&self.torsional_state),
+            json_str(&self.motion_phase),
+            json_num(self.fps),
+            json_num(self.realtime_factor),
+            self.paused,
+            notices.join(","),
+            self.frames
+        )
+    }
+}
+
+/// Status plus command queue.
+#[derive(Debug, Default)]
+pub struct Shared {
+    /// Latest status.
+    pub status: Status,
+    /// Commands not yet applied.
+    pub commands: Vec<Command>,
+}
+
+/// Handle shared by the app and the JS closures.
+pub type SharedHandle = Rc<RefCell<Shared>>;
+
+impl Shared {
+    /// Validate and queue a parameter change; the status reflects it at once.
+    /// Returns the model's error text when the value is rejected.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let mut p = self.status.params;
+        p.set(name, value).map_err(|e| e.to_string())?;
+        self.status.params = p;
+        self.commands.push(Command::Set(name.to_owned(), value));
+        Ok(())
+    }
+
+    /// Queue a pause.
+    pub fn pause(&mut self) {
+        self.status.paused = true;
+        self.commands.push(Command::Pause);
+    }
+
+    /// Queue a play.
+    pub fn play(&mut self) {
+        self.status.paused = false;
+        self.commands.push(Command::Play);
+    }
+
+    /// Queue a reset.
+    pub fn reset(&mut self) {
+        self.commands.push(Command::Reset);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn status_json_has_the_contract_fields() {
+        let s = Status {
+            t: 1.5,
+            lateral_state: "stick-slip".into(),
+            torsional_state: "bit stick-slip".into(),
+            motion_phase: "creeping".into(),
+            notices: vec!["bad \"x\"\n".into()],
+            fps: f64::NAN,
+            frames: 7,
+            ..Status::default()
+        };
+        let j = s.to_json();
+        assert!(j.starts_with("{\"t\":1.5,\"alpha_deg\":90,\"wob_kn\":100,\"rpm\":60,"), "{j}");
+        assert!(j.contains("\"lateral_state\":\"stick-slip\""));
+        assert!(j.contains("\"notices\":[\"bad \\\"x\\\"\\n\"]"), "{j}");
+        assert!(j.contains("\"fps\":null"));
+        assert!(j.contains("\"paused\":false") && j.ends_with("\"frames\":7}"));
+    }
+
+    #[test]
+    fn set_validates_before_queueing() {
+        let mut sh = Shared::default();
+        assert!(sh.set("rpm", 150.0).is_ok());
+        assert_eq!(sh.status.params.rpm, 150.0);
+        let e = sh.set("rpm", -1.0).unwrap_err();
+        assert!(e.contains("'rpm'"), "{e}");
+        assert!(sh.set("nope", 1.0).is_err());
+        assert_eq!(sh.commands, vec![Command::Set("rpm".into(), 150.0)]);
+    }
+}

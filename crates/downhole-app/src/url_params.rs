@@ -1,0 +1,258 @@
+//! The URL query: parsed in this one place, into a parameter set plus the notices to show
+//! for anything that could not be used. Pure functions, tested natively.
+
+use downhole_model::{PARAM_SPECS, ParamError, Params, preset, spec};
+
+/// What a URL query asked for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Query {
+    /// The parameters to start with (defaults or the preset, with the valid overrides).
+    pub params: Params,
+    /// The preset named by `preset=`, if it exists.
+    pub preset: Option<&'static str>,
+    /// One plain-language notice per key or value that was not used.
+    pub notices: Vec<String>,
+}
+
+/// Decode `%XX` escapes and `+` (as a space) of one query component.
+fn percent_decode(s: &str) -> String {
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'+' => out.push(b' '),
+            b'%' if i + 2 < bytes.len() => {
+                let hex = core::str::from_utf8(&bytes[i + 1..i + 3]).unwrap_or("");
+                match u8::from_str_radix(hex, 16) {
+                    Ok(b) => {
+                        out.push(b);
+                        i += 2;
+                    }
+                    Err(_) => out.push(b'%'),
+                }
+            }
+            b => out.push(b),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Shorten user text for a notice, so a huge query cannot flood the screen.
+fn clip(s: &str) -> String {
+    if s.chars().count() > 40 {
+        let mut c: String = s.chars().take(40).collect();
+        c.push('…');
+        c
+    } else {
+        s.to_owned()
+    }
+}
+
+/// Parse a query string such as `?alpha_deg=60&rpm=80&wob_kn=120&preset=vertical`.
+///
+/// `preset=<id>` is applied first, then every other key, by its public parameter name.
+/// Unknown keys, values that are not numbers, values outside the allowed range and values
+/// that contradict another parameter each give a notice (naming the key, the value and the
+/// allowed range, with the model's own error text) and leave that parameter at its default
+/// (or preset) value. Never panics.
+pub fn parse_query(query: &str) -> Query {
+    let query = query.strip_prefix('?').unwrap_or(query);
+    let mut notices = Vec::new();
+    let mut pairs: Vec<(String, String)> = Vec::new();
+    for part in query.split('&').filter(|p| !p.is_empty()) {
+        let (k, v) = part.split_once('=').unwrap_or((part, ""));
+        pairs.push((percent_decode(k).trim().to_owned(), percent_decode(v).trim().to_owned()));
+    }
+
+    let mut preset_id = None;
+    let mut base = Params::default();
+    for (_, v) in pairs.iter().filter(|(k, _)| k == "preset") {
+        match preset(v) {
+            Some(p) => {
+                preset_id = Some(p.id);
+                base = p.params();
+            }
+            None => {
+                let ids: Vec<&str> = downhole_model::PRESETS.iter().map(|p| p.id).collect();
+                notices.push(format!(
+                    "URL: unknown preset '{}' (known: {}); using the defaults",
+                    clip(v),
+                    ids.join(", ")
+                ));
+            }
+        }
+    }
+
+    let mut params = base;
+    let mut set_keys: Vec<&'static str> = Vec::new();
+    for (k, v) in pairs.iter().filter(|(k, _)| k != "preset") {
+        let Some(s) = spec(k) else {
+            notices.push(format!(
+                "URL: unknown parameter '{}' (value '{}') ignored",
+                clip(k),
+                clip(v)
+            ));
+            continue;
+        };
+        let Ok(value) = v.parse::<f64>() else {
+            notices.push(format!(
+                "URL: '{}' = '{}' is not a number (allowed {} to {} {}); using {} {}",
+                s.name,
+                clip(v),
+                s.min,
+                s.max,
+                s.unit,
+                s.get(&base),
+                s.unit
+            ));
+            continue;
+        };
+        match params.set_unchecked_relations(s.name, value) {
+            Ok(()) => set_keys.push(s.name),
+            Err(e) => notices.push(format!("URL: {e}; using {} {}", s.get(&base), s.unit)),
+        }
+    }
+
+    // Relations between parameters: put the blamed parameter back until the set is valid.
+    for _ in 0..PARAM_SPECS.len() {
+        match params.validate() {
+            Ok(()) => break,
+            Err(e) => {
+                let name = match &e {
+                    ParamError::OutOfRange { name, .. } | ParamError::Inconsistent { name, .. } => {
+                        *name
+                    }
+                    ParamError::Unknown { .. } => break,
+                };
+                let Some(s) = spec(name) else { break };
+                let fallback = s.get(&base);
+                notices.push(format!("URL: {e}; using {fallback} {}", s.unit));
+                let _ = params.set_unchecked_relations(name, fallback);
+                if !set_keys.contains(&name) {
+                    // The partner was the one set: restore every key set from the URL.
+                    for k in &set_keys {
+                        if let Some(sk) = spec(k) {
+                            let _ = params.set_unchecked_relations(k, sk.get(&base));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    if params.validate().is_err() {
+        params = base;
+    }
+    Query { params, preset: preset_id, notices }
+}
+
+/// Format a value for the URL: shortest form that reads back exactly.
+fn fmt_value(v: f64) -> String {
+    format!("{v}")
+}
+
+/// The query string (without `?`) that restores `params`: always the three operating
+/// parameters, plus every other parameter that differs from its default.
+pub fn to_query(params: &Params) -> String {
+    let mut parts = Vec::new();
+    for s in PARAM_SPECS {
+        let v = s.get(params);
+        let always = matches!(s.name, "alpha_deg" | "wob_kn" | "rpm");
+        if always || v != s.default {
+            parts.push(format!("{}={}", s.name, fmt_value(v)));
+        }
+    }
+    parts.join("&")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn empty_query_gives_defaults_without_notices() {
+        for q in ["", "?", "?&&"] {
+            let r = parse_query(q);
+            assert_eq!(r.params, Params::default());
+            assert!(r.notices.is_empty(), "{q}: {:?}", r.notices);
+            assert_eq!(r.preset, None);
+        }
+    }
+
+    #[test]
+    fn public_names_set_parameters() {
+        let r = parse_query("?alpha_deg=60&rpm=80&wob_kn=120&mu_s=0.6");
+        assert!(r.notices.is_empty(), "{:?}", r.notices);
+        assert_eq!(r.params.alpha_deg, 60.0);
+        assert_eq!(r.params.rpm, 80.0);
+        assert_eq!(r.params.wob_kn, 120.0);
+        assert_eq!(r.params.mu_s, 0.6);
+        assert_eq!(r.params.hole_d, Params::default().hole_d);
+    }
+
+    #[test]
+    fn preset_then_overrides() {
+        let r = parse_query("rpm=100&preset=vertical");
+        assert!(r.notices.is_empty(), "{:?}", r.notices);
+        assert_eq!(r.preset, Some("vertical"));
+        assert_eq!(r.params.alpha_deg, 0.0);
+        assert_eq!(r.params.rpm, 100.0);
+    }
+
+    #[test]
+    fn bad_values_give_notices_naming_key_value_and_range() {
+        let r = parse_query("?rpm=abc&alpha_deg=120&foo=3&wob_kn=50");
+        assert_eq!(r.notices.len(), 3, "{:?}", r.notices);
+        let all = r.notices.join("\n");
+        assert!(all.contains("'rpm'") && all.contains("'abc'") && all.contains("0 to 300 rpm"));
+        assert!(all.contains("'alpha_deg' = 120") && all.contains("0 to 90 deg"), "{all}");
+        assert!(all.contains("'foo'"));
+        assert_eq!(r.params.rpm, 60.0);
+        assert_eq!(r.params.alpha_deg, 90.0);
+        assert_eq!(r.params.wob_kn, 50.0, "the good key is still used");
+    }
+
+    #[test]
+    fn non_finite_and_unknown_preset_are_rejected() {
+        let r = parse_query("rpm=NaN&preset=nope&wob_kn=inf");
+        assert_eq!(r.notices.len(), 3, "{:?}", r.notices);
+        assert_eq!(r.params, Params::default());
+        assert!(r.notices[0].contains("nope"));
+    }
+
+    #[test]
+    fn inconsistent_pairs_fall_back_and_stay_valid() {
+        let r = parse_query("collar_od=0.3");
+        assert_eq!(r.notices.len(), 1, "{:?}", r.notices);
+        assert!(r.notices[0].contains("collar_od < hole_d"), "{:?}", r.notices);
+        assert!(r.params.validate().is_ok());
+        assert_eq!(r.params.collar_od, Params::default().collar_od);
+        // Both changed together consistently: accepted in any order.
+        let r = parse_query("collar_od=0.3&hole_d=0.4");
+        assert!(r.notices.is_empty(), "{:?}", r.notices);
+        assert_eq!(r.params.collar_od, 0.3);
+    }
+
+    #[test]
+    fn percent_escapes_and_garbage_never_panic() {
+        let r = parse_query("%72pm=70&%zz=1&%=&=&%e2%82=1&rpm");
+        assert_eq!(r.params.rpm, 70.0, "{:?}", r.notices);
+        assert!(!r.notices.is_empty());
+        let long = "x".repeat(10_000);
+        let r = parse_query(&format!("{long}={long}"));
+        assert!(r.notices[0].len() < 200);
+    }
+
+    #[test]
+    fn to_query_round_trips() {
+        let mut p = Params::default();
+        p.set("rpm", 123.5).unwrap();
+        p.set("zeta_lat", 0.07).unwrap();
+        let q = to_query(&p);
+        assert!(q.starts_with("alpha_deg=90&wob_kn=100&rpm=123.5"), "{q}");
+        assert!(q.contains("zeta_lat=0.07"));
+        assert_eq!(parse_query(&q).params, p);
+        assert_eq!(to_query(&Params::default()), "alpha_deg=90&wob_kn=100&rpm=60");
+    }
+}

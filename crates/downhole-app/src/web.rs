@@ -1,0 +1,151 @@
+//! The web entry point: start eframe on the page's canvas, hide the loading indicator,
+//! show a readable message if the app cannot start or panics, and expose `window.downhole`.
+//!
+//! JS API (available once the app has started):
+//! - `downhole.status()` → JSON string: `t`, `alpha_deg`, `wob_kn`, `rpm`, `lateral_state`,
+//!   `torsional_state`, `motion_phase`, `fps`, `realtime_factor`, `paused`, `notices`,
+//!   `frames`.
+//! - `downhole.set(name, value)` → `null`, or the model's error text.
+//! - `downhole.pause()`, `downhole.play()`, `downhole.reset()`.
+
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+
+use crate::shared::SharedHandle;
+use crate::{AppOptions, DownholeApp};
+
+/// Id of the canvas in `index.html`.
+pub const CANVAS_ID: &str = "the_canvas_id";
+
+fn set_text(id: &str, text: &str, show: bool) {
+    if let Some(el) =
+        web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id(id))
+    {
+        el.set_text_content(Some(text));
+        if let Ok(h) = el.dyn_into::<web_sys::HtmlElement>() {
+            let _ = h.style().set_property("display", if show { "block" } else { "none" });
+        }
+    }
+}
+
+fn hide(id: &str) {
+    if let Some(el) =
+        web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id(id))
+        && let Ok(h) = el.dyn_into::<web_sys::HtmlElement>()
+    {
+        let _ = h.style().set_property("display", "none");
+    }
+}
+
+/// Show a message in place of the app (start failure, panic).
+pub fn show_error(msg: &str) {
+    hide("loading");
+    set_text("error_message", msg, true);
+}
+
+/// Attach `window.downhole`.
+fn install_api(shared: SharedHandle) -> Result<(), JsValue> {
+    let window = web_sys::window().ok_or("no window")?;
+    let api = js_sys::Object::new();
+
+    let sh = shared.clone();
+    let status = Closure::<dyn Fn() -> String>::new(move || sh.borrow().status.to_json());
+    js_sys::Reflect::set(&api, &"status".into(), &status.into_js_value())?;
+
+    let sh = shared.clone();
+    let set = Closure::<dyn Fn(JsValue, JsValue) -> JsValue>::new(
+        move |name: JsValue, value: JsValue| {
+            let Some(name) = name.as_string() else {
+                return JsValue::from_str("set(name, value): name must be a string");
+            };
+            let v = value
+                .as_f64()
+                .or_else(|| value.as_string().and_then(|s| s.trim().parse::<f64>().ok()));
+            let Some(v) = v else {
+                return JsValue::from_str(&format!("set('{name}', value): value must be a number"));
+            };
+            match sh.borrow_mut().set(&name, v) {
+                Ok(()) => JsValue::NULL,
+                Err(e) => JsValue::from_str(&e),
+            }
+        },
+    );
+    js_sys::Reflect::set(&api, &"set".into(), &set.into_js_value())?;
+
+    for (key, f) in [
+        ("pause", (|s: &mut crate::shared::Shared| s.pause()) as fn(&mut crate::shared::Shared)),
+        ("play", |s| s.play()),
+        ("reset", |s| s.reset()),
+    ] {
+        let sh = shared.clone();
+        let c = Closure::<dyn Fn()>::new(move || f(&mut sh.borrow_mut()));
+        js_sys::Reflect::set(&api, &key.into(), &c.into_js_value())?;
+    }
+    js_sys::Reflect::set(&window, &"downhole".into(), &api)?;
+    Ok(())
+}
+
+/// Start the app on the page (called from `main` on wasm32).
+pub fn start() {
+    let _ = eframe::WebLogger::init(log::LevelFilter::Info);
+    let runner = eframe::WebRunner::new();
+    wasm_bindgen_futures::spawn_local(async move {
+        let Some(window) = web_sys::window() else { return };
+        let Some(document) = window.document() else { return };
+        let Some(canvas) = document
+            .get_element_by_id(CANVAS_ID)
+            .and_then(|c| c.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            show_error("Downhole: the page has no canvas to draw on.");
+            return;
+        };
+        let query = window.location().search().unwrap_or_default();
+        let shared: SharedHandle = Default::default();
+        let sh = shared.clone();
+        let result = runner
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(move |cc| {
+                    let opts = AppOptions { query, fixed_steps_per_frame: None, shared: Some(sh) };
+                    Ok(Box::new(DownholeApp::new(&cc.egui_ctx, opts)))
+                }),
+            )
+            .await;
+        match result {
+            Ok(()) => {
+                hide("loading");
+                if let Err(e) = install_api(shared) {
+                    log::error!("could not install window.downhole: {e:?}");
+                }
+                watch_for_panic(runner);
+            }
+            Err(e) => {
+                let detail = e.as_string().unwrap_or_else(|| format!("{e:?}"));
+                show_error(&format!(
+                    "Downhole could not start: {detail}. This lab needs WebGL2 (or WebGPU); \
+                     try an up-to-date Chrome, Edge, Firefox or Safari with hardware \
+                     acceleration enabled."
+                ));
+            }
+        }
+    });
+}
+
+/// Poll the runner for a panic and replace the canvas by a message if one happened.
+fn watch_for_panic(runner: eframe::WebRunner) {
+    let Some(window) = web_sys::window() else { return };
+    let cb = Closure::<dyn FnMut()>::new(move || {
+        if runner.has_panicked() {
+            let msg = runner.panic_summary().map(|s| s.message()).unwrap_or_default();
+            hide(CANVAS_ID);
+            show_error(&format!(
+                "Downhole stopped because of an internal error: {msg}. Reload the page to \
+                 start again (your parameters are in the address bar)."
+            ));
+        }
+    });
+    let _ = window
+        .set_interval_with_callback_and_timeout_and_arguments_0(cb.as_ref().unchecked_ref(), 1000);
+    cb.forget();
+}

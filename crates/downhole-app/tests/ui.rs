@@ -1,0 +1,176 @@
+//! UI tests of the Downhole app with egui_kittest: controls found by their labels drive the
+//! simulation; snapshots (wgpu on lavapipe) of the whole screen after a fixed simulated time.
+
+use downhole_app::units::Units;
+use downhole_app::{AppOptions, DownholeApp};
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+
+/// Model steps per frame in test mode: 10 ms of simulated time at the default dt.
+const STEPS: u64 = 100;
+
+fn harness(query: &str) -> Harness<'static, DownholeApp> {
+    Harness::builder().with_size([1280.0, 720.0]).build_eframe(move |cc| {
+        DownholeApp::new(
+            &cc.egui_ctx,
+            AppOptions {
+                query: query.to_owned(),
+                fixed_steps_per_frame: Some(STEPS),
+                shared: None,
+            },
+        )
+    })
+}
+
+#[test]
+fn the_three_sliders_exist_by_label_and_change_the_simulation() {
+    let mut h = harness("");
+    h.run_steps(2);
+    for (label, name, value) in [
+        ("Inclination", "alpha_deg", 45.0),
+        ("WOB", "wob_kn", 180.0),
+        ("Rotary speed", "rpm", 120.0),
+    ] {
+        h.get_by_role_and_label(Role::Slider, label).set_value_accesskit(value);
+        h.run_steps(2);
+        let p = *h.state().lab.params();
+        assert_eq!(p.get(name).unwrap(), value, "slider {label} sets {name}");
+    }
+    // The change is live: the motion carries on (time is not reset).
+    assert!(h.state().lab.time() > 0.05);
+}
+
+#[test]
+fn pause_step_and_reset_behave() {
+    let mut h = harness("");
+    h.run_steps(5);
+    let t_running = h.state().lab.time();
+    assert!((t_running - 5.0 * STEPS as f64 * 1e-4).abs() < 1e-9, "{t_running}");
+
+    h.get_by_label("⏸ Pause").click();
+    h.run_steps(3);
+    let t_paused = h.state().lab.time();
+    h.run_steps(5);
+    assert!(h.state().lab.paused);
+    assert_eq!(h.state().lab.time(), t_paused, "time stands still while paused");
+
+    h.get_by_label("Step").click();
+    h.run_steps(1);
+    assert!((h.state().lab.time() - t_paused - 0.01).abs() < 1e-9, "Step advances 10 ms");
+
+    h.get_by_label("Reset").click();
+    h.run_steps(1);
+    assert_eq!(h.state().lab.time(), 0.0);
+    assert_eq!(h.state().lab.trace().len(), 1);
+
+    h.get_by_label("▶ Play").click();
+    h.run_steps(3);
+    assert!(h.state().lab.time() > 0.0);
+    assert!(!h.state().lab.paused);
+}
+
+#[test]
+fn keyboard_space_pauses_and_r_resets() {
+    let mut h = harness("");
+    h.run_steps(3);
+    h.key_press(egui::Key::Space);
+    h.run_steps(2);
+    assert!(h.state().lab.paused);
+    h.key_press(egui::Key::R);
+    h.run_steps(1);
+    assert_eq!(h.state().lab.time(), 0.0);
+}
+
+#[test]
+fn a_preset_loads_its_parameters() {
+    let mut h = harness("");
+    h.run_steps(1);
+    h.get_by_label("Horizontal section").click();
+    h.run_steps(1);
+    h.get_by_label("Vertical well").click();
+    h.run_steps(2);
+    let p = *h.state().lab.params();
+    assert_eq!(p, downhole_model::preset("vertical").unwrap().params());
+    assert_eq!(p.alpha_deg, 0.0);
+    assert_eq!(h.state().preset, Some("vertical"));
+}
+
+#[test]
+fn the_unit_switch_converts_the_display_not_the_physics() {
+    let mut h = harness("");
+    h.run_steps(2);
+    let before = *h.state().lab.params();
+    let wob = h.get_by_role_and_label(Role::Slider, "WOB").value().unwrap_or_default();
+    assert!(wob.contains("100.0 kN") || wob.contains("100"), "{wob}");
+    h.get_by_label("Field").click();
+    h.run_steps(2);
+    assert_eq!(h.state().units, Units::Field);
+    assert_eq!(*h.state().lab.params(), before, "physics unchanged");
+    // The WOB field now reads in klbf: 100 kN = 22.5 klbf.
+    assert!(h.query_by_label_contains("22.5 klbf").is_some(), "WOB shown in klbf");
+    h.get_by_label("SI").click();
+    h.run_steps(2);
+    assert!(h.query_by_label_contains("22.5 klbf").is_none());
+    assert_eq!(*h.state().lab.params(), before);
+}
+
+#[test]
+fn url_notices_are_shown_and_the_app_keeps_running() {
+    let mut h = harness("?rpm=abc&alpha_deg=60");
+    h.run_steps(3);
+    assert_eq!(h.state().lab.params().alpha_deg, 60.0);
+    assert_eq!(h.state().lab.params().rpm, 60.0);
+    assert_eq!(h.state().notices.len(), 1);
+    assert!(h.query_by_label_contains("'abc'").is_some(), "notice visible");
+    assert!(h.state().lab.time() > 0.0);
+    let status = h.state().shared().borrow().status.to_json();
+    assert!(status.contains("\"notices\":[\"URL: 'rpm' = 'abc'"), "{status}");
+    h.get_by_label("Dismiss").click();
+    h.run_steps(1);
+    assert!(h.state().notices.is_empty());
+}
+
+#[test]
+fn commands_from_the_js_api_are_applied() {
+    let mut h = harness("");
+    h.run_steps(2);
+    let shared = h.state().shared();
+    assert!(shared.borrow_mut().set("rpm", 150.0).is_ok());
+    assert!(shared.borrow_mut().set("rpm", 1000.0).is_err());
+    shared.borrow_mut().pause();
+    h.run_steps(2);
+    assert_eq!(h.state().lab.params().rpm, 150.0);
+    assert!(h.state().lab.paused);
+    let s = shared.borrow().status.to_json();
+    assert!(s.contains("\"rpm\":150") && s.contains("\"paused\":true"), "{s}");
+}
+
+fn snapshot_after(query: &str, name: &str, seconds: f64) {
+    let mut h = Harness::builder().with_size([1280.0, 720.0]).wgpu().build_eframe(move |cc| {
+        DownholeApp::new(
+            &cc.egui_ctx,
+            AppOptions {
+                query: query.to_owned(),
+                fixed_steps_per_frame: Some(STEPS),
+                shared: None,
+            },
+        )
+    });
+    let frames = (seconds / (STEPS as f64 * 1e-4)).round() as usize;
+    // Fixed steps per frame: the same simulated time on every machine.
+    h.run_steps(frames);
+    h.state_mut().lab.paused = true;
+    h.run_steps(3);
+    h.snapshot(name);
+}
+
+#[test]
+fn snapshot_horizontal_preset() {
+    snapshot_after("?preset=horizontal", "horizontal", 3.0);
+}
+
+#[test]
+fn snapshot_vertical_preset() {
+    snapshot_after("?preset=vertical", "vertical", 3.0);
+}
