@@ -1,0 +1,33 @@
+//! Determinism: the same parameters and the same number of steps give the same bits, run
+//! after run, whether stepped one at a time, in blocks, or through the batch runner.
+
+mod common;
+use downhole_model::{Simulation, run};
+
+#[test]
+fn same_inputs_same_bits() {
+    let p = common::params(&[]);
+    let mut a = Simulation::new(p).unwrap();
+    let mut b = Simulation::new(p).unwrap();
+    for _ in 0..20_000 {
+        a.step();
+    }
+    b.step_n(20_000);
+    let (sa, sb) = (a.state().to_array(), b.state().to_array());
+    for (x, y) in sa.iter().zip(sb.iter()) {
+        assert_eq!(x.to_bits(), y.to_bits());
+    }
+    assert_eq!(a.time().to_bits(), b.time().to_bits());
+}
+
+#[test]
+fn batch_runs_repeat_exactly() {
+    let p = common::params(&[("rpm", 80.0)]);
+    let mut rows_a = Vec::new();
+    let mut rows_b = Vec::new();
+    let sa = run(&p, 2.0, 100, |s| rows_a.push(s.state.to_array())).unwrap();
+    let sb = run(&p, 2.0, 100, |s| rows_b.push(s.state.to_array())).unwrap();
+    assert_eq!(rows_a.len(), 201);
+    assert_eq!(rows_a, rows_b);
+    assert_eq!(sa, sb);
+}
