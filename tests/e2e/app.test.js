@@ -1,0 +1,188 @@
+'use strict';
+// End-to-end tests of the Downhole web app: the release bundle in dist/ served on 127.0.0.1,
+// opened in headless Debian Chromium (WebGL2 on SwiftShader), read through window.downhole.
+// Run: node --test tests/e2e/   (after `trunk build --release`; see tests/e2e/README.md)
+
+const { test, before, after } = require('node:test');
+const assert = require('node:assert/strict');
+const fs = require('node:fs');
+const fsp = require('node:fs/promises');
+const path = require('node:path');
+const h = require('./helpers');
+
+const TEST_TIMEOUT_MS = 300_000;
+const STATUS_FIELDS = [
+  't', 'alpha_deg', 'wob_kn', 'rpm', 'lateral_state', 'torsional_state', 'motion_phase', 'fps',
+  'realtime_factor', 'paused', 'notices', 'frames',
+];
+
+let srv;
+let browser;
+const problems = []; // console errors, page errors and crashes from every page
+const consoleLog = [];
+const timings = {};
+const pages = new Map(); // label -> Promise<{ page, problems, log, firstFrameMs }>
+
+before(async () => {
+  srv = await h.startServer();
+  browser = await h.launchBrowser();
+});
+
+after(async () => {
+  await fsp.mkdir(h.ARTIFACTS, { recursive: true });
+  await fsp.writeFile(path.join(h.ARTIFACTS, 'console.log'), consoleLog.join('\n') + '\n');
+  await fsp.writeFile(path.join(h.ARTIFACTS, 'timings.json'), JSON.stringify(timings, null, 2) + '\n');
+  if (browser) {
+    await browser.context.close().catch(() => {});
+    fs.rmSync(browser.userDataDir, { recursive: true, force: true });
+  }
+  if (srv) await new Promise((resolve) => srv.server.close(resolve));
+});
+
+/** Open `query` once (memoised per label) and wait for the running app. */
+function app(label, query = '') {
+  if (!pages.has(label)) {
+    pages.set(label, (async () => {
+      const opened = await h.openPage(browser.context, srv.url + query, label, problems, consoleLog);
+      opened.firstFrameMs = await h.waitForRunningApp(opened);
+      timings[`navigation_to_first_running_frame_ms_${label}`] = opened.firstFrameMs;
+      return opened;
+    })());
+  }
+  return pages.get(label);
+}
+
+async function closePage(label) {
+  if (!pages.has(label)) return;
+  const opened = await pages.get(label).catch(() => null);
+  if (opened) await opened.page.close().catch(() => {});
+}
+
+// ---- the default URL ------------------------------------------------------------------------
+
+test('the app starts and the physics runs (time from navigation to the first running frame)', { timeout: TEST_TIMEOUT_MS }, async (t) => {
+  const { page, firstFrameMs } = await app('default');
+  t.diagnostic(`navigation to first frame with t > 0: ${firstFrameMs} ms`);
+  console.log(`navigation to first frame with physics running: ${firstFrameMs} ms`);
+  const s = await h.status(page);
+  for (const f of STATUS_FIELDS) assert.ok(f in s, `status() lacks "${f}": ${JSON.stringify(s)}`);
+  assert.ok(Array.isArray(s.notices), `status().notices is not an array: ${JSON.stringify(s.notices)}`);
+  assert.equal(s.notices.length, 0, `the default URL shows notices: ${JSON.stringify(s.notices)}`);
+});
+
+test('the canvas is not blank and changes over time', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const { page } = await app('default');
+  const canvas = await page.$('canvas');
+  assert.ok(canvas, 'no <canvas> in the page');
+  const box = await canvas.boundingBox();
+  assert.ok(box && box.width >= 300 && box.height >= 200, `canvas too small: ${JSON.stringify(box)}`);
+  const a = await h.screenshot(page, 'default-1');
+  const coloursA = h.distinctColours(a.png);
+  assert.ok(coloursA > 16, `screenshot has only ${coloursA} distinct colours: blank canvas? (${a.file})`);
+  await page.waitForTimeout(3000);
+  const b = await h.screenshot(page, 'default-2');
+  const changed = h.changedFraction(a.png, b.png);
+  console.log(`default screenshot: ${coloursA} colours; ${(changed * 100).toFixed(2)} % of pixels changed in 3 s`);
+  assert.ok(changed > 0.0005, `the picture did not change in 3 s (${(changed * 100).toFixed(3)} % of pixels)`);
+});
+
+test('simulated time advances', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const { page } = await app('default');
+  const s0 = await h.status(page);
+  await page.waitForTimeout(2000);
+  const s1 = await h.status(page);
+  assert.equal(s0.paused, false, 'the app starts paused');
+  assert.ok(s1.t > s0.t, `t did not advance in 2 s: ${s0.t} -> ${s1.t}`);
+  assert.ok(s1.frames > s0.frames, `frames did not advance in 2 s: ${s0.frames} -> ${s1.frames}`);
+  timings.default_fps = s1.fps;
+  timings.default_realtime_factor = s1.realtime_factor;
+  console.log(`t ${s0.t.toFixed(3)} -> ${s1.t.toFixed(3)} s in 2 s wall; fps ${s1.fps}; realtime factor ${s1.realtime_factor}`);
+});
+
+test('the default parameters give a wall-contact state once t >= 6 s', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const { page } = await app('default');
+  const s = await h.waitForStatus(page, (st) => st.t >= 6, 't >= 6 s at the default URL');
+  console.log(`default at t = ${s.t.toFixed(2)} s: lateral "${s.lateral_state}", torsional "${s.torsional_state}", phase "${s.motion_phase}"`);
+  assert.equal(typeof s.lateral_state, 'string');
+  assert.ok(s.lateral_state.length > 0, 'empty lateral_state');
+  assert.notEqual(s.lateral_state, 'pure rotation', `default parameters: ${JSON.stringify(s)}`);
+  await h.screenshot(page, 'default-t6');
+});
+
+test("set('rpm', 150) is reflected in status(); set('rpm', 9999) is rejected naming rpm", { timeout: TEST_TIMEOUT_MS }, async () => {
+  const { page } = await app('default');
+  const ok = await page.evaluate(() => window.downhole.set('rpm', 150));
+  assert.equal(ok, null, `set('rpm', 150) returned ${JSON.stringify(ok)}`);
+  const s = await h.status(page);
+  assert.equal(s.rpm, 150, `status().rpm after set('rpm', 150): ${s.rpm}`);
+  const bad = await page.evaluate(() => window.downhole.set('rpm', 9999));
+  assert.equal(typeof bad, 'string', `set('rpm', 9999) returned ${JSON.stringify(bad)}, not an error string`);
+  assert.match(bad, /rpm/, `the error does not name rpm: ${bad}`);
+  const s2 = await h.status(page);
+  assert.equal(s2.rpm, 150, `a rejected set changed rpm to ${s2.rpm}`);
+  console.log(`set('rpm', 9999) -> ${JSON.stringify(bad)}`);
+});
+
+test('pause() stops t, play() resumes it, reset() brings t back near 0', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const { page } = await app('default');
+  await page.evaluate(() => window.downhole.pause());
+  await page.waitForTimeout(500); // a frame in flight may still step once
+  const p0 = await h.status(page);
+  assert.equal(p0.paused, true, 'status().paused is not true after pause()');
+  await page.waitForTimeout(2000);
+  const p1 = await h.status(page);
+  assert.equal(p1.t, p0.t, `t moved while paused: ${p0.t} -> ${p1.t}`);
+  await page.evaluate(() => window.downhole.play());
+  const r = await h.waitForStatus(page, (st) => st.t > p1.t, 't to advance after play()', 30_000);
+  assert.equal(r.paused, false, 'status().paused is not false after play()');
+  const before = await h.status(page);
+  assert.ok(before.t > 1, `t should be well above 0 before reset: ${before.t}`);
+  await page.evaluate(() => window.downhole.reset());
+  const z = await h.status(page);
+  assert.ok(z.t < 1.0 && z.t < before.t, `t after reset(): ${z.t} (before: ${before.t})`);
+});
+
+test('the default page ran without closing or crashing', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const { page } = await app('default');
+  const s = await h.status(page);
+  assert.ok(Number.isFinite(s.t));
+  await closePage('default');
+});
+
+// ---- URL parameters -------------------------------------------------------------------------
+
+test('?alpha_deg=0 gives pure rotation once t >= 6 s', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const { page } = await app('vertical', '?alpha_deg=0');
+  const s0 = await h.status(page);
+  assert.equal(s0.alpha_deg, 0, `alpha_deg from the URL: ${s0.alpha_deg}`);
+  const s = await h.waitForStatus(page, (st) => st.t >= 6, 't >= 6 s at ?alpha_deg=0');
+  console.log(`alpha_deg=0 at t = ${s.t.toFixed(2)} s: lateral "${s.lateral_state}", torsional "${s.torsional_state}"`);
+  await h.screenshot(page, 'vertical-t6');
+  assert.equal(s.lateral_state, 'pure rotation', `?alpha_deg=0: ${JSON.stringify(s)}`);
+  await closePage('vertical');
+});
+
+test('bad URL values (?rpm=abc&bogus=1) show notices naming them and the app keeps running', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const { page } = await app('bad-url', '?rpm=abc&bogus=1');
+  const s0 = await h.status(page);
+  assert.ok(Array.isArray(s0.notices) && s0.notices.length > 0, `no notices: ${JSON.stringify(s0.notices)}`);
+  const all = s0.notices.join('\n');
+  assert.match(all, /rpm/, `no notice names rpm: ${JSON.stringify(s0.notices)}`);
+  assert.match(all, /bogus/, `no notice names bogus: ${JSON.stringify(s0.notices)}`);
+  assert.ok(Number.isFinite(s0.rpm), `rpm is not a number after a bad value: ${s0.rpm}`);
+  const s1 = await h.waitForStatus(page, (st) => st.t > s0.t + 0.5, 't to advance with bad URL values', 60_000);
+  console.log(`bad URL: notices ${JSON.stringify(s0.notices)}; rpm used ${s1.rpm}`);
+  await h.screenshot(page, 'bad-url');
+  await closePage('bad-url');
+});
+
+// ---- over the whole run -----------------------------------------------------------------------
+
+test('no console errors, page errors or panics during the run', { timeout: TEST_TIMEOUT_MS }, async () => {
+  assert.ok(pages.size > 0, 'no page was opened');
+  const unique = [...new Set(problems)];
+  const missing = [...new Set(srv.notFound)];
+  if (missing.length) console.log(`requests answered 404 by the test server: ${missing.join(', ')}`);
+  assert.deepEqual(unique, [], `problems seen:\n${unique.join('\n')}` +
+    (missing.length ? `\n(404s from the test server: ${missing.join(', ')})` : ''));
+});
