@@ -87,7 +87,7 @@ if [ "${#missing_debs[@]}" -gt 0 ]; then
   t0=$SECONDS
   export DEBIAN_FRONTEND=noninteractive
   as_root apt-get update -q
-  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing_debs[@]}" </dev/null
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q "${missing_debs[@]}" </dev/null
   log "Debian packages installed in $((SECONDS - t0)) s"
   installed+=("debian: ${missing_debs[*]}")
 fi
