@@ -69,6 +69,12 @@ impl ParamSpec {
         (self.get)(p)
     }
 
+    /// Write this parameter without any check. Whatever is built this way must pass
+    /// [`Params::validate`] before it is used ([`crate::Simulation`] and [`crate::run`] do so).
+    pub fn write_unchecked(&self, p: &mut Params, value: f64) {
+        (self.set)(p, value);
+    }
+
     /// Check a value against this parameter's range (not against cross-parameter constraints).
     pub fn check(&self, value: f64) -> Result<(), ParamError> {
         if !value.is_finite() || value < self.min || value > self.max {
