@@ -83,7 +83,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "S", default_value_t = 30.0, allow_hyphen_values = true)]
     pub duration: f64,
     /// Write one CSV row every N integration steps (the first row is at t = 0).
-    #[arg(long, value_name = "N", default_value_t = 10)]
+    #[arg(long, value_name = "N", default_value_t = 10, allow_hyphen_values = true)]
     pub every: u64,
     /// Output CSV file (written to a temporary file first, renamed when complete).
     #[arg(long, value_name = "FILE.csv")]
@@ -110,7 +110,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "S", default_value_t = 20.0, allow_hyphen_values = true)]
     pub duration: f64,
     /// Worker threads (default: one per core).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub jobs: Option<usize>,
     /// Output CSV file (written to a temporary file first, renamed when complete).
     #[arg(long, value_name = "FILE.csv")]

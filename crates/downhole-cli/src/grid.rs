@@ -38,14 +38,16 @@ pub fn parse_axis(flag: &str, text: &str) -> CliResult<Axis> {
         return Err(malformed("missing '='"));
     };
     let spec = lookup(name.trim(), &context)?;
+    let malformed = |why: &str| {
+        malformed(&format!("{why}; parameter '{}' allows {}", spec.name, range_text(spec)))
+    };
     let parts: Vec<&str> = range.split(':').collect();
     let [start, end, step] = parts.as_slice() else {
         return Err(malformed(&format!("'{range}' has {} part(s), not 3", parts.len())));
     };
     let number = |what: &str, t: &str| -> CliResult<f64> {
-        let v: f64 = t.trim().parse().map_err(|_| {
-            malformed(&format!("{what} '{t}' of parameter '{}' is not a number", spec.name))
-        })?;
+        let v: f64 =
+            t.trim().parse().map_err(|_| malformed(&format!("{what} '{t}' is not a number")))?;
         if v.is_finite() {
             Ok(v)
         } else {
@@ -59,18 +61,20 @@ pub fn parse_axis(flag: &str, text: &str) -> CliResult<Axis> {
     let (start, end, step) = (number("start", start)?, number("end", end)?, number("step", step)?);
     if step <= 0.0 {
         return Err(CliError::Input(format!(
-            "{context}: step of parameter '{}' = {step} must be positive",
-            spec.name
+            "{context}: step of parameter '{}' = {step} must be positive (allowed range {})",
+            spec.name,
+            range_text(spec)
         )));
     }
     if end < start {
         return Err(CliError::Input(format!(
-            "{context}: end {end} of parameter '{}' is below its start {start}",
-            spec.name
+            "{context}: end {end} of parameter '{}' is below its start {start} (allowed range {})",
+            spec.name,
+            range_text(spec)
         )));
     }
     let n = (end - start) / step;
-    if !(n < MAX_AXIS_VALUES as f64) {
+    if n.is_nan() || n >= MAX_AXIS_VALUES as f64 {
         return Err(CliError::Input(format!(
             "{context}: parameter '{}' would take more than {MAX_AXIS_VALUES} values; use a larger step",
             spec.name

@@ -1,0 +1,45 @@
+//! `downhole run --summary` prints one JSON object with the MODEL.md metrics, the state labels
+//! (default 30 s run: `stick-slip` and `bit stick-slip`), all parameters and the speed.
+
+mod common;
+use common::{downhole, stderr, stdout};
+
+#[test]
+fn default_30s_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = downhole(
+        dir.path(),
+        &["run", "--duration", "30", "--every", "1000", "--out", "r.csv", "--summary"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(&stdout(&o)).expect("stdout is one JSON object");
+    let obj = v.as_object().unwrap();
+    for key in [
+        "contact_fraction",
+        "roll_fraction",
+        "fan_span_deg",
+        "fan_center_deg",
+        "whirl_revs",
+        "bit_stick_fraction",
+        "ssi",
+        "steps_per_second",
+        "duration_s",
+    ] {
+        assert!(obj[key].as_f64().is_some_and(f64::is_finite), "{key}: {:?}", obj.get(key));
+    }
+    assert_eq!(obj["lateral_state"], "stick-slip");
+    assert_eq!(obj["torsional_state"], "bit stick-slip");
+    assert_eq!(obj["steps"], 300_000);
+    assert!(obj["steps_per_second"].as_f64().unwrap() > 0.0);
+    let params = obj["params"].as_object().unwrap();
+    assert_eq!(params.len(), 33);
+    assert_eq!(params["alpha_deg"], 90.0);
+    assert_eq!(params["rpm"], 60.0);
+    let phases = obj["phase_fractions"].as_object().unwrap();
+    let mut keys: Vec<&str> = phases.keys().map(String::as_str).collect();
+    keys.sort_unstable();
+    assert_eq!(keys, ["creeping", "impact", "off the wall", "sliding", "slipping back"]);
+    let total: f64 = phases.values().map(|x| x.as_f64().unwrap()).sum();
+    assert!((total - 1.0).abs() < 1e-9, "{total}");
+}
