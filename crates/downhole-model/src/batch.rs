@@ -5,6 +5,7 @@
 //! on where the metrics window starts and how often it is sampled.
 
 use crate::dynamics::Sample;
+use crate::math::round;
 use crate::metrics::{LateralState, Metrics, MetricsWindow, TorsionalState};
 use crate::params::{ParamError, Params};
 use crate::phase::{MotionPhase, PhaseTracker};
@@ -100,9 +101,9 @@ pub fn run<F: FnMut(&Sample)>(
     }
     let mut sim = Simulation::new(*params)?;
     let dt = params.dt;
-    let steps = (duration_s / dt).round() as u64;
+    let steps = round(duration_s / dt) as u64;
     let half = steps / 2;
-    let metrics_every = ((METRICS_INTERVAL_S / dt).round() as u64).max(1);
+    let metrics_every = (round(METRICS_INTERVAL_S / dt) as u64).max(1);
     let window_len = ((steps - half) / metrics_every + 1) as usize;
     let mut window = MetricsWindow::new(window_len);
     let clearance = sim.model().derived.clearance;
@@ -120,7 +121,7 @@ pub fn run<F: FnMut(&Sample)>(
         sim.step_n(next - done);
         done = next;
         let s = sim.sample();
-        if done % metrics_every == 0 || done == steps {
+        if done.is_multiple_of(metrics_every) || done == steps {
             health_check(&s, clearance).map_err(|reason| RunError::Diverged { t: s.t, reason })?;
             max_penetration = max_penetration.max(s.penetration);
             let phase: MotionPhase = tracker.update(&s);
@@ -129,7 +130,7 @@ pub fn run<F: FnMut(&Sample)>(
                 window.push(&s);
             }
         }
-        if done % every == 0 {
+        if done.is_multiple_of(every) {
             on_row(&s);
         }
     }

@@ -33,6 +33,10 @@ mod backend {
     pub fn floor(x: f64) -> f64 {
         libm::floor(x)
     }
+    #[inline(always)]
+    pub fn round(x: f64) -> f64 {
+        libm::round(x)
+    }
 }
 
 #[cfg(not(feature = "libm"))]
@@ -61,9 +65,13 @@ mod backend {
     pub fn floor(x: f64) -> f64 {
         x.floor()
     }
+    #[inline(always)]
+    pub fn round(x: f64) -> f64 {
+        x.round()
+    }
 }
 
-pub(crate) use backend::{atan2, exp, floor, sin_cos, sqrt, tanh};
+pub(crate) use backend::{atan2, exp, floor, round, sin_cos, sqrt, tanh};
 
 /// `tanh(x)` that skips the transcendental where it is exactly ±1 in f64 (|x| > 19.1).
 #[inline(always)]

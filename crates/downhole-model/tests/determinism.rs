@@ -1,5 +1,6 @@
 //! Determinism: the same parameters and the same number of steps give the same bits, run
 //! after run, whether stepped one at a time, in blocks, or through the batch runner.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::{Simulation, run};

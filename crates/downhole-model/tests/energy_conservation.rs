@@ -1,5 +1,6 @@
 //! MODEL.md 4 and 6.4: with damping, friction, drive, bit and swirl all off, the total energy
 //! T + V is conserved, including through penalty wall impacts and with the unbalance.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::{Simulation, State};

@@ -1,5 +1,6 @@
 //! MODEL.md 6.4: away from the wall and without damping, the lateral motion oscillates at
 //! ω = sqrt(k_eff / M_l) (no rotation, no unbalance).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::{Simulation, State};

@@ -1,5 +1,6 @@
 //! Live parameter changes: inclination, WOB, rotary speed (and any other parameter) change
 //! between steps without a reset; the state carries on and the new value takes effect.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::{ParamError, Simulation};

@@ -1,6 +1,7 @@
 //! The instantaneous motion phase follows the cycle the source paper describes: on the
 //! horizontal preset, within 30 s, the collar creeps up the wall, slips back, and slides or
 //! impacts; in a vertical well it stays off the wall.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::{MotionPhase, PhaseTracker, Simulation, preset};

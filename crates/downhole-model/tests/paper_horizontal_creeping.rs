@@ -1,6 +1,7 @@
 //! MODEL.md 6.1: horizontal well, 60 rpm, 100 kN. The span stays on the low side, creeps up
 //! the wall toward the rolling side (β < 0) and falls back over a fan of a few tens of
 //! degrees, with wall stick, and the bit stick-slips.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::{LateralState, TorsionalState};

@@ -1,6 +1,7 @@
 //! MODEL.md 6.3: inclination 90 → 60 → 30 → 0 at 60 rpm, 100 kN. Contact fraction and mean
 //! |wall torque| do not increase as the well becomes more vertical; at 0° there is no wall
 //! contact (pure rotation).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::LateralState;

@@ -1,5 +1,6 @@
 //! MODEL.md 6.2: horizontal well at 150 rpm and 60 kN: no bit stick after the start-up
 //! (min φ̇ > 0.5 Ω over the second half) and the span slides on the low side.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::LateralState;

@@ -1,4 +1,5 @@
 //! Presets are valid parameter sets and show what their descriptions promise.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::{LateralState, PRESETS, TorsionalState, preset, run};

@@ -2,6 +2,7 @@
 //! the wall never pulls, friction never exceeds the static limit, the penalty penetration
 //! stays a small part of the clearance, and the metrics stay in their ranges. Invalid
 //! parameters are rejected and never integrated.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 use downhole_model::{MetricsWindow, PARAM_SPECS, ParamError, Params, Simulation, State, run};
 use proptest::prelude::*;

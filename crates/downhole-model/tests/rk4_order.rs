@@ -1,5 +1,6 @@
 //! MODEL.md 6.4: the fixed-step RK4 integrator is fourth-order on a smooth case: halving the
 //! step divides the global error by about 2⁴ = 16.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::{Model, State, rk4_step};

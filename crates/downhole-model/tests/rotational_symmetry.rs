@@ -1,6 +1,7 @@
 //! Symmetry: with gravity (α = 0) and unbalance (e = 0) off, the model is invariant under
 //! rotation about the hole axis, so rotating the initial lateral state by an angle rotates the
 //! whole trajectory by that angle, wall impacts and friction included.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::{Simulation, State};

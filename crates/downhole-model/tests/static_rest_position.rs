@@ -1,5 +1,6 @@
 //! MODEL.md 6.4: with no rotation in a horizontal hole the span comes to rest on the low side
 //! at y = −(W_s + k_wall δ)/(k_eff + k_wall), x = 0.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::Simulation;

@@ -2,6 +2,7 @@
 //! top drive's spring to ground, has two natural frequencies: the eigenvalues of
 //! K = [[k_t, −k_t], [−k_t, k_t + k_i]] with M = diag(J_φ, J_t). Started in one mode shape,
 //! the undamped chain oscillates at that mode's frequency alone.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
 use downhole_model::{Simulation, State};

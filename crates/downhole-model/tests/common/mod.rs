@@ -1,4 +1,5 @@
 //! Helpers shared by the model's integration tests.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 #![allow(dead_code)]
 
 use downhole_model::{Params, RunSummary, Simulation, State, run};
