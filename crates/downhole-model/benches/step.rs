@@ -36,5 +36,10 @@ fn ten_seconds(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, one_step, ten_seconds);
+criterion_group!(
+    #[allow(missing_docs)]
+    benches,
+    one_step,
+    ten_seconds
+);
 criterion_main!(benches);

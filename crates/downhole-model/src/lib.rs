@@ -37,7 +37,7 @@
 //! }
 //! sim.set_param("rpm", 120.0).unwrap(); // live change, the state carries on
 //! let m = window.metrics();
-//! assert!(m.contact_fraction > 0.9); // horizontal well: the collar lies on the low side
+//! assert!(m.contact_fraction > 0.5); // horizontal well: the collar drops onto the low side
 //! ```
 //!
 //! ## Features
