@@ -4,7 +4,7 @@
 //! `cargo bench -p downhole-model --bench step`; steps per second = 1 / (time per step).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_main};
 use downhole_model::{Params, Simulation};
 use std::hint::black_box;
 
@@ -36,10 +36,9 @@ fn ten_seconds(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(
-    #[allow(missing_docs)]
-    benches,
-    one_step,
-    ten_seconds
-);
-criterion_main!(benches);
+/// The benchmark group (private, so criterion's generated function needs no docs).
+mod group {
+    use super::{one_step, ten_seconds};
+    criterion::criterion_group!(benches, one_step, ten_seconds);
+}
+criterion_main!(group::benches);
