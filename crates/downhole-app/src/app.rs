@@ -235,8 +235,9 @@ impl DownholeApp {
     fn top_bar(&mut self, ui: &mut Ui) {
         ui.horizontal_wrapped(|ui| {
             ui.heading(RichText::new("Downhole").strong());
+            ui.label(RichText::new(format!("t = {:.2} s", self.lab.time())).monospace().strong());
             ui.separator();
-            let label = if self.lab.paused { "▶ Play" } else { "⏸ Pause" };
+            let label = if self.lab.paused { "Play" } else { "Pause" };
             if ui.button(label).on_hover_text("Space").clicked() {
                 self.lab.paused = !self.lab.paused;
             }
@@ -250,18 +251,17 @@ impl DownholeApp {
             if ui.button("Reset").on_hover_text("Back to t = 0 (R)").clicked() {
                 self.lab.reset();
             }
-            ui.label("speed");
-            egui::ComboBox::from_id_salt("speed")
+            egui::ComboBox::from_label("speed")
+                .width(56.0)
                 .selected_text(format!("{}×", self.lab.speed))
                 .show_ui(ui, |ui| {
                     for s in SPEEDS {
                         ui.selectable_value(&mut self.lab.speed, s, format!("{s}×"));
                     }
                 });
-            ui.label("preset");
             let title = self.preset.and_then(preset).map(|p| p.title).unwrap_or("custom");
             let mut chosen = None;
-            egui::ComboBox::from_id_salt("preset").selected_text(title).width(200.0).show_ui(
+            egui::ComboBox::from_label("Preset").selected_text(title).width(200.0).show_ui(
                 ui,
                 |ui| {
                     for p in PRESETS {
@@ -281,7 +281,6 @@ impl DownholeApp {
                 self.notices.push(e);
             }
             ui.separator();
-            ui.label("units");
             ui.selectable_value(&mut self.units, Units::Si, "SI");
             ui.selectable_value(&mut self.units, Units::Field, "Field");
             ui.separator();
@@ -307,8 +306,6 @@ impl DownholeApp {
                 self.action_note =
                     crate::platform::save_text("downhole-trace.csv", &self.lab.trace_csv());
             }
-            ui.separator();
-            ui.label(RichText::new(format!("t = {:.2} s", self.lab.time())).monospace().strong());
             if self.fixed_steps.is_none() {
                 ui.label(
                     RichText::new(format!(
@@ -324,7 +321,7 @@ impl DownholeApp {
         if !self.action_note.is_empty() {
             ui.horizontal(|ui| {
                 ui.label(RichText::new(&self.action_note).small());
-                if ui.small_button("✕").clicked() {
+                if ui.small_button("close").clicked() {
                     self.action_note.clear();
                 }
             });
@@ -333,7 +330,7 @@ impl DownholeApp {
 
     fn notices_banner(&mut self, ui: &mut Ui) {
         ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new("⚠").color(colors::NOTICE).strong());
+            ui.label(RichText::new("Notice:").color(colors::NOTICE).strong());
             ui.vertical(|ui| {
                 for n in &self.notices {
                     ui.label(RichText::new(n).color(if self.dark {
@@ -384,6 +381,22 @@ impl DownholeApp {
         if r.on_hover_text("Top-drive speed set point").changed() {
             self.set_param("rpm", rpm);
         }
+        let d = self.lab.sim().model().derived;
+        let len = units.param("m");
+        let digits = if units == Units::Si { 4 } else { 2 };
+        ui.label(
+            RichText::new(format!(
+                "hole {:.*} {u} · collar {:.*} {u} · clearance {:.*} {u}",
+                digits,
+                len.show(2.0 * d.hole_r),
+                digits,
+                len.show(2.0 * d.collar_r),
+                digits,
+                len.show(d.clearance),
+                u = len.unit
+            ))
+            .small(),
+        );
         for name in ["alpha_deg", "wob_kn", "rpm"] {
             if let Some(e) = self.param_errors.get(name) {
                 ui.colored_label(colors::WALL, e);
@@ -502,8 +515,10 @@ impl DownholeApp {
     fn view_options(&mut self, ui: &mut Ui) {
         ui.horizontal_wrapped(|ui| {
             ui.label("clearance ×");
-            ui.add(Slider::new(&mut self.cross.exaggeration, 1.0..=3.0).step_by(0.5))
-                .on_hover_text("Exaggerate the clearance so small motions show (1 = to scale)");
+            ui.add(
+                Slider::new(&mut self.cross.exaggeration, 1.0..=3.0).step_by(0.5).fixed_decimals(1),
+            )
+            .on_hover_text("Exaggerate the clearance so small motions show (1 = to scale)");
             ui.checkbox(&mut self.cross.show_wear, "wall wear");
             if ui.small_button("reset wear").clicked() {
                 self.lab.reset_wear();
@@ -526,7 +541,7 @@ impl DownholeApp {
     fn portrait_header(&mut self, ui: &mut Ui) {
         ui.horizontal(|ui| {
             ui.label(RichText::new("Phase portrait").strong());
-            egui::ComboBox::from_id_salt("projection")
+            egui::ComboBox::from_label("projection")
                 .selected_text(self.projection.label())
                 .show_ui(ui, |ui| {
                     for p in Projection::ALL {

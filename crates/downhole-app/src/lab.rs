@@ -186,7 +186,7 @@ impl Lab {
             self.sim.step_n(k);
             n -= k;
             done += k;
-            if self.sim.steps() % chunk == 0 {
+            if self.sim.steps().is_multiple_of(chunk) {
                 self.record();
             }
             if let Some(over) = deadline
@@ -301,9 +301,7 @@ impl Lab {
 
 /// The defaults are valid (the model crate tests this); never reached.
 fn unreachable_default() -> Simulation {
-    let mut p = Params::default();
-    p.dt = 1e-4;
-    match Simulation::new(p) {
+    match Simulation::new(Params::default()) {
         Ok(s) => s,
         Err(e) => panic!("model defaults rejected: {e}"),
     }
@@ -322,7 +320,9 @@ pub fn decimate(
     let columns = columns.max(1);
     let width = (t1 - t0).max(1e-12);
     let mut out = Vec::with_capacity(2 * columns + 2);
-    let mut cur: Option<(usize, (f64, f64), (f64, f64))> = None;
+    // (column, (t, min), (t, max)) of the column being filled.
+    type Column = (usize, (f64, f64), (f64, f64));
+    let mut cur: Option<Column> = None;
     let flush = |out: &mut Vec<[f64; 2]>, lo: (f64, f64), hi: (f64, f64)| {
         if lo == hi {
             out.push([lo.0, lo.1]);

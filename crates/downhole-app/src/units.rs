@@ -106,6 +106,6 @@ mod tests {
         assert!((Units::Field.param("m").show(0.2159) - 8.5).abs() < 1e-9);
         assert_eq!(Units::Si.param("kN").factor, 1.0);
         assert_eq!(Units::Field.param("deg").unit, "deg");
-        assert!((Units::Field.torque().show(1355.817_948_331_4) - 1.0).abs() < 1e-12);
+        assert!((Units::Field.torque().show(1_355.817_948_331_4) - 1.0).abs() < 1e-12);
     }
 }

@@ -211,13 +211,19 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     // Labels: high/low side, gravity.
     let big = FontId::proportional(15.0);
     p.text(
-        pos2(c.x, c.y - radius_px - 16.0),
+        pos2(c.x, c.y - radius_px * 1.24 - 4.0),
         Align2::CENTER_BOTTOM,
         "HIGH SIDE",
         big.clone(),
         text,
     );
-    p.text(pos2(c.x, c.y + radius_px + 16.0), Align2::CENTER_TOP, "LOW SIDE", big.clone(), text);
+    p.text(
+        pos2(c.x, c.y + radius_px * 1.24 + 4.0),
+        Align2::CENTER_TOP,
+        "LOW SIDE",
+        big.clone(),
+        text,
+    );
     let g0 = pos2(rect.right() - 28.0, rect.bottom() - 90.0);
     let glen = 60.0 * d.sin_alpha as f32;
     if glen > 2.0 {

@@ -44,11 +44,12 @@ fn the_three_sliders_exist_by_label_and_change_the_simulation() {
 #[test]
 fn pause_step_and_reset_behave() {
     let mut h = harness("");
+    let t_start = h.state().lab.time();
     h.run_steps(5);
-    let t_running = h.state().lab.time();
+    let t_running = h.state().lab.time() - t_start;
     assert!((t_running - 5.0 * STEPS as f64 * 1e-4).abs() < 1e-9, "{t_running}");
 
-    h.get_by_label("⏸ Pause").click();
+    h.get_by_label("Pause").click();
     h.run_steps(3);
     let t_paused = h.state().lab.time();
     h.run_steps(5);
@@ -64,7 +65,7 @@ fn pause_step_and_reset_behave() {
     assert_eq!(h.state().lab.time(), 0.0);
     assert_eq!(h.state().lab.trace().len(), 1);
 
-    h.get_by_label("▶ Play").click();
+    h.get_by_label("Play").click();
     h.run_steps(3);
     assert!(h.state().lab.time() > 0.0);
     assert!(!h.state().lab.paused);
@@ -86,8 +87,8 @@ fn keyboard_space_pauses_and_r_resets() {
 fn a_preset_loads_its_parameters() {
     let mut h = harness("");
     h.run_steps(1);
-    h.get_by_label("Horizontal section").click();
-    h.run_steps(1);
+    h.get_by_role_and_label(Role::ComboBox, "Preset").click();
+    h.run_steps(2);
     h.get_by_label("Vertical well").click();
     h.run_steps(2);
     let p = *h.state().lab.params();
@@ -101,17 +102,17 @@ fn the_unit_switch_converts_the_display_not_the_physics() {
     let mut h = harness("");
     h.run_steps(2);
     let before = *h.state().lab.params();
-    let wob = h.get_by_role_and_label(Role::Slider, "WOB").value().unwrap_or_default();
-    assert!(wob.contains("100.0 kN") || wob.contains("100"), "{wob}");
+    assert!(h.query_by_label_contains("hole 0.2159 m").is_some(), "SI geometry shown");
     h.get_by_label("Field").click();
     h.run_steps(2);
     assert_eq!(h.state().units, Units::Field);
     assert_eq!(*h.state().lab.params(), before, "physics unchanged");
-    // The WOB field now reads in klbf: 100 kN = 22.5 klbf.
-    assert!(h.query_by_label_contains("22.5 klbf").is_some(), "WOB shown in klbf");
+    // The geometry now reads in inches: the 8.5 in hole of the defaults.
+    assert!(h.query_by_label_contains("hole 8.50 in").is_some(), "geometry shown in inches");
+    assert!(h.query_by_label_contains("hole 0.2159 m").is_none());
     h.get_by_label("SI").click();
     h.run_steps(2);
-    assert!(h.query_by_label_contains("22.5 klbf").is_none());
+    assert!(h.query_by_label_contains("hole 8.50 in").is_none());
     assert_eq!(*h.state().lab.params(), before);
 }
 
@@ -167,10 +168,10 @@ fn snapshot_after(query: &str, name: &str, seconds: f64) {
 
 #[test]
 fn snapshot_horizontal_preset() {
-    snapshot_after("?preset=horizontal", "horizontal", 3.0);
+    snapshot_after("?preset=horizontal", "horizontal", 6.0);
 }
 
 #[test]
 fn snapshot_vertical_preset() {
-    snapshot_after("?preset=vertical", "vertical", 3.0);
+    snapshot_after("?preset=vertical", "vertical", 6.0);
 }
