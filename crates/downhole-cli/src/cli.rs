@@ -136,3 +136,21 @@ pub struct ParamsArgs {
     #[arg(long, value_enum, default_value_t = ParamsFormat::Table)]
     pub format: ParamsFormat,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn help_lists_every_preset() {
+        let ids: Vec<&str> = downhole_model::PRESETS.iter().map(|p| p.id).collect();
+        let line = format!("Presets: {}.", ids.join(", "));
+        assert!(PRECEDENCE.contains(&line), "update the preset list in the help text: {line}");
+    }
+
+    #[test]
+    fn clap_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
+}
