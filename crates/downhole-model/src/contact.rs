@@ -62,7 +62,7 @@ impl WallLaw {
             return WallContact { penetration: r - self.clearance, ..WallContact::default() };
         }
         let r = sqrt(r2);
-        let n = pos / r;
+        let n = pos * (1.0 / r);
         let t = n.perp();
         let d = r - self.clearance;
         let normal_force = (self.k_wall * d + self.c_wall * n.dot(vel)).max(0.0);

@@ -46,6 +46,12 @@ pub struct Derived {
     pub me: f64,
     /// BHA rotational inertia J_φ = j_bha + m e² (kg·m²).
     pub j_phi: f64,
+    /// 1 / M_l (1/kg).
+    pub inv_lateral_mass: f64,
+    /// 1 / (J_φ − (m e)² / M_l): the BHA's inertia reduced by the unbalance coupling (1/(kg·m²)).
+    pub inv_reduced_j_phi: f64,
+    /// 1 / J_t (1/(kg·m²)).
+    pub inv_j_td: f64,
     /// Speed set point Ω (rad/s).
     pub omega: f64,
     /// Weight on bit (N).
@@ -94,6 +100,9 @@ impl Derived {
             c_wall: 2.0 * p.zeta_wall * sqrt(p.k_wall * ml),
             me: m * p.ecc,
             j_phi: p.j_bha + m * p.ecc * p.ecc,
+            inv_lateral_mass: 1.0 / ml,
+            inv_reduced_j_phi: 1.0 / (p.j_bha + m * p.ecc * p.ecc - (m * p.ecc) * (m * p.ecc) / ml),
+            inv_j_td: 1.0 / p.j_td,
             omega: p.rpm * 2.0 * PI / 60.0,
             wob,
             sin_alpha,

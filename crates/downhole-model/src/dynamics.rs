@@ -135,11 +135,12 @@ impl Model {
         //   | a      0     −b s |
         //   | 0      a      b c |  with a = M_l, b = m e, s = sin φ, c = cos φ.
         //   | −b s   b c    J   |
-        let a = d.lateral_mass;
+        // Solution: φ̈ = (f_φ + b (s f_x − c f_y)/a) / (J − b²/a), then a_x, a_y.
+        let inv_a = d.inv_lateral_mass;
         let b = d.me;
-        let phi_ddot = (fphi + b * (sin_phi * fx - cos_phi * fy) / a) / (d.j_phi - b * b / a);
-        let ax = (fx + b * sin_phi * phi_ddot) / a;
-        let ay = (fy - b * cos_phi * phi_ddot) / a;
+        let phi_ddot = (fphi + b * (sin_phi * fx - cos_phi * fy) * inv_a) * d.inv_reduced_j_phi;
+        let ax = (fx + b * sin_phi * phi_ddot) * inv_a;
+        let ay = (fy - b * cos_phi * phi_ddot) * inv_a;
 
         State {
             x: s.vx,
@@ -149,7 +150,7 @@ impl Model {
             vx: ax,
             vy: ay,
             phi_dot: phi_ddot,
-            theta_dot: ftheta / self.params.j_td,
+            theta_dot: ftheta * d.inv_j_td,
             xi: d.omega - s.theta_dot,
         }
     }
