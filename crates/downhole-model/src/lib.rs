@@ -19,8 +19,8 @@
 //!   side is β = wrap(ψ + 90°) in (−180°, 180°]. A rotor rolling on the wall without slip
 //!   whirls backward (against the spin) and climbs the wall on the β < 0 side.
 //! - **Signs**: torques on the BHA are positive in the drilling direction, except
-//!   [`Sample::bit_torque`], which is the magnitude of the torque *resisting* rotation
-//!   (positive while drilling), as drillers read it. [`Sample::wall_torque`] is the wall
+//!   [`Sample::bit_torque`], which is the torque *resisting* rotation as drillers read it:
+//!   positive while the bit turns forward, negative in the rare instants it turns backward. [`Sample::wall_torque`] is the wall
 //!   friction torque on the BHA (negative while the collar turns forward on the wall).
 //! - **State**: `s = (x, y, φ, θ, vx, vy, φ̇, θ̇, ξ)` ([`State`]); default initial state all
 //!   zeros.
@@ -79,7 +79,7 @@ pub use integrator::rk4_step;
 pub use metrics::{
     BIT_STICK_THRESHOLD, LateralState, Metrics, MetricsWindow, ROLL_SLIP_THRESHOLD, TorsionalState,
 };
-pub use params::{NameBuf, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, spec};
+pub use params::{NameBuf, Num, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, spec};
 pub use phase::{
     IMPACT_FORCE_RATIO, IMPACT_HOLD_S, IMPACT_MIN_FLIGHT_S, MotionPhase, PhaseTracker,
     SLIP_BACK_MIN_SPEED,

@@ -332,3 +332,113 @@ impl Metrics {
         TorsionalState::classify(self)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::Sample;
+    use crate::state::State;
+
+    fn sample(psi: f64, contact: bool, slip: f64, phi_dot: f64) -> Sample {
+        let mut beta = psi + PI / 2.0;
+        if beta > PI {
+            beta -= 2.0 * PI;
+        }
+        Sample {
+            psi,
+            beta,
+            normal_force: if contact { 100.0 } else { 0.0 },
+            slip_velocity: slip,
+            state: State { phi_dot, ..State::default() },
+            ..Sample::default()
+        }
+    }
+
+    #[test]
+    fn whirl_is_unwrapped_across_the_branch_cut_and_signed_with_the_spin() {
+        let mut w = MetricsWindow::new(1000);
+        // Two and a half turns backward (ψ decreasing) while spinning forward.
+        for i in 0..=500 {
+            let psi = -(i as f64) * (2.5 * 2.0 * PI / 500.0);
+            let wrapped = psi - 2.0 * PI * ((psi + PI) / (2.0 * PI)).floor();
+            w.push(&sample(wrapped, true, 0.1, 5.0));
+        }
+        let m = w.metrics();
+        assert!((m.whirl_revs + 2.5).abs() < 1e-9, "{m:?}");
+        assert_eq!(m.lateral_state(), LateralState::BackwardWhirl);
+    }
+
+    #[test]
+    fn fan_percentiles_and_fractions() {
+        let mut w = MetricsWindow::new(10_000);
+        // β uniform over −40°..0° on the wall, half of the samples rolling.
+        for i in 0..=1000 {
+            let beta_deg = -40.0 + 40.0 * i as f64 / 1000.0;
+            let psi = (beta_deg - 90.0).to_radians();
+            w.push(&sample(psi, true, if i % 2 == 0 { 0.0 } else { 0.5 }, 1.0));
+        }
+        let m = w.metrics();
+        assert!((m.fan_span_deg - 0.96 * 40.0).abs() < 0.1, "{m:?}");
+        assert!((m.fan_center_deg + 20.0).abs() < 0.1, "{m:?}");
+        assert!((m.roll_fraction - 0.5).abs() < 0.01, "{m:?}");
+        assert_eq!(m.contact_fraction, 1.0);
+        assert_eq!(m.lateral_state(), LateralState::StickSlip);
+        assert_eq!(m.torsional_state(), TorsionalState::Smooth);
+    }
+
+    #[test]
+    fn ring_buffer_keeps_only_the_newest_samples() {
+        let mut w = MetricsWindow::new(100);
+        for _ in 0..100 {
+            w.push(&sample(-PI / 2.0, true, 0.0, 0.0));
+        }
+        for _ in 0..100 {
+            w.push(&sample(0.0, false, 0.0, 4.0));
+        }
+        let m = w.metrics();
+        assert_eq!(w.len(), 100);
+        assert_eq!(m.contact_fraction, 0.0);
+        assert_eq!(m.bit_stick_fraction, 0.0);
+        assert_eq!(m.lateral_state(), LateralState::PureRotation);
+    }
+
+    #[test]
+    fn classifier_follows_model_md_rules() {
+        let base = Metrics { contact_fraction: 1.0, fan_span_deg: 30.0, ..Metrics::default() };
+        let c = |m: Metrics| LateralState::classify(&m);
+        assert_eq!(c(Metrics { contact_fraction: 0.005, ..base }), LateralState::PureRotation);
+        assert_eq!(c(Metrics { whirl_revs: 1.5, ..base }), LateralState::ForwardWhirl);
+        assert_eq!(c(Metrics { whirl_revs: -1.0, ..base }), LateralState::BackwardWhirl);
+        assert_eq!(c(Metrics { contact_fraction: 0.5, ..base }), LateralState::Tumbling);
+        assert_eq!(
+            c(Metrics { fan_span_deg: 120.0, roll_fraction: 0.5, ..base }),
+            LateralState::Tumbling
+        );
+        assert_eq!(c(Metrics { roll_fraction: 0.5, ..base }), LateralState::StickSlip);
+        assert_eq!(c(Metrics { roll_fraction: 0.99, ..base }), LateralState::Creeping);
+        assert_eq!(c(Metrics { roll_fraction: 0.01, ..base }), LateralState::Sliding);
+        let t = |m: Metrics| TorsionalState::classify(&m);
+        assert_eq!(t(Metrics { bit_stick_fraction: 0.01, ..base }), TorsionalState::BitStickSlip);
+        assert_eq!(t(Metrics { ssi: 0.1, ..base }), TorsionalState::Smooth);
+        assert_eq!(t(Metrics { ssi: 0.5, ..base }), TorsionalState::TorsionalOscillation);
+    }
+
+    #[test]
+    fn labels_are_spelled_as_in_model_md() {
+        let lat: Vec<_> = LateralState::ALL.iter().map(|s| s.as_str()).collect();
+        assert_eq!(
+            lat,
+            [
+                "pure rotation",
+                "forward whirl",
+                "backward whirl",
+                "tumbling",
+                "stick-slip",
+                "creeping",
+                "sliding"
+            ]
+        );
+        let tor: Vec<_> = TorsionalState::ALL.iter().map(|s| s.as_str()).collect();
+        assert_eq!(tor, ["bit stick-slip", "smooth", "torsional oscillation"]);
+    }
+}

@@ -155,6 +155,23 @@ impl fmt::Debug for NameBuf {
     }
 }
 
+/// A number as a person would type it: plain for ordinary magnitudes, scientific notation for
+/// very small or very large ones (`1e-6`, `2.1e11`).
+#[derive(Clone, Copy, Debug)]
+pub struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        let a = v.abs();
+        if v.is_finite() && a != 0.0 && !(1e-3..1e6).contains(&a) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
+    }
+}
+
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
@@ -165,11 +182,17 @@ impl fmt::Display for ParamError {
             ),
             Self::OutOfRange { name, value, min, max, unit } => write!(
                 f,
-                "parameter '{name}' = {value} is outside the allowed range {min} to {max} {unit}"
+                "parameter '{name}' = {} is outside the allowed range {} to {} {unit}",
+                Num(*value),
+                Num(*min),
+                Num(*max)
             ),
-            Self::Inconsistent { name, value, rule, other } => {
-                write!(f, "parameter '{name}' = {value} is not allowed: needs {rule} (= {other})")
-            }
+            Self::Inconsistent { name, value, rule, other } => write!(
+                f,
+                "parameter '{name}' = {} is not allowed: needs {rule} (= {})",
+                Num(*value),
+                Num(*other)
+            ),
         }
     }
 }
@@ -387,6 +410,15 @@ mod tests {
         assert!(matches!(p.set("nope", 1.0), Err(ParamError::Unknown { .. })));
         p.set("rpm", 120.0).unwrap();
         assert_eq!(p.rpm, 120.0);
+    }
+
+    #[test]
+    fn error_text_names_key_value_and_range() {
+        let mut p = Params::default();
+        let e = p.set("dt", 0.5).unwrap_err().to_string();
+        assert_eq!(e, "parameter 'dt' = 0.5 is outside the allowed range 1e-6 to 0.001 s");
+        let e = p.set("youngs", f64::NAN).unwrap_err().to_string();
+        assert_eq!(e, "parameter 'youngs' = NaN is outside the allowed range 1e10 to 5e11 Pa");
     }
 
     #[test]
