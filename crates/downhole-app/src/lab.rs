@@ -21,7 +21,7 @@ pub const STEP_S: f64 = 0.01;
 pub const WEAR_SECTORS: usize = 36;
 /// Longest wall-clock frame that is made up for (s): after a stall the simulation
 /// continues instead of racing to catch up.
-pub const MAX_FRAME_S: f64 = 0.1;
+pub const MAX_FRAME_S: f64 = 0.25;
 
 /// One recorded sample: the CSV columns plus what the views need.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -407,7 +407,7 @@ mod tests {
         assert!(a.budget_hit && a.steps == 10, "{a:?}");
         // Huge stalls are clamped.
         let a = lab.advance(100.0, &|| false);
-        assert_eq!(a.steps, 1000);
+        assert_eq!(a.steps, 2500);
     }
 
     #[test]
