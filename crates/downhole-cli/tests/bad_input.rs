@@ -43,7 +43,7 @@ fn bad_parameter_values() {
     rejects_run(&["--rpm", "999"], &["'rpm'", "999", "0 to 300 rpm"]);
     rejects_run(&["--alpha", "-5"], &["'alpha_deg'", "-5", "0 to 90 deg"]);
     rejects_run(&["--wob", "500"], &["'wob_kn'", "500", "0 to 400 kN"]);
-    rejects_run(&["--set", "dt=1"], &["'dt'", "0.000001 to 0.001 s"]);
+    rejects_run(&["--set", "dt=1"], &["'dt'", "1e-6 to 0.001 s"]);
     rejects_run(&["--set", "bogus=1"], &["'bogus'", "known parameters", "alpha_deg"]);
     rejects_run(&["--set", "rpm"], &["'rpm'", "NAME=VALUE"]);
     rejects_run(&["--set", "hole_d=0.15"], &["collar_od", "hole_d", "0.15"]);
