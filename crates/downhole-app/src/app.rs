@@ -71,6 +71,7 @@ pub struct DownholeApp {
     pub action_note: String,
     fixed_steps: Option<u64>,
     shared: SharedHandle,
+    screenshot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
     last_frame: Option<f64>,
     last_query: String,
     style_applied: Option<(bool, bool)>,
@@ -105,6 +106,7 @@ impl DownholeApp {
             action_note: String::new(),
             fixed_steps: opts.fixed_steps_per_frame,
             shared,
+            screenshot: Default::default(),
             last_frame: None,
             last_query: String::new(),
             style_applied: None,
@@ -619,6 +621,13 @@ impl eframe::App for DownholeApp {
         let t0 = now_s();
         self.drain_commands();
         self.keyboard(ui);
+        let shot = self.screenshot.lock().ok().and_then(|mut s| s.take());
+        if let Some(img) = shot {
+            self.action_note = match crate::platform::encode_png(&img) {
+                Ok(bytes) => crate::platform::save_bytes("downhole-view.png", "image/png", &bytes),
+                Err(e) => format!("could not encode the PNG: {e}"),
+            };
+        }
         self.step_physics();
         let t_ui = now_s();
         self.apply_style(&ui.ctx().clone());

@@ -31,12 +31,46 @@ pub fn save_text(name: &str, text: &str) -> String {
 /// Save text to a file (web: a download). Returns a note for the user.
 #[cfg(target_arch = "wasm32")]
 pub fn save_text(name: &str, text: &str) -> String {
+    download(name, "text/csv", &js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text)))
+}
+
+/// Encode an RGBA screenshot as PNG.
+pub fn encode_png(img: &egui::ColorImage) -> Result<Vec<u8>, String> {
+    let [w, h] = img.size;
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, w as u32, h as u32);
+        enc.set_color(png::ColorType::Rgba);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc.write_header().map_err(|e| e.to_string())?;
+        writer.write_image_data(img.as_raw()).map_err(|e| e.to_string())?;
+    }
+    Ok(out)
+}
+
+/// Save binary data to a file (native: the working directory). Returns a note for the user.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn save_bytes(name: &str, _mime: &str, bytes: &[u8]) -> String {
+    match std::fs::write(name, bytes) {
+        Ok(()) => format!("saved {name} ({} bytes)", bytes.len()),
+        Err(e) => format!("could not save {name}: {e}"),
+    }
+}
+
+/// Save binary data to a file (web: a download). Returns a note for the user.
+#[cfg(target_arch = "wasm32")]
+pub fn save_bytes(name: &str, mime: &str, bytes: &[u8]) -> String {
+    let arr = js_sys::Uint8Array::from(bytes);
+    download(name, mime, &js_sys::Array::of1(&arr))
+}
+
+#[cfg(target_arch = "wasm32")]
+fn download(name: &str, mime: &str, parts: &js_sys::Array) -> String {
     use wasm_bindgen::JsCast;
     let go = || -> Option<()> {
-        let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
         let bag = web_sys::BlobPropertyBag::new();
-        bag.set_type("text/csv");
-        let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &bag).ok()?;
+        bag.set_type(mime);
+        let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(parts, &bag).ok()?;
         let url = web_sys::Url::create_object_url_with_blob(&blob).ok()?;
         let doc = web_sys::window()?.document()?;
         let a: web_sys::HtmlAnchorElement = doc.create_element("a").ok()?.dyn_into().ok()?;

@@ -175,3 +175,26 @@ fn snapshot_horizontal_preset() {
 fn snapshot_vertical_preset() {
     snapshot_after("?preset=vertical", "vertical", 6.0);
 }
+
+#[test]
+fn a_narrow_screen_reflows_into_one_column() {
+    let mut h = Harness::builder().with_size([420.0, 900.0]).wgpu().build_eframe(move |cc| {
+        DownholeApp::new(
+            &cc.egui_ctx,
+            AppOptions {
+                query: "?preset=build30".to_owned(),
+                fixed_steps_per_frame: Some(STEPS),
+                shared: None,
+            },
+        )
+    });
+    h.run_steps(100);
+    h.state_mut().lab.paused = true;
+    h.run_steps(3);
+    // Every control is still there and works.
+    h.get_by_role_and_label(Role::Slider, "Rotary speed").set_value_accesskit(90.0);
+    h.run_steps(2);
+    assert_eq!(h.state().lab.params().rpm, 90.0);
+    assert!(h.query_by_label_contains("STATE:").is_some());
+    h.snapshot("narrow");
+}
