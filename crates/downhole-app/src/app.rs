@@ -33,6 +33,9 @@ pub struct AppOptions {
     pub fixed_steps_per_frame: Option<u64>,
     /// Shared state for an outside API (created when `None`).
     pub shared: Option<SharedHandle>,
+    /// Where exports are written natively (default: the working directory); the web
+    /// version downloads them instead.
+    pub export_dir: Option<std::path::PathBuf>,
 }
 
 /// The app.
@@ -70,6 +73,7 @@ pub struct DownholeApp {
     /// Last status line of an action (export, share).
     pub action_note: String,
     fixed_steps: Option<u64>,
+    export_dir: std::path::PathBuf,
     shared: SharedHandle,
     screenshot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
     last_frame: Option<f64>,
@@ -105,6 +109,7 @@ impl DownholeApp {
             ui_ms: 0.0,
             action_note: String::new(),
             fixed_steps: opts.fixed_steps_per_frame,
+            export_dir: opts.export_dir.unwrap_or_else(|| std::path::PathBuf::from(".")),
             shared,
             screenshot: Default::default(),
             last_frame: None,
@@ -304,10 +309,33 @@ impl DownholeApp {
                 ui.ctx().copy_text(url.clone());
                 self.action_note = format!("copied: {url}");
             }
-            if ui.button("Export CSV").on_hover_text("The recorded trace (last 40 s)").clicked() {
-                self.action_note =
-                    crate::platform::save_text("downhole-trace.csv", &self.lab.trace_csv());
-            }
+            ui.menu_button("Export", |ui| {
+                if ui
+                    .button("Trace as CSV")
+                    .on_hover_text("The recorded trace (last 40 s)")
+                    .clicked()
+                {
+                    self.action_note = crate::platform::save_text(
+                        &self.export_dir,
+                        "downhole-trace.csv",
+                        &self.lab.trace_csv(),
+                    );
+                    ui.close();
+                }
+                if ui.button("View as PNG").on_hover_text("A picture of the whole screen").clicked()
+                {
+                    let slot = self.screenshot.clone();
+                    let ctx = ui.ctx().clone();
+                    let cb = egui::ScreenshotCallback::new(move |img| {
+                        if let Ok(mut s) = slot.lock() {
+                            *s = Some(img);
+                        }
+                        ctx.request_repaint();
+                    });
+                    ui.ctx().send_viewport_cmd(egui::ViewportCommand::Screenshot(cb));
+                    ui.close();
+                }
+            });
             if self.fixed_steps.is_none() {
                 ui.label(
                     RichText::new(format!(
@@ -624,7 +652,12 @@ impl eframe::App for DownholeApp {
         let shot = self.screenshot.lock().ok().and_then(|mut s| s.take());
         if let Some(img) = shot {
             self.action_note = match crate::platform::encode_png(&img) {
-                Ok(bytes) => crate::platform::save_bytes("downhole-view.png", "image/png", &bytes),
+                Ok(bytes) => crate::platform::save_bytes(
+                    &self.export_dir,
+                    "downhole-view.png",
+                    "image/png",
+                    &bytes,
+                ),
                 Err(e) => format!("could not encode the PNG: {e}"),
             };
         }

@@ -19,10 +19,12 @@ pub fn share_url(q: &str) -> String {
     format!("{base}?{q}")
 }
 
-/// Save text to a file (native: the working directory). Returns a note for the user.
+/// Save text to a file (native: in `dir`). Returns a note for the user.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn save_text(name: &str, text: &str) -> String {
-    match std::fs::write(name, text) {
+pub fn save_text(dir: &std::path::Path, name: &str, text: &str) -> String {
+    let name = dir.join(name);
+    let name = name.display();
+    match std::fs::write(name.to_string(), text) {
         Ok(()) => format!("saved {name} ({} bytes)", text.len()),
         Err(e) => format!("could not save {name}: {e}"),
     }
@@ -30,7 +32,7 @@ pub fn save_text(name: &str, text: &str) -> String {
 
 /// Save text to a file (web: a download). Returns a note for the user.
 #[cfg(target_arch = "wasm32")]
-pub fn save_text(name: &str, text: &str) -> String {
+pub fn save_text(_dir: &std::path::Path, name: &str, text: &str) -> String {
     download(name, "text/csv", &js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text)))
 }
 
@@ -48,10 +50,12 @@ pub fn encode_png(img: &egui::ColorImage) -> Result<Vec<u8>, String> {
     Ok(out)
 }
 
-/// Save binary data to a file (native: the working directory). Returns a note for the user.
+/// Save binary data to a file (native: in `dir`). Returns a note for the user.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn save_bytes(name: &str, _mime: &str, bytes: &[u8]) -> String {
-    match std::fs::write(name, bytes) {
+pub fn save_bytes(dir: &std::path::Path, name: &str, _mime: &str, bytes: &[u8]) -> String {
+    let name = dir.join(name);
+    let name = name.display();
+    match std::fs::write(name.to_string(), bytes) {
         Ok(()) => format!("saved {name} ({} bytes)", bytes.len()),
         Err(e) => format!("could not save {name}: {e}"),
     }
@@ -59,7 +63,7 @@ pub fn save_bytes(name: &str, _mime: &str, bytes: &[u8]) -> String {
 
 /// Save binary data to a file (web: a download). Returns a note for the user.
 #[cfg(target_arch = "wasm32")]
-pub fn save_bytes(name: &str, mime: &str, bytes: &[u8]) -> String {
+pub fn save_bytes(_dir: &std::path::Path, name: &str, mime: &str, bytes: &[u8]) -> String {
     let arr = js_sys::Uint8Array::from(bytes);
     download(name, mime, &js_sys::Array::of1(&arr))
 }

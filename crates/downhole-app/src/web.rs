@@ -107,7 +107,7 @@ pub fn start() {
                 canvas,
                 eframe::WebOptions::default(),
                 Box::new(move |cc| {
-                    let opts = AppOptions { query, fixed_steps_per_frame: None, shared: Some(sh) };
+                    let opts = AppOptions { query, shared: Some(sh), ..Default::default() };
                     Ok(Box::new(DownholeApp::new(&cc.egui_ctx, opts)))
                 }),
             )

@@ -17,7 +17,7 @@ fn harness(query: &str) -> Harness<'static, DownholeApp> {
             AppOptions {
                 query: query.to_owned(),
                 fixed_steps_per_frame: Some(STEPS),
-                shared: None,
+                ..Default::default()
             },
         )
     })
@@ -154,7 +154,7 @@ fn snapshot_after(query: &str, name: &str, seconds: f64) {
             AppOptions {
                 query: query.to_owned(),
                 fixed_steps_per_frame: Some(STEPS),
-                shared: None,
+                ..Default::default()
             },
         )
     });
@@ -184,7 +184,7 @@ fn a_narrow_screen_reflows_into_one_column() {
             AppOptions {
                 query: "?preset=build30".to_owned(),
                 fixed_steps_per_frame: Some(STEPS),
-                shared: None,
+                ..Default::default()
             },
         )
     });
@@ -197,4 +197,31 @@ fn a_narrow_screen_reflows_into_one_column() {
     assert_eq!(h.state().lab.params().rpm, 90.0);
     assert!(h.query_by_label_contains("STATE:").is_some());
     h.snapshot("narrow");
+}
+
+#[test]
+fn export_menu_writes_csv_and_png() {
+    let dir = std::env::temp_dir().join(format!("downhole-export-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::env::set_current_dir(&dir).unwrap();
+    let mut h = Harness::builder().with_size([1280.0, 720.0]).wgpu().build_eframe(move |cc| {
+        DownholeApp::new(
+            &cc.egui_ctx,
+            AppOptions { fixed_steps_per_frame: Some(STEPS), ..Default::default() },
+        )
+    });
+    h.run_steps(10);
+    h.get_by_label("Export").click();
+    h.run_steps(2);
+    h.get_by_label("Trace as CSV").click();
+    h.run_steps(2);
+    let csv = std::fs::read_to_string(dir.join("downhole-trace.csv")).unwrap();
+    assert!(csv.starts_with("t,x,y,phi,theta,vx,vy,phi_dot,theta_dot,xi,normal_force"));
+    assert!(csv.lines().count() > 50);
+    h.get_by_label("Export").click();
+    h.run_steps(2);
+    h.get_by_label("View as PNG").click();
+    h.run_steps(5);
+    let png = std::fs::read(dir.join("downhole-view.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
 }
