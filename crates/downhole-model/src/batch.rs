@@ -4,12 +4,14 @@
 //! This is what the CLI's `run` and `sweep` and the integration tests use, so they all agree
 //! on where the metrics window starts and how often it is sampled.
 
-use crate::dynamics::Sample;
+use crate::adaptive::Dopri5;
+use crate::dynamics::{Model, Sample};
 use crate::math::round;
 use crate::metrics::{LateralState, Metrics, MetricsWindow, TorsionalState};
 use crate::params::{ParamError, Params};
 use crate::phase::{MotionPhase, PhaseTracker};
 use crate::simulation::Simulation;
+use crate::state::{STATE_LEN, State};
 use core::fmt;
 
 /// Interval between samples fed to the metrics window of a batch run (s).
@@ -60,7 +62,7 @@ pub struct RunSummary {
     pub lateral_state: LateralState,
     /// Torsional state over the second half.
     pub torsional_state: TorsionalState,
-    /// Steps integrated.
+    /// Output steps of size dt covered (duration / dt).
     pub steps: u64,
     /// Simulated duration (s).
     pub duration_s: f64,
@@ -69,6 +71,12 @@ pub struct RunSummary {
     pub phase_counts: [u64; 5],
     /// Largest penetration into the wall over the run (m).
     pub max_penetration: f64,
+    /// Right-hand-side evaluations (4 per RK4 step).
+    pub rhs_evaluations: u64,
+    /// Integrator steps accepted (equal to `steps` for RK4).
+    pub accepted_steps: u64,
+    /// Adaptive step attempts rejected by the error control (0 for RK4).
+    pub rejected_steps: u64,
 }
 
 /// Check a sample for numerical failure: a non-finite state, or a penetration deeper than the
@@ -85,12 +93,99 @@ pub fn health_check(s: &Sample, clearance: f64) -> Result<(), &'static str> {
     Ok(())
 }
 
-/// Integrate `params` from the default initial state for `duration_s`, calling `on_row` with
-/// the sample at t = 0 and after every `every` steps. Returns the second-half summary.
+/// Which integrator a batch run uses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Integrator {
+    /// Classical RK4 at the fixed step `dt` (the reference).
+    Rk4,
+    /// Dormand–Prince 5(4) with error control at relative tolerance `rtol`; samples are taken
+    /// from its dense output at the same times as RK4's (multiples of `dt`).
+    Adaptive {
+        /// Relative tolerance (absolute tolerances are `rtol` times the component scales
+        /// of [`adaptive_atol`]).
+        rtol: f64,
+    },
+}
+
+impl Integrator {
+    /// Allowed range of `rtol`.
+    pub const RTOL_RANGE: (f64, f64) = (1e-10, 1e-2);
+
+    /// Name for output: `rk4` or `adaptive`.
+    pub const fn name(&self) -> &'static str {
+        match self {
+            Self::Rk4 => "rk4",
+            Self::Adaptive { .. } => "adaptive",
+        }
+    }
+}
+
+/// Absolute tolerances of the adaptive integrator: `rtol` times a scale per state component
+/// (the clearance for x, y; 1 rad for angles; 0.1 m/s for lateral speeds; 1 rad/s for
+/// rotary speeds).
+pub fn adaptive_atol(rtol: f64, clearance: f64) -> [f64; STATE_LEN] {
+    let s = [clearance, clearance, 1.0, 1.0, 0.1, 0.1, 1.0, 1.0, 1.0];
+    s.map(|x| x * rtol)
+}
+
+/// Largest adaptive step (s): short enough not to step over a brief wall contact.
+pub const ADAPTIVE_MAX_STEP_S: f64 = 2e-3;
+
+/// Integrate `params` from the default initial state for `duration_s` with fixed-step RK4,
+/// calling `on_row` with the sample at t = 0 and after every `every` steps. Returns the
+/// second-half summary.
 pub fn run<F: FnMut(&Sample)>(
     params: &Params,
     duration_s: f64,
     every: u64,
+    on_row: F,
+) -> Result<RunSummary, RunError> {
+    run_with(params, duration_s, every, Integrator::Rk4, on_row)
+}
+
+/// Advances the state to given step indices n (time n·dt) with either integrator.
+enum Driver<'a> {
+    Fixed { sim: Simulation, n: u64 },
+    Adaptive { model: &'a Model, stepper: Dopri5, dt: f64 },
+}
+
+impl Driver<'_> {
+    fn advance_to(&mut self, n: u64) -> Result<State, &'static str> {
+        match self {
+            Self::Fixed { sim, n: done } => {
+                sim.step_n(n - *done);
+                *done = n;
+                Ok(*sim.state())
+            }
+            Self::Adaptive { model, stepper, dt } => {
+                let t = n as f64 * *dt;
+                let f = |s: &State| model.rhs(s);
+                while stepper.t() < t {
+                    stepper.step(&f)?;
+                }
+                Ok(stepper.interpolate(t))
+            }
+        }
+    }
+
+    fn rhs_evaluations(&self) -> (u64, u64, u64) {
+        match self {
+            Self::Fixed { n, .. } => (4 * n, *n, 0),
+            Self::Adaptive { stepper, .. } => {
+                let s = stepper.stats();
+                (s.rhs_evaluations, s.accepted, s.rejected)
+            }
+        }
+    }
+}
+
+/// [`run`] with a choice of integrator. Rows and metrics samples are taken at the same
+/// times, t = k · every · dt, whatever the integrator.
+pub fn run_with<F: FnMut(&Sample)>(
+    params: &Params,
+    duration_s: f64,
+    every: u64,
+    integrator: Integrator,
     mut on_row: F,
 ) -> Result<RunSummary, RunError> {
     if !(duration_s.is_finite() && duration_s > 0.0 && duration_s <= 1e6) {
@@ -99,28 +194,48 @@ pub fn run<F: FnMut(&Sample)>(
     if every == 0 {
         return Err(RunError::BadOptions("the output interval `every` must be at least 1 step"));
     }
-    let mut sim = Simulation::new(*params)?;
+    if let Integrator::Adaptive { rtol } = integrator {
+        let (lo, hi) = Integrator::RTOL_RANGE;
+        if !(rtol.is_finite() && (lo..=hi).contains(&rtol)) {
+            return Err(RunError::BadOptions("rtol must be in the range 1e-10 to 1e-2"));
+        }
+    }
+    params.validate()?;
+    let model = Model::new(params);
     let dt = params.dt;
     let steps = round(duration_s / dt) as u64;
     let half = steps / 2;
     let metrics_every = (round(METRICS_INTERVAL_S / dt) as u64).max(1);
     let window_len = ((steps - half) / metrics_every + 1) as usize;
     let mut window = MetricsWindow::new(window_len);
-    let clearance = sim.model().derived.clearance;
-    let mut tracker = PhaseTracker::new(sim.model().derived.gravity_load);
+    let clearance = model.derived.clearance;
+    let mut tracker = PhaseTracker::new(model.derived.gravity_load);
     let mut phase_counts = [0u64; 5];
     let mut max_penetration = f64::NEG_INFINITY;
 
-    on_row(&sim.sample());
+    let start = State::default();
+    let mut driver = match integrator {
+        Integrator::Rk4 => Driver::Fixed { sim: Simulation::with_state(*params, start)?, n: 0 },
+        Integrator::Adaptive { rtol } => {
+            let f = |s: &State| model.rhs(s);
+            let atol = adaptive_atol(rtol, clearance);
+            let stepper = Dopri5::new(&f, 0.0, start, rtol, atol, ADAPTIVE_MAX_STEP_S);
+            Driver::Adaptive { model: &model, stepper, dt }
+        }
+    };
+
+    on_row(&model.observe(0.0, &start));
     let mut done = 0u64;
     while done < steps {
         // Advance to the next step where something has to look at the state.
         let next_row = (done / every + 1) * every;
         let next_metric = (done / metrics_every + 1) * metrics_every;
         let next = next_row.min(next_metric).min(steps);
-        sim.step_n(next - done);
+        let state = driver
+            .advance_to(next)
+            .map_err(|reason| RunError::Diverged { t: next as f64 * dt, reason })?;
         done = next;
-        let s = sim.sample();
+        let s = model.observe(done as f64 * dt, &state);
         if done.is_multiple_of(metrics_every) || done == steps {
             health_check(&s, clearance).map_err(|reason| RunError::Diverged { t: s.t, reason })?;
             max_penetration = max_penetration.max(s.penetration);
@@ -135,6 +250,7 @@ pub fn run<F: FnMut(&Sample)>(
         }
     }
     let metrics = window.metrics();
+    let (rhs_evaluations, accepted_steps, rejected_steps) = driver.rhs_evaluations();
     Ok(RunSummary {
         metrics,
         lateral_state: metrics.lateral_state(),
@@ -143,5 +259,8 @@ pub fn run<F: FnMut(&Sample)>(
         duration_s: steps as f64 * dt,
         phase_counts,
         max_penetration,
+        rhs_evaluations,
+        accepted_steps,
+        rejected_steps,
     })
 }

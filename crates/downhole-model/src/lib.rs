@@ -53,6 +53,7 @@
 
 extern crate alloc;
 
+mod adaptive;
 mod batch;
 mod bit;
 mod contact;
@@ -69,7 +70,11 @@ mod simulation;
 mod state;
 mod top_drive;
 
-pub use batch::{METRICS_INTERVAL_S, RunError, RunSummary, health_check, run};
+pub use adaptive::{AdaptiveStats, Dopri5};
+pub use batch::{
+    ADAPTIVE_MAX_STEP_S, Integrator, METRICS_INTERVAL_S, RunError, RunSummary, adaptive_atol,
+    health_check, run, run_with,
+};
 pub use bit::BitLaw;
 pub use contact::{WallContact, WallLaw};
 pub use derived::{Derived, G};

@@ -37,6 +37,10 @@ mod backend {
     pub fn round(x: f64) -> f64 {
         libm::round(x)
     }
+    #[inline(always)]
+    pub fn ln(x: f64) -> f64 {
+        libm::log(x)
+    }
 }
 
 #[cfg(not(feature = "libm"))]
@@ -69,9 +73,13 @@ mod backend {
     pub fn round(x: f64) -> f64 {
         x.round()
     }
+    #[inline(always)]
+    pub fn ln(x: f64) -> f64 {
+        x.ln()
+    }
 }
 
-pub(crate) use backend::{atan2, exp, floor, round, sin_cos, sqrt, tanh};
+pub(crate) use backend::{atan2, exp, floor, ln, round, sin_cos, sqrt, tanh};
 
 /// `tanh(x)` that skips the transcendental where it is exactly ±1 in f64 (|x| > 19.1).
 #[inline(always)]

@@ -1,0 +1,304 @@
+//! Adaptive Dormand–Prince 5(4) integrator with FSAL, a PI step-size controller and a
+//! fourth-order dense output: the fast option for sweeps and maps. The fixed-step RK4 in
+//! [`crate::rk4_step`] stays the reference.
+//!
+//! Coefficients: Dormand & Prince (1980); error weights and the continuous extension as in
+//! Hairer, Nørsett & Wanner, *Solving ODEs I*, and scipy's `RK45`.
+
+use crate::math::sqrt;
+use crate::state::{STATE_LEN, State};
+
+/// Stage nodes (the model is autonomous, so they only enter the tableau check).
+#[cfg(test)]
+const C: [f64; 6] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0];
+const A: [[f64; 5]; 6] = [
+    [0.0, 0.0, 0.0, 0.0, 0.0],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0],
+];
+const B: [f64; 6] =
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0];
+/// Difference between the 5th- and 4th-order weights (7 stages, the last is FSAL).
+const E: [f64; 7] = [
+    -71.0 / 57600.0,
+    0.0,
+    71.0 / 16695.0,
+    -71.0 / 1920.0,
+    17253.0 / 339200.0,
+    -22.0 / 525.0,
+    1.0 / 40.0,
+];
+/// Dense output: y(t0 + θh) = y0 + h Σ_i k_i (P_i · [θ, θ², θ³, θ⁴]).
+const P: [[f64; 4]; 7] = [
+    [
+        1.0,
+        -8048581381.0 / 2820520608.0,
+        8663915743.0 / 2820520608.0,
+        -12715105075.0 / 11282082432.0,
+    ],
+    [0.0, 0.0, 0.0, 0.0],
+    [
+        0.0,
+        131558114200.0 / 32700410799.0,
+        -68118460800.0 / 10900136933.0,
+        87487479700.0 / 32700410799.0,
+    ],
+    [0.0, -1754552775.0 / 470086768.0, 14199869525.0 / 1410260304.0, -10690763975.0 / 1880347072.0],
+    [
+        0.0,
+        127303824393.0 / 49829197408.0,
+        -318862633887.0 / 49829197408.0,
+        701980252875.0 / 199316789632.0,
+    ],
+    [0.0, -282668133.0 / 205662961.0, 2019193451.0 / 616988883.0, -1453857185.0 / 822651844.0],
+    [0.0, 40617522.0 / 29380423.0, -110615467.0 / 29380423.0, 69997945.0 / 29380423.0],
+];
+
+const SAFETY: f64 = 0.9;
+const MIN_FACTOR: f64 = 0.2;
+const MAX_FACTOR: f64 = 5.0;
+/// PI controller exponents (Hairer's DOPRI5: β = 0.04, α = 0.2 − 0.75 β).
+const ALPHA: f64 = 0.17;
+const BETA: f64 = 0.04;
+
+/// Step counters of an adaptive integration.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct AdaptiveStats {
+    /// Accepted steps.
+    pub accepted: u64,
+    /// Rejected step attempts.
+    pub rejected: u64,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u64,
+}
+
+/// Dormand–Prince 5(4) stepper for `ṡ = f(s)` with per-component tolerances
+/// `atol_i + rtol · |s_i|` in an RMS norm.
+#[derive(Clone, Debug)]
+pub struct Dopri5 {
+    rtol: f64,
+    atol: [f64; STATE_LEN],
+    h: f64,
+    h_max: f64,
+    t: f64,
+    y: State,
+    /// f(y) at the current point (first stage of the next step, FSAL).
+    f: State,
+    err_prev: f64,
+    /// The last accepted step, for dense output: start time, size, start state, stages.
+    seg_t0: f64,
+    seg_h: f64,
+    seg_y0: State,
+    seg_k: [State; 7],
+    stats: AdaptiveStats,
+}
+
+impl Dopri5 {
+    /// Start at `(t0, y0)`. `atol` is the absolute tolerance of each state component,
+    /// `h_max` the largest step allowed (s).
+    pub fn new<F: Fn(&State) -> State>(
+        f: &F,
+        t0: f64,
+        y0: State,
+        rtol: f64,
+        atol: [f64; STATE_LEN],
+        h_max: f64,
+    ) -> Self {
+        let f0 = f(&y0);
+        Self {
+            rtol,
+            atol,
+            h: initial_step(&y0, &f0, rtol, &atol).min(h_max),
+            h_max,
+            t: t0,
+            y: y0,
+            f: f0,
+            err_prev: 1e-4,
+            seg_t0: t0,
+            seg_h: 0.0,
+            seg_y0: y0,
+            seg_k: [f0; 7],
+            stats: AdaptiveStats { rhs_evaluations: 1, ..AdaptiveStats::default() },
+        }
+    }
+
+    /// Current time.
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// Current state.
+    pub fn state(&self) -> &State {
+        &self.y
+    }
+
+    /// Counters so far.
+    pub fn stats(&self) -> AdaptiveStats {
+        self.stats
+    }
+
+    /// Take one accepted step (rejecting and retrying as needed). Fails if the step size
+    /// underflows or the state stops being finite.
+    pub fn step<F: Fn(&State) -> State>(&mut self, f: &F) -> Result<(), &'static str> {
+        let y0 = self.y;
+        let mut h = self.h;
+        let mut rejected_once = false;
+        loop {
+            if h.is_nan() || h <= 1e-14 * (1.0 + self.t.abs()) {
+                return Err("the adaptive step size underflowed: the problem is too stiff for \
+                            the tolerance (check k_wall, v_reg, w_reg)");
+            }
+            let mut k = [self.f; 7];
+            for i in 1..6 {
+                let mut incr = State::default();
+                for (j, kj) in k.iter().enumerate().take(i) {
+                    if A[i][j] != 0.0 {
+                        incr = incr + A[i][j] * *kj;
+                    }
+                }
+                k[i] = f(&(y0 + h * incr));
+            }
+            let mut incr = State::default();
+            for (i, ki) in k.iter().enumerate().take(6) {
+                if B[i] != 0.0 {
+                    incr = incr + B[i] * *ki;
+                }
+            }
+            let y1 = y0 + h * incr;
+            k[6] = f(&y1);
+            self.stats.rhs_evaluations += 6;
+
+            let mut err_vec = State::default();
+            for (i, ki) in k.iter().enumerate() {
+                if E[i] != 0.0 {
+                    err_vec = err_vec + E[i] * *ki;
+                }
+            }
+            let err = self.error_norm(&(h * err_vec), &y0, &y1);
+            if err.is_finite() && err <= 1.0 && y1.is_finite() {
+                let mut factor = if err == 0.0 {
+                    MAX_FACTOR
+                } else {
+                    SAFETY * pow(err, -ALPHA) * pow(self.err_prev, BETA)
+                };
+                factor = factor.clamp(MIN_FACTOR, MAX_FACTOR);
+                if rejected_once {
+                    factor = factor.min(1.0);
+                }
+                self.seg_t0 = self.t;
+                self.seg_h = h;
+                self.seg_y0 = y0;
+                self.seg_k = k;
+                self.t += h;
+                self.y = y1;
+                self.f = k[6];
+                self.err_prev = err.max(1e-4);
+                self.h = (h * factor).min(self.h_max);
+                self.stats.accepted += 1;
+                return Ok(());
+            }
+            self.stats.rejected += 1;
+            rejected_once = true;
+            let factor = if err.is_finite() {
+                (SAFETY * pow(err, -0.2)).clamp(MIN_FACTOR, 1.0)
+            } else {
+                MIN_FACTOR
+            };
+            h *= factor;
+        }
+    }
+
+    /// Dense output inside the last accepted step, `t` in `[t − h, t]` (4th order).
+    pub fn interpolate(&self, t: f64) -> State {
+        if self.seg_h == 0.0 || t >= self.t {
+            return self.y;
+        }
+        let theta = (t - self.seg_t0) / self.seg_h;
+        let powers = [theta, theta * theta, theta * theta * theta, theta * theta * theta * theta];
+        let mut incr = State::default();
+        for (i, ki) in self.seg_k.iter().enumerate() {
+            let w: f64 = P[i].iter().zip(powers.iter()).map(|(p, q)| p * q).sum();
+            if w != 0.0 {
+                incr = incr + w * *ki;
+            }
+        }
+        self.seg_y0 + self.seg_h * incr
+    }
+
+    fn error_norm(&self, err: &State, y0: &State, y1: &State) -> f64 {
+        let (e, a, b) = (err.to_array(), y0.to_array(), y1.to_array());
+        let mut sum = 0.0;
+        for i in 0..STATE_LEN {
+            let sc = self.atol[i] + self.rtol * a[i].abs().max(b[i].abs());
+            let r = e[i] / sc;
+            sum += r * r;
+        }
+        sqrt(sum / STATE_LEN as f64)
+    }
+}
+
+/// x^y for x > 0 via exp/ln from the float shim.
+fn pow(x: f64, y: f64) -> f64 {
+    crate::math::exp(y * crate::math::ln(x))
+}
+
+/// Hairer's starting-step heuristic, simplified (no second evaluation).
+fn initial_step(y0: &State, f0: &State, rtol: f64, atol: &[f64; STATE_LEN]) -> f64 {
+    let (y, f) = (y0.to_array(), f0.to_array());
+    let (mut d0, mut d1) = (0.0, 0.0);
+    for i in 0..STATE_LEN {
+        let sc = atol[i] + rtol * y[i].abs();
+        d0 += (y[i] / sc) * (y[i] / sc);
+        d1 += (f[i] / sc) * (f[i] / sc);
+    }
+    let (d0, d1) = (sqrt(d0 / STATE_LEN as f64), sqrt(d1 / STATE_LEN as f64));
+    if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tableau_is_consistent() {
+        for (i, row) in A.iter().enumerate() {
+            let s: f64 = row.iter().sum();
+            assert!((s - C[i]).abs() < 1e-14, "row {i}");
+        }
+        assert!((B.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+        assert!(E.iter().sum::<f64>().abs() < 1e-14);
+        // The dense output at θ = 1 is the 5th-order solution.
+        for i in 0..7 {
+            let w: f64 = P[i].iter().sum();
+            let b = if i < 6 { B[i] } else { 0.0 };
+            assert!((w - b).abs() < 1e-12, "stage {i}: {w} vs {b}");
+        }
+    }
+
+    #[test]
+    fn harmonic_oscillator_to_tolerance_with_dense_output() {
+        // x'' = −x as (x, vx); exact x = cos t.
+        let f = |s: &State| State { x: s.vx, vx: -s.x, ..State::default() };
+        let y0 = State { x: 1.0, ..State::default() };
+        let mut d = Dopri5::new(&f, 0.0, y0, 1e-8, [1e-10; STATE_LEN], 1.0);
+        let mut worst: f64 = 0.0;
+        let mut next = 0.05;
+        while d.t() < 10.0 {
+            d.step(&f).unwrap();
+            while next <= d.t() {
+                worst = worst.max((d.interpolate(next).x - libm_cos(next)).abs());
+                next += 0.05;
+            }
+        }
+        assert!(worst < 1e-6, "dense output error {worst}");
+        assert!(d.stats().accepted < 400, "{:?}", d.stats());
+    }
+
+    fn libm_cos(x: f64) -> f64 {
+        crate::math::sin_cos(x).1
+    }
+}
