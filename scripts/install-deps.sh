@@ -23,25 +23,25 @@ command -v cargo >/dev/null 2>&1 || die "cargo not found: install Rust with rust
 # ---- rustup targets -------------------------------------------------------------------------
 sysroot="$(rustc --print sysroot)"
 for target in "${RUST_TARGETS[@]}"; do
-  if [ -d "$sysroot/lib/rustlib/$target/lib" ]; then
+  if [ -d "$sysroot/lib/rustlib/$target/lib" ] && ! assumed_missing "$target"; then
     log "rust target $target: present"
   else
     command -v rustup >/dev/null 2>&1 || die "rust target $target is missing and rustup is not installed"
     log "installing rust target $target (rustup target add)"
-    rustup target add "$target"
+    run rustup target add "$target"
     installed+=("rust target $target")
   fi
 done
 
 # ---- Trunk ----------------------------------------------------------------------------------
 have_trunk="$(trunk --version 2>/dev/null || true)"
-if [ "$have_trunk" = "trunk $TRUNK_VERSION" ]; then
+if [ "$have_trunk" = "trunk $TRUNK_VERSION" ] && ! assumed_missing trunk; then
   log "trunk $TRUNK_VERSION: present"
 else
   log "installing trunk $TRUNK_VERSION (found: ${have_trunk:-none}); about 8 minutes on 2 cores"
   t0=$SECONDS
   # --locked: without it a newer lightningcss alpha is picked and fails to compile.
-  cargo install trunk --version "$TRUNK_VERSION" --locked --force
+  run cargo install trunk --version "$TRUNK_VERSION" --locked --force
   log "trunk installed in $((SECONDS - t0)) s"
   installed+=("trunk $TRUNK_VERSION")
 fi
@@ -52,13 +52,13 @@ if [ -z "$wbg" ]; then
   log "wasm-bindgen: not in Cargo.lock, skipping wasm-bindgen-cli"
 else
   have_wbg="$(wasm-bindgen --version 2>/dev/null || true)"
-  if [ "$have_wbg" = "wasm-bindgen $wbg" ]; then
+  if [ "$have_wbg" = "wasm-bindgen $wbg" ] && ! assumed_missing wasm-bindgen; then
     log "wasm-bindgen-cli $wbg: present (matches Cargo.lock)"
   else
     log "installing wasm-bindgen-cli $wbg to match Cargo.lock (found: ${have_wbg:-none}); about 4 minutes"
     t0=$SECONDS
     # No --locked: one of its locked dependency versions is not served by the registry.
-    cargo install wasm-bindgen-cli --version "$wbg" --force
+    run cargo install wasm-bindgen-cli --version "$wbg" --force
     log "wasm-bindgen-cli installed in $((SECONDS - t0)) s"
     installed+=("wasm-bindgen-cli $wbg")
   fi
@@ -72,7 +72,7 @@ else
 fi
 
 # ---- Debian packages: chromium (e2e tests), mesa-vulkan-drivers (lavapipe for kittest wgpu) --
-deb_installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'; }
+deb_installed() { ! assumed_missing "$1" && dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'; }
 missing_debs=()
 for pkg in "${APT_PACKAGES[@]}"; do
   if deb_installed "$pkg"; then log "debian package $pkg: present"; else missing_debs+=("$pkg"); fi
@@ -91,26 +91,26 @@ if [ "${#missing_debs[@]}" -gt 0 ]; then
   log "Debian packages installed in $((SECONDS - t0)) s"
   installed+=("debian: ${missing_debs[*]}")
 fi
-[ -x "$CHROMIUM_BIN" ] || die "$CHROMIUM_BIN not found after installing chromium"
+[ "$DRY_RUN" = 1 ] || [ -x "$CHROMIUM_BIN" ] || die "$CHROMIUM_BIN not found after installing chromium"
 
 # ---- node modules ---------------------------------------------------------------------------
 # npm ci from a committed package-lock.json; a stamp with the lock file's hash makes re-runs free.
 npm_ci() {
   local dir="$1" what="$2" stamp="$1/node_modules/.downhole-lock.sha256"
   [ -f "$dir/package-lock.json" ] || die "$dir/package-lock.json is missing"
-  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$(file_sha "$dir/package-lock.json")" ]; then
+  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$(file_sha "$dir/package-lock.json")" ] && ! assumed_missing "$(basename "$dir")"; then
     log "$what: present (node modules match package-lock.json)"
     return
   fi
   log "installing $what (npm ci in ${dir#"$ROOT"/})"
-  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
-  file_sha "$dir/package-lock.json" >"$stamp"
+  (cd "$dir" && run npm ci --no-audit --no-fund --loglevel=error)
+  [ "$DRY_RUN" = 1 ] || file_sha "$dir/package-lock.json" >"$stamp"
   installed+=("$what")
 }
 npm_ci "$ROOT/tests/e2e" "e2e node modules (playwright-core)"
 if needs_wasm_opt; then
   npm_ci "$ROOT/scripts/tools" "wasm-opt (npm binaryen)"
-  log "wasm-opt: $(wasm-opt --version)"
+  [ "$DRY_RUN" = 1 ] || log "wasm-opt: $(wasm-opt --version)"
 else
   log "wasm-opt: not needed (web/index.html sets data-wasm-opt=\"0\", or there is no web/index.html)"
 fi

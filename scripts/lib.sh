@@ -6,7 +6,8 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export ROOT
 
 # cargo-installed tools (trunk, wasm-bindgen) and the npm wasm-opt (binaryen), if installed.
-export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$ROOT/scripts/tools/node_modules/.bin:$PATH"
+USER_HOME="${HOME:-$(getent passwd "$(id -u)" | cut -d: -f6)}"
+export PATH="${CARGO_HOME:-$USER_HOME/.cargo}/bin:$ROOT/scripts/tools/node_modules/.bin:$PATH"
 
 # The pinned tool versions. wasm-bindgen-cli is not pinned here: it must equal the
 # wasm-bindgen crate version in Cargo.lock (see wasm_bindgen_lock_version).
@@ -15,6 +16,16 @@ RUST_TARGETS=(wasm32-unknown-unknown x86_64-unknown-none)
 APT_PACKAGES=(chromium mesa-vulkan-drivers)
 CHROMIUM_BIN="${CHROMIUM_BIN:-/usr/bin/chromium}"
 
+# DOWNHOLE_INSTALL_DRY_RUN=1: install-deps prints the install commands instead of running them
+# (to check its decisions; DOWNHOLE_ASSUME_MISSING="trunk chromium ..." pretends those are absent).
+DRY_RUN="${DOWNHOLE_INSTALL_DRY_RUN:-0}"
+run() {
+  printf '[%s] + %s\n' "${LOG_TAG:-downhole}" "$*"
+  if [ "$DRY_RUN" = 1 ]; then return 0; fi
+  "$@"
+}
+assumed_missing() { case " ${DOWNHOLE_ASSUME_MISSING:-} " in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
+
 log() { printf '[%s] %s\n' "${LOG_TAG:-downhole}" "$*"; }
 die() { printf '[%s] ERROR: %s\n' "${LOG_TAG:-downhole}" "$*" >&2; exit 1; }
 
@@ -22,9 +33,9 @@ die() { printf '[%s] ERROR: %s\n' "${LOG_TAG:-downhole}" "$*" >&2; exit 1; }
 # `sudo -n` otherwise, or fail with a message saying what to run by hand.
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then
-    "$@"
+    run "$@"
   elif command -v sudo >/dev/null 2>&1; then
-    sudo -n "$@" || die "'$*' needs root: run it as root (or set up password-less sudo) and retry"
+    run sudo -n "$@" || die "'$*' needs root: run it as root (or set up password-less sudo) and retry"
   else
     die "'$*' needs root and sudo is not installed: run it as root and retry"
   fi
