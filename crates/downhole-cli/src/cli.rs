@@ -115,6 +115,15 @@ pub struct SweepArgs {
     /// Output CSV file (written to a temporary file first, renamed when complete).
     #[arg(long, value_name = "FILE.csv")]
     pub out: PathBuf,
+    /// Compute only shard K of N: the K-th of N contiguous blocks of cells in row order. Each
+    /// shard writes the full header; the header of one shard and the data rows of shards 1..N
+    /// in order make the unsharded CSV.
+    #[arg(long, value_name = "K/N", allow_hyphen_values = true)]
+    pub shard: Option<String>,
+    /// Also write the regime map as a PNG image (one cell per grid point, colour = lateral
+    /// state, pattern = torsional state; not with --shard).
+    #[arg(long, value_name = "FILE.png")]
+    pub png: Option<PathBuf>,
 }
 
 /// Output format of `downhole params`.

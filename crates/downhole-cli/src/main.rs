@@ -23,6 +23,12 @@
 //!   `contact_fraction, roll_fraction, fan_span_deg, fan_center_deg, whirl_revs,
 //!   bit_stick_fraction, ssi, lateral_state, torsional_state`. A diverged cell has empty
 //!   metrics and the state `diverged`; the sweep still exits 0 with a warning.
+//!   `--shard K/N` computes only the K-th of N contiguous blocks of those rows (same header;
+//!   `{ head -n 1 map.1.csv; for k in $(seq N); do tail -n +2 map.$k.csv; done; }` rebuilds
+//!   the unsharded CSV byte for byte). `--png map.png` also draws the map: one cell per grid
+//!   point, `--x` to the right and `--y` upward, colour = lateral state (Okabe–Ito), dot =
+//!   bit stick-slip, hatch = torsional oscillation, with tick labels and a legend; refused
+//!   with `--shard`.
 //! - `downhole params [--format table|markdown|json]`: every parameter with its default, unit,
 //!   range and meaning.
 //!
@@ -59,10 +65,12 @@
 mod cli;
 mod error;
 mod grid;
+mod map_png;
 mod output;
 mod params_cmd;
 mod run_cmd;
 mod scenario;
+mod shard;
 mod sweep_cmd;
 
 use clap::Parser;

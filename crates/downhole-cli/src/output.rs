@@ -17,18 +17,56 @@ pub struct AtomicCsv {
 /// Check that `dest` can be an output file: not a directory, in a directory that exists.
 /// Done before any work so a bad `--out` is reported as bad input.
 pub fn check_dest(dest: &Path) -> CliResult<()> {
+    check_dest_of("--out", dest)
+}
+
+/// [`check_dest`] for the output file given to option `flag`.
+pub fn check_dest_of(flag: &str, dest: &Path) -> CliResult<()> {
     if dest.is_dir() {
-        return Err(CliError::Input(format!("--out '{}' is a directory", dest.display())));
+        return Err(CliError::Input(format!("{flag} '{}' is a directory", dest.display())));
     }
     let dir = parent_dir(dest);
     if !dir.is_dir() {
         return Err(CliError::Input(format!(
-            "--out '{}': directory '{}' does not exist",
+            "{flag} '{}': directory '{}' does not exist",
             dest.display(),
             dir.display()
         )));
     }
     Ok(())
+}
+
+/// A binary output file being written atomically: a temporary file next to the destination,
+/// renamed onto it by [`AtomicFile::persist`] and deleted if dropped before.
+pub struct AtomicFile {
+    tmp: NamedTempFile,
+    dest: PathBuf,
+}
+
+impl AtomicFile {
+    /// Create the temporary file next to `dest` (the output of option `flag`) and write
+    /// `bytes` to it.
+    pub fn create(flag: &str, dest: &Path, bytes: &[u8]) -> CliResult<Self> {
+        use std::io::Write;
+        check_dest_of(flag, dest)?;
+        let mut tmp = NamedTempFile::new_in(parent_dir(dest)).map_err(|e| {
+            CliError::Input(format!(
+                "{flag} '{}': cannot create a file in '{}': {e}",
+                dest.display(),
+                parent_dir(dest).display()
+            ))
+        })?;
+        tmp.write_all(bytes).map_err(|e| io_err(dest, e))?;
+        tmp.as_file().sync_all().map_err(|e| io_err(dest, e))?;
+        Ok(Self { tmp, dest: dest.to_path_buf() })
+    }
+
+    /// Rename the temporary file onto the destination.
+    pub fn persist(self) -> CliResult<PathBuf> {
+        let dest = self.dest;
+        self.tmp.persist(&dest).map_err(|e| io_err(&dest, e.error))?;
+        Ok(dest)
+    }
 }
 
 /// The directory a path lives in (`.` for a bare file name).

@@ -5,13 +5,18 @@
 //! inner one (all x values for the first y, then for the next y, ...). A cell whose
 //! integration diverges gets empty metric fields and the state `diverged` in both state
 //! columns; the sweep still succeeds (exit 0) and a warning on stderr counts such cells.
+//!
+//! With `--shard K/N` only the K-th of N contiguous blocks of those rows is computed (see
+//! [`crate::shard`]); with `--png` the map is also drawn as an image (see [`crate::map_png`]).
 
 use crate::cli::SweepArgs;
 use crate::error::{CliError, CliResult};
 use crate::grid::{Axis, parse_axis};
-use crate::output::{AtomicCsv, check_dest};
+use crate::map_png::{self, CellState};
+use crate::output::{AtomicCsv, AtomicFile, check_dest, check_dest_of};
 use crate::run_cmd::check_duration;
 use crate::scenario::{assemble, finish};
+use crate::shard::parse_shard;
 use downhole_model::{Params, RunError, RunSummary};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
@@ -134,9 +139,26 @@ pub fn execute(args: &SweepArgs) -> CliResult<()> {
             x.spec.name
         )));
     }
+    let shard = args.shard.as_deref().map(parse_shard).transpose()?;
+    if let (Some(s), Some(png)) = (&args.shard, &args.png) {
+        return Err(CliError::Input(format!(
+            "--png '{}' cannot be combined with --shard '{s}': a shard is not the whole map; \
+             merge the shard CSVs and run the sweep unsharded for the image",
+            png.display()
+        )));
+    }
     let base = assemble(&args.sources, &[])?;
-    let cells = cells(&base, &x, &y, args.duration)?;
+    let all_cells = cells(&base, &x, &y, args.duration)?;
     check_dest(&args.out)?;
+    if let Some(png) = &args.png {
+        check_dest_of("--png", png)?;
+        if png == &args.out {
+            return Err(CliError::Input(format!(
+                "--png '{}' is the same file as --out; give the image its own name",
+                png.display()
+            )));
+        }
+    }
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(j) = args.jobs {
         if j == 0 {
@@ -151,11 +173,14 @@ pub fn execute(args: &SweepArgs) -> CliResult<()> {
         .map_err(|e| CliError::Io(format!("cannot start the worker threads: {e}")))?;
     let mut out = AtomicCsv::create(&args.out, &header(x.spec.name, y.spec.name))?;
 
-    let pb = progress(cells.len());
+    let mine = match shard {
+        Some(s) => &all_cells[s.range(all_cells.len())],
+        None => &all_cells[..],
+    };
+    let pb = progress(mine.len());
     let duration = args.duration;
     let results: Vec<Result<RunSummary, RunError>> = pool.install(|| {
-        cells
-            .par_iter()
+        mine.par_iter()
             .map(|c| {
                 // No rows are needed: an output interval past the end of the run.
                 let r = downhole_model::run(&c.params, duration, u64::MAX / 2, |_| {});
@@ -167,7 +192,7 @@ pub fn execute(args: &SweepArgs) -> CliResult<()> {
     pb.finish_and_clear();
 
     let mut diverged = 0usize;
-    for (cell, result) in cells.iter().zip(&results) {
+    for (cell, result) in mine.iter().zip(&results) {
         match result {
             Ok(_) | Err(RunError::Diverged { .. }) => {}
             Err(e) => return Err(CliError::Input(e.to_string())),
@@ -177,11 +202,25 @@ pub fn execute(args: &SweepArgs) -> CliResult<()> {
         }
         out.write_row(row(cell, result))?;
     }
+    let image = match &args.png {
+        Some(png) => {
+            let states: Vec<CellState> = results
+                .iter()
+                .map(|r| r.as_ref().ok().map(|s| (s.lateral_state, s.torsional_state)))
+                .collect();
+            let bytes = map_png::encode(&map_png::render(&x, &y, &states))?;
+            Some(AtomicFile::create("--png", png, &bytes)?)
+        }
+        None => None,
+    };
     out.persist()?;
+    if let Some(image) = image {
+        image.persist()?;
+    }
     if diverged > 0 {
         eprintln!(
             "warning: {diverged} of {} cells diverged; their rows have empty metrics and state '{DIVERGED}'",
-            cells.len()
+            mine.len()
         );
     }
     Ok(())
