@@ -67,6 +67,7 @@ mod params;
 mod phase;
 mod presets;
 mod simulation;
+mod stability;
 mod state;
 mod top_drive;
 
@@ -91,6 +92,7 @@ pub use phase::{
 };
 pub use presets::{PRESETS, Preset, preset};
 pub use simulation::Simulation;
+pub use stability::{MAX_RATE_TIMES_DT, StepLimit, step_limit};
 pub use state::{STATE_LEN, State};
 pub use top_drive::TopDrive;
 

@@ -111,6 +111,15 @@ pub enum ParamError {
         /// Unit of the value.
         unit: &'static str,
     },
+    /// The integration step is too large for the fastest mode of the model.
+    StepTooLarge {
+        /// The step requested (s).
+        dt: f64,
+        /// The largest stable step for these parameters (s).
+        dt_max: f64,
+        /// What makes the model fast, and what to change.
+        cause: &'static str,
+    },
     /// A value that is in its own range but violates a relation with another parameter.
     Inconsistent {
         /// Parameter name.
@@ -186,6 +195,12 @@ impl fmt::Display for ParamError {
                 Num(*value),
                 Num(*min),
                 Num(*max)
+            ),
+            Self::StepTooLarge { dt, dt_max, cause } => write!(
+                f,
+                "parameter 'dt' = {} is too large for these parameters: the largest stable \
+                 step is {dt_max:.3e} s, set by {cause}",
+                Num(*dt)
             ),
             Self::Inconsistent { name, value, rule, other } => write!(
                 f,
@@ -321,6 +336,14 @@ impl Params {
         let mut next = *self;
         (s.set)(&mut next, value);
         next.check_relations(Some(s.name))?;
+        let limit = crate::stability::step_limit(&next);
+        if next.dt > limit.dt_max {
+            return Err(ParamError::StepTooLarge {
+                dt: next.dt,
+                dt_max: limit.dt_max,
+                cause: limit.cause,
+            });
+        }
         *self = next;
         Ok(())
     }
@@ -335,12 +358,22 @@ impl Params {
         Ok(())
     }
 
-    /// Check every parameter against its range and every relation between parameters.
+    /// Check every parameter against its range, every relation between parameters, and the
+    /// step size against the fastest mode of the model ([`crate::step_limit`]).
     pub fn validate(&self) -> Result<(), ParamError> {
         for s in PARAM_SPECS {
             s.check(s.get(self))?;
         }
-        self.check_relations(None)
+        self.check_relations(None)?;
+        let limit = crate::stability::step_limit(self);
+        if self.dt > limit.dt_max {
+            return Err(ParamError::StepTooLarge {
+                dt: self.dt,
+                dt_max: limit.dt_max,
+                cause: limit.cause,
+            });
+        }
+        Ok(())
     }
 
     /// Relations between parameters. `changed` names the parameter just set, so the error
