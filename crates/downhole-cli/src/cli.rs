@@ -91,6 +91,13 @@ pub struct RunArgs {
     /// Print a JSON summary (second-half metrics, states, parameters, speed) to stdout.
     #[arg(long)]
     pub summary: bool,
+    /// Integrator: fixed-step RK4 at dt (the reference, default for `run`) or adaptive
+    /// Dormand-Prince 5(4); rows stay at t = k * every * dt either way.
+    #[arg(long, value_enum, value_name = "NAME")]
+    pub integrator: Option<IntegratorChoice>,
+    /// Relative tolerance of the adaptive integrator, 1e-10 to 1e-2 (default 1e-6).
+    #[arg(long, value_name = "R", allow_hyphen_values = true)]
+    pub rtol: Option<String>,
 }
 
 /// Arguments of `downhole sweep`.
@@ -124,6 +131,22 @@ pub struct SweepArgs {
     /// state, pattern = torsional state; not with --shard).
     #[arg(long, value_name = "FILE.png")]
     pub png: Option<PathBuf>,
+    /// Integrator of every cell: adaptive Dormand-Prince 5(4) (default for `sweep`) or
+    /// fixed-step RK4 at dt.
+    #[arg(long, value_enum, value_name = "NAME")]
+    pub integrator: Option<IntegratorChoice>,
+    /// Relative tolerance of the adaptive integrator, 1e-10 to 1e-2 (default 1e-6).
+    #[arg(long, value_name = "R", allow_hyphen_values = true)]
+    pub rtol: Option<String>,
+}
+
+/// Value of `--integrator`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum IntegratorChoice {
+    /// Classical RK4 at the fixed step dt.
+    Rk4,
+    /// Dormand-Prince 5(4) with error control (--rtol) and dense output.
+    Adaptive,
 }
 
 /// Output format of `downhole params`.

@@ -1,11 +1,12 @@
 //! `downhole run`: integrate one scenario, write its time series, optionally print a JSON
 //! summary.
 
-use crate::cli::RunArgs;
+use crate::cli::{IntegratorChoice, RunArgs};
 use crate::error::{CliError, CliResult};
+use crate::integrator_opt::{choose, rtol_of};
 use crate::output::{AtomicCsv, check_dest};
 use crate::scenario::{assemble, finish};
-use downhole_model::{Metrics, MotionPhase, Params, RunError, RunSummary, Sample};
+use downhole_model::{Integrator, Metrics, MotionPhase, Params, RunError, RunSummary, Sample};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
 use std::time::{Duration, Instant};
@@ -111,6 +112,16 @@ pub struct SummaryJson<'a> {
     pub duration_s: f64,
     /// Integration speed: steps over the wall-clock time of the run, CSV writing excluded.
     pub steps_per_second: f64,
+    /// The integrator: `rk4` or `adaptive`.
+    pub integrator: &'static str,
+    /// Relative tolerance of the adaptive integrator (`null` for RK4).
+    pub rtol: Option<f64>,
+    /// Right-hand-side evaluations of the whole run (4 per RK4 step).
+    pub rhs_evaluations: u64,
+    /// Integrator steps accepted (equal to `steps` for RK4).
+    pub accepted_steps: u64,
+    /// Adaptive step attempts rejected by the error control (0 for RK4).
+    pub rejected_steps: u64,
     /// Share of the run in each instantaneous motion phase.
     pub phase_fractions: PhaseFractions,
     /// Largest penetration into the wall over the run (m).
@@ -121,7 +132,12 @@ pub struct SummaryJson<'a> {
 
 impl<'a> SummaryJson<'a> {
     /// Build the summary of a finished run.
-    pub fn new(summary: &'a RunSummary, params: &'a Params, elapsed: Duration) -> Self {
+    pub fn new(
+        summary: &'a RunSummary,
+        params: &'a Params,
+        integrator: Integrator,
+        elapsed: Duration,
+    ) -> Self {
         let secs = elapsed.as_secs_f64();
         Self {
             metrics: &summary.metrics,
@@ -130,6 +146,11 @@ impl<'a> SummaryJson<'a> {
             steps: summary.steps,
             duration_s: summary.duration_s,
             steps_per_second: if secs > 0.0 { summary.steps as f64 / secs } else { 0.0 },
+            integrator: integrator.name(),
+            rtol: rtol_of(integrator),
+            rhs_evaluations: summary.rhs_evaluations,
+            accepted_steps: summary.accepted_steps,
+            rejected_steps: summary.rejected_steps,
             phase_fractions: PhaseFractions::from_counts(&summary.phase_counts),
             max_penetration: summary.max_penetration,
             params,
@@ -155,6 +176,7 @@ pub fn run_params(args: &RunArgs) -> CliResult<Params> {
 
 /// Execute `downhole run`.
 pub fn execute(args: &RunArgs) -> CliResult<()> {
+    let integrator = choose(args.integrator, args.rtol.as_deref(), IntegratorChoice::Rk4)?;
     let params = run_params(args)?;
     check_duration(args.duration, params.dt)?;
     if args.every == 0 {
@@ -167,7 +189,7 @@ pub fn execute(args: &RunArgs) -> CliResult<()> {
     let mut write_err: Option<CliError> = None;
     let mut in_callback = Duration::ZERO;
     let start = Instant::now();
-    let result = downhole_model::run(&params, args.duration, args.every, |s| {
+    let result = downhole_model::run_with(&params, args.duration, args.every, integrator, |s| {
         let t0 = Instant::now();
         if write_err.is_none()
             && let Err(e) = out.write_numbers(&sample_row(s))
@@ -184,9 +206,10 @@ pub fn execute(args: &RunArgs) -> CliResult<()> {
         Ok(summary) => {
             out.persist()?;
             if args.summary {
-                let json =
-                    serde_json::to_string_pretty(&SummaryJson::new(&summary, &params, elapsed))
-                        .map_err(|e| CliError::Io(format!("cannot format the summary: {e}")))?;
+                let json = serde_json::to_string_pretty(&SummaryJson::new(
+                    &summary, &params, integrator, elapsed,
+                ))
+                .map_err(|e| CliError::Io(format!("cannot format the summary: {e}")))?;
                 println!("{json}");
             }
             Ok(())

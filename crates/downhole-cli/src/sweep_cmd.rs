@@ -9,9 +9,10 @@
 //! With `--shard K/N` only the K-th of N contiguous blocks of those rows is computed (see
 //! [`crate::shard`]); with `--png` the map is also drawn as an image (see [`crate::map_png`]).
 
-use crate::cli::SweepArgs;
+use crate::cli::{IntegratorChoice, SweepArgs};
 use crate::error::{CliError, CliResult};
 use crate::grid::{Axis, parse_axis};
+use crate::integrator_opt::choose;
 use crate::map_png::{self, CellState};
 use crate::output::{AtomicCsv, AtomicFile, check_dest, check_dest_of};
 use crate::run_cmd::check_duration;
@@ -147,6 +148,7 @@ pub fn execute(args: &SweepArgs) -> CliResult<()> {
             png.display()
         )));
     }
+    let integrator = choose(args.integrator, args.rtol.as_deref(), IntegratorChoice::Adaptive)?;
     let base = assemble(&args.sources, &[])?;
     let all_cells = cells(&base, &x, &y, args.duration)?;
     check_dest(&args.out)?;
@@ -183,7 +185,8 @@ pub fn execute(args: &SweepArgs) -> CliResult<()> {
         mine.par_iter()
             .map(|c| {
                 // No rows are needed: an output interval past the end of the run.
-                let r = downhole_model::run(&c.params, duration, u64::MAX / 2, |_| {});
+                let r =
+                    downhole_model::run_with(&c.params, duration, u64::MAX / 2, integrator, |_| {});
                 pb.inc(1);
                 r
             })

@@ -1,0 +1,97 @@
+//! `--integrator rk4|adaptive` and `--rtol R`, shared by `run` and `sweep`.
+
+use crate::cli::IntegratorChoice;
+use crate::error::{CliError, CliResult};
+use downhole_model::Integrator;
+
+/// Default `--rtol` of the adaptive integrator.
+pub const DEFAULT_RTOL: f64 = 1e-6;
+
+/// The integrator chosen by `--integrator` (or `default` when absent) and `--rtol`.
+///
+/// `--rtol` must be a number in [`Integrator::RTOL_RANGE`] and is only accepted with the
+/// adaptive integrator.
+pub fn choose(
+    choice: Option<IntegratorChoice>,
+    rtol: Option<&str>,
+    default: IntegratorChoice,
+) -> CliResult<Integrator> {
+    let (lo, hi) = Integrator::RTOL_RANGE;
+    let rtol = match rtol {
+        None => None,
+        Some(text) => {
+            let bad = |v: &str| {
+                CliError::Input(format!(
+                    "--rtol = {v} is outside the allowed range {lo:e} to {hi:e} (a relative \
+                     tolerance of the adaptive integrator)"
+                ))
+            };
+            let v: f64 = text.trim().parse().map_err(|_| bad(&format!("'{text}'")))?;
+            if !(v.is_finite() && (lo..=hi).contains(&v)) {
+                return Err(bad(text.trim()));
+            }
+            Some((v, text.trim()))
+        }
+    };
+    match choice.unwrap_or(default) {
+        IntegratorChoice::Rk4 => match rtol {
+            Some((_, v)) => Err(CliError::Input(format!(
+                "--rtol = {v} is only used by --integrator adaptive, and the integrator is rk4 \
+                 (allowed: --integrator adaptive --rtol {lo:e}..{hi:e})"
+            ))),
+            None => Ok(Integrator::Rk4),
+        },
+        IntegratorChoice::Adaptive => {
+            Ok(Integrator::Adaptive { rtol: rtol.map_or(DEFAULT_RTOL, |r| r.0) })
+        }
+    }
+}
+
+/// The tolerance of an integrator, if it has one.
+pub fn rtol_of(integrator: Integrator) -> Option<f64> {
+    match integrator {
+        Integrator::Rk4 => None,
+        Integrator::Adaptive { rtol } => Some(rtol),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use IntegratorChoice::{Adaptive, Rk4};
+
+    #[test]
+    fn defaults_and_choices() {
+        assert_eq!(choose(None, None, Rk4).unwrap(), Integrator::Rk4);
+        assert_eq!(choose(None, None, Adaptive).unwrap(), Integrator::Adaptive { rtol: 1e-6 });
+        assert_eq!(choose(Some(Rk4), None, Adaptive).unwrap(), Integrator::Rk4);
+        assert_eq!(
+            choose(Some(Adaptive), Some("1e-8"), Rk4).unwrap(),
+            Integrator::Adaptive { rtol: 1e-8 }
+        );
+        assert_eq!(
+            choose(None, Some("1e-2"), Adaptive).unwrap(),
+            Integrator::Adaptive { rtol: 1e-2 }
+        );
+        assert_eq!(
+            choose(None, Some("1e-10"), Adaptive).unwrap(),
+            Integrator::Adaptive { rtol: 1e-10 }
+        );
+    }
+
+    #[test]
+    fn bad_rtol() {
+        for bad in ["0", "1e-11", "0.1", "-1e-6", "nan", "inf", "fast", ""] {
+            let e = choose(Some(Adaptive), Some(bad), Rk4).unwrap_err();
+            assert_eq!(e.exit_code(), 2);
+            let text = e.to_string();
+            assert!(text.contains("--rtol") && text.contains("1e-10 to 1e-2"), "{bad}: {text}");
+            assert!(!text.contains('\n'));
+        }
+        // A tolerance with the fixed-step integrator is a mistake, not silently ignored.
+        let e = choose(Some(Rk4), Some("1e-6"), Adaptive).unwrap_err();
+        assert!(e.to_string().contains("rk4"), "{e}");
+        let e = choose(None, Some("1e-6"), Rk4).unwrap_err();
+        assert!(e.to_string().contains("--integrator adaptive"), "{e}");
+    }
+}
