@@ -124,7 +124,10 @@ pub fn parse_query(query: &str) -> Query {
                     ParamError::OutOfRange { name, .. } | ParamError::Inconsistent { name, .. } => {
                         *name
                     }
-                    ParamError::Unknown { .. } => break,
+                    ParamError::StepTooLarge { .. } => "dt",
+                    // Unknown names cannot come out of `validate`; anything newer: give up
+                    // on the URL values (below) rather than loop.
+                    _ => break,
                 };
                 let Some(s) = spec(name) else { break };
                 let fallback = s.get(&base);

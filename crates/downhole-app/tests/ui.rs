@@ -203,11 +203,15 @@ fn a_narrow_screen_reflows_into_one_column() {
 fn export_menu_writes_csv_and_png() {
     let dir = std::env::temp_dir().join(format!("downhole-export-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    std::env::set_current_dir(&dir).unwrap();
+    let d = dir.clone();
     let mut h = Harness::builder().with_size([1280.0, 720.0]).wgpu().build_eframe(move |cc| {
         DownholeApp::new(
             &cc.egui_ctx,
-            AppOptions { fixed_steps_per_frame: Some(STEPS), ..Default::default() },
+            AppOptions {
+                fixed_steps_per_frame: Some(STEPS),
+                export_dir: Some(d),
+                ..Default::default()
+            },
         )
     });
     h.run_steps(10);
