@@ -49,7 +49,7 @@ impl AtomicFile {
     pub fn create(flag: &str, dest: &Path, bytes: &[u8]) -> CliResult<Self> {
         use std::io::Write;
         check_dest_of(flag, dest)?;
-        let mut tmp = NamedTempFile::new_in(parent_dir(dest)).map_err(|e| {
+        let mut tmp = output_temp_file(parent_dir(dest)).map_err(|e| {
             CliError::Input(format!(
                 "{flag} '{}': cannot create a file in '{}': {e}",
                 dest.display(),
@@ -77,6 +77,18 @@ fn parent_dir(dest: &Path) -> &Path {
     }
 }
 
+/// A temporary file in `dir` that, once renamed, has the permissions of an ordinary new
+/// file (0o666 less the umask on unix) rather than the temporary file's private 0o600.
+fn output_temp_file(dir: &Path) -> std::io::Result<NamedTempFile> {
+    let mut builder = tempfile::Builder::new();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    builder.prefix(".downhole-").tempfile_in(dir)
+}
+
 fn io_err(dest: &Path, e: impl std::fmt::Display) -> CliError {
     CliError::Io(format!("cannot write '{}': {e}", dest.display()))
 }
@@ -85,7 +97,7 @@ impl AtomicCsv {
     /// Create the temporary file next to `dest` and write the header.
     pub fn create(dest: &Path, header: &[&str]) -> CliResult<Self> {
         check_dest(dest)?;
-        let tmp = NamedTempFile::new_in(parent_dir(dest)).map_err(|e| {
+        let tmp = output_temp_file(parent_dir(dest)).map_err(|e| {
             CliError::Input(format!(
                 "--out '{}': cannot create a file in '{}': {e}",
                 dest.display(),

@@ -144,7 +144,7 @@ pub fn execute(args: &SweepArgs) -> CliResult<()> {
     if let (Some(s), Some(png)) = (&args.shard, &args.png) {
         return Err(CliError::Input(format!(
             "--png '{}' cannot be combined with --shard '{s}': a shard is not the whole map; \
-             merge the shard CSVs and run the sweep unsharded for the image",
+             draw the image with an unsharded sweep",
             png.display()
         )));
     }
