@@ -6,7 +6,7 @@ Runs the same 30 s default scenario (alpha 90 deg, 60 rpm, 100 kN) with
   - the downhole CLI with `--integrator adaptive --rtol R` if this build has it,
   - benchmarks/scipy_reference.py with LSODA at rtol 1e-6 (the baseline of issue 4) and
     a few other scipy settings,
-each `--repeat` times (median reported), and measures every run's error against a tight
+each `--repeat` times, round-robin over the methods (median reported), and measures every run's error against a tight
 reference solution (scipy DOP853 at rtol 1e-12, computed once), so that speed can be read
 at equal accuracy. All CSVs have rows at t = k * 1e-3 s.
 
@@ -120,26 +120,34 @@ def main():
             ("scipy DOP853 rtol=1e-6", "py", dict(method="DOP853", rtol=1e-6)),
         ]
 
+    # Round-robin over the cases (repeat-major), so that a change in machine load hits every
+    # method alike instead of biasing whichever block ran during it.
+    runs = {name: {"walls": [], "solves": [], "summ": None, "cmd": None} for name, _, _ in cases}
+    outs = {name: os.path.join(a.workdir, name.replace(" ", "_").replace("=", "") + ".csv")
+            for name, _, _ in cases}
+    for rep in range(a.repeat):
+        for name, kind, kw in cases:
+            rr = runs[name]
+            if kind == "cli":
+                w, rr["summ"], rr["cmd"] = run_cli(outs[name], a.duration, **kw)
+            else:
+                w, rr["summ"], rr["cmd"] = run_py(outs[name], a.duration, **kw)
+                rr["solves"].append(rr["summ"]["wall_time_s"])
+            rr["walls"].append(w)
+        print(f"  round {rep + 1}/{a.repeat} done, load average {os.getloadavg()[0]:.2f}")
+
     results = []
     for name, kind, kw in cases:
-        out = os.path.join(a.workdir, name.replace(" ", "_").replace("=", "") + ".csv")
-        walls, solves, summ, cmd = [], [], None, None
-        for _ in range(a.repeat):
-            if kind == "cli":
-                w, summ, cmd = run_cli(out, a.duration, **kw)
-                walls.append(w)
-            else:
-                w, summ, cmd = run_py(out, a.duration, **kw)
-                walls.append(w)
-                solves.append(summ["wall_time_s"])
-        cols = ref.read_csv(out)
+        rr = runs[name]
+        walls, solves, summ, cmd = rr["walls"], rr["solves"], rr["summ"], rr["cmd"]
+        cols = ref.read_csv(outs[name])
         r = {"name": name, "cmd": " ".join(os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd),
              "process_wall_s": statistics.median(walls), "process_walls": walls}
         if kind == "cli":
             r["time_s"] = r["process_wall_s"]
             r["steps_per_second"] = summ.get("steps_per_second")
             steps = summ.get("steps")
-            r["rhs_evals"] = summ.get("rhs_evals") or (4 * steps if "rk4" in name and steps else None)
+            r["rhs_evals"] = summ.get("rhs_evaluations") or (4 * steps if "rk4" in name and steps else None)
             r["steps"] = steps
         else:
             r["time_s"] = statistics.median(solves)
@@ -153,8 +161,9 @@ def main():
     base = next(r for r in results if r["name"] == "scipy LSODA rtol=1e-6")["time_s"]
     tm = ref.metrics(truth)
     print()
+    end_load = os.getloadavg()
     print(f"scenario: default (alpha 90, 60 rpm, 100 kN), {a.duration:g} s simulated, rows every 1 ms; "
-          f"median of {a.repeat}; load average {load[0]:.2f}")
+          f"median of {a.repeat} (round-robin); load average {load[0]:.2f} at start, {end_load[0]:.2f} at end")
     hdr = (f"{'method':28s} {'time s':>7s} {'proc s':>7s} {'rhs evals':>10s} {'LSODA/x':>8s} "
            f"{'steps/s':>9s} {'|dy|max':>8s} {'|dphid|':>8s} {'|dphid|2s':>9s} "
            f"{'contact':>7s} {'fan deg':>7s} {'roll':>6s} {'bitstk':>6s}")
@@ -175,7 +184,7 @@ def main():
     print("errors: max over all rows vs the tight reference (y in m, phi_dot in rad/s).")
     if a.json:
         with open(a.json, "w") as f:
-            json.dump({"load_average": load, "repeat": a.repeat, "results": results,
+            json.dump({"load_average": load, "load_average_end": end_load, "repeat": a.repeat, "results": results,
                        "reference_metrics": tm}, f, indent=2)
 
 
