@@ -42,9 +42,10 @@
 //!
 //! ## Features
 //!
-//! - `std` (default): standard-library float maths.
-//! - `libm`: pure-Rust float maths; required without `std`, and with `std` it forces the
-//!   `libm` backend so native and WebAssembly trajectories are bit-identical.
+//! - `std` (default): use the standard library.
+//! - `libm` (default): pure-Rust float maths from the `libm` crate, with or without `std`, so
+//!   native and WebAssembly trajectories are bit-identical. Without it (and with `std`) the
+//!   platform's float functions are used.
 //! - `serde`: serialisation of parameters and metrics.
 //!
 //! The crate is `no_std` (with `alloc`) without `std`; stepping never allocates.
