@@ -113,7 +113,7 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
                 let a0 = -PI + TAU * i as f64 / WEAR_SECTORS as f64;
                 let a1 = a0 + TAU / WEAR_SECTORS as f64;
                 let len = 0.22 * radius_px * (*w / max) as f32;
-                let r_in = radius_px + 3.0;
+                let r_in = radius_px + 12.0;
                 let mut pts = arc(c, r_in, a0, a1);
                 pts.extend(arc(c, r_in + len, a1, a0));
                 p.add(Shape::convex_polygon(pts, colors::WALL.gamma_multiply(0.55), Stroke::NONE));
@@ -185,12 +185,14 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
                 psi + span,
                 Stroke::new(2.5, colors::LATERAL),
             );
-            let lp = c + vec2(
-                (radius_px * 1.4) * psi.cos() as f32,
-                -(radius_px * 1.4) * psi.sin() as f32,
+            let kind = if w > 0.0 { "whirl: with the spin" } else { "whirl: against the spin" };
+            p.text(
+                rect.right_bottom() + vec2(-8.0, -8.0),
+                Align2::RIGHT_BOTTOM,
+                kind,
+                FontId::proportional(14.0),
+                colors::LATERAL,
             );
-            let kind = if w > 0.0 { "whirl (with spin)" } else { "whirl (against spin)" };
-            p.text(lp, Align2::CENTER_CENTER, kind, FontId::proportional(13.0), colors::LATERAL);
         }
     }
 
@@ -224,7 +226,7 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
         big.clone(),
         text,
     );
-    let g0 = pos2(rect.right() - 28.0, rect.bottom() - 90.0);
+    let g0 = pos2(rect.right() - 28.0, rect.bottom() - 110.0);
     let glen = 60.0 * d.sin_alpha as f32;
     if glen > 2.0 {
         arrow(&p, g0, vec2(0.0, glen), Stroke::new(3.0, text));
