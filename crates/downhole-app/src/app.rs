@@ -266,7 +266,11 @@ impl DownholeApp {
                         ui.selectable_value(&mut self.lab.speed, s, format!("{s}×"));
                     }
                 });
-            let title = self.preset.and_then(preset).map(|p| p.title).unwrap_or("custom");
+            let title = match self.preset.and_then(preset) {
+                Some(p) if p.params() == *self.lab.params() => p.title.to_owned(),
+                Some(p) => format!("{} (changed)", p.title),
+                None => "custom".to_owned(),
+            };
             let mut chosen = None;
             egui::ComboBox::from_label("Preset").selected_text(title).width(200.0).show_ui(
                 ui,
