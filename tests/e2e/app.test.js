@@ -125,8 +125,9 @@ test("set('rpm', 150) is reflected in status(); set('rpm', 9999) is rejected nam
 
 test('pause() stops t, play() resumes it, reset() brings t back near 0', { timeout: TEST_TIMEOUT_MS }, async () => {
   const { page } = await app('default');
+  // The API queues commands for the next frame: give a slow (software-rendered) frame time to run.
   await page.evaluate(() => window.downhole.pause());
-  await page.waitForTimeout(500); // a frame in flight may still step once
+  await page.waitForTimeout(1500);
   const p0 = await h.status(page);
   assert.equal(p0.paused, true, 'status().paused is not true after pause()');
   await page.waitForTimeout(2000);
@@ -138,8 +139,8 @@ test('pause() stops t, play() resumes it, reset() brings t back near 0', { timeo
   const before = await h.status(page);
   assert.ok(before.t > 1, `t should be well above 0 before reset: ${before.t}`);
   await page.evaluate(() => window.downhole.reset());
-  const z = await h.status(page);
-  assert.ok(z.t < 1.0 && z.t < before.t, `t after reset(): ${z.t} (before: ${before.t})`);
+  const z = await h.waitForStatus(page, (st) => st.t < 1.0, 't near 0 after reset()', 30_000);
+  assert.ok(z.t < before.t, `t after reset(): ${z.t} (before: ${before.t})`);
 });
 
 test('the default page ran without closing or crashing', { timeout: TEST_TIMEOUT_MS }, async () => {
