@@ -96,18 +96,12 @@ pub fn parse_query(query: &str) -> Query {
             ));
             continue;
         };
-        let Ok(value) = v.parse::<f64>() else {
-            notices.push(format!(
-                "URL: '{}' = '{}' is not a number (allowed {} to {} {}); using {} {}",
-                s.name,
-                clip(v),
-                s.min,
-                s.max,
-                s.unit,
-                s.get(&base),
-                s.unit
-            ));
-            continue;
+        let value = match s.parse(v) {
+            Ok(value) => value,
+            Err(e) => {
+                notices.push(format!("URL: {e}; using {} {}", s.get(&base), s.unit));
+                continue;
+            }
         };
         match params.set_unchecked_relations(s.name, value) {
             Ok(()) => set_keys.push(s.name),

@@ -58,11 +58,26 @@ fn install_api(shared: SharedHandle) -> Result<(), JsValue> {
             let Some(name) = name.as_string() else {
                 return JsValue::from_str("set(name, value): name must be a string");
             };
-            let v = value
-                .as_f64()
-                .or_else(|| value.as_string().and_then(|s| s.trim().parse::<f64>().ok()));
-            let Some(v) = v else {
-                return JsValue::from_str(&format!("set('{name}', value): value must be a number"));
+            // Numbers as they are; text through the model's one parsing path.
+            let v = match (value.as_f64(), value.as_string()) {
+                (Some(v), _) => v,
+                (None, Some(text)) => match downhole_model::spec(&name) {
+                    Some(s) => match s.parse(&text) {
+                        Ok(v) => v,
+                        Err(e) => return JsValue::from_str(&e.to_string()),
+                    },
+                    None => {
+                        let e = downhole_model::ParamError::Unknown {
+                            name: downhole_model::NameBuf::new(&name),
+                        };
+                        return JsValue::from_str(&e.to_string());
+                    }
+                },
+                (None, None) => {
+                    return JsValue::from_str(&format!(
+                        "set('{name}', value): value must be a number"
+                    ));
+                }
             };
             match sh.borrow_mut().set(&name, v) {
                 Ok(()) => JsValue::NULL,

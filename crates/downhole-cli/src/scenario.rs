@@ -29,7 +29,7 @@ pub struct Scenario {
 
 /// "0 to 300 rpm": the allowed range of a parameter, as the model's errors write it.
 pub fn range_text(s: &ParamSpec) -> String {
-    format!("{} to {} {}", s.min, s.max, s.unit)
+    s.range_text().to_string()
 }
 
 /// Comma-separated list of every parameter name.
@@ -62,18 +62,10 @@ pub fn lookup_preset(id: &str, context: &str) -> CliResult<&'static Preset> {
     })
 }
 
-/// Parse a number for parameter `s` and check it against the parameter's range.
+/// Parse a number for parameter `s` and check it against the parameter's range (the
+/// model's one parsing path, [`ParamSpec::parse`]).
 pub fn parse_value(s: &ParamSpec, text: &str, context: &str) -> CliResult<f64> {
-    let text = text.trim();
-    let v: f64 = text.parse().map_err(|_| {
-        CliError::Input(format!(
-            "{context}: parameter '{}' = '{text}' is not a number (allowed range {})",
-            s.name,
-            range_text(s)
-        ))
-    })?;
-    s.check(v).map_err(|e| CliError::Input(format!("{context}: {e}")))?;
-    Ok(v)
+    s.parse(text).map_err(|e| CliError::Input(format!("{context}: {e}")))
 }
 
 /// Parse a `name=value` assignment (the argument of `--set`).

@@ -86,7 +86,9 @@ pub use integrator::rk4_step;
 pub use metrics::{
     BIT_STICK_THRESHOLD, LateralState, Metrics, MetricsWindow, ROLL_SLIP_THRESHOLD, TorsionalState,
 };
-pub use params::{NameBuf, Num, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, spec};
+pub use params::{
+    NameBuf, Num, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, RangeText, spec,
+};
 pub use phase::{
     IMPACT_FORCE_RATIO, IMPACT_HOLD_S, IMPACT_MIN_FLIGHT_S, MotionPhase, PhaseTracker,
     SLIP_BACK_MIN_SPEED,

@@ -75,6 +75,23 @@ impl ParamSpec {
         (self.set)(p, value);
     }
 
+    /// The allowed range as text, e.g. `0 to 300 rpm` (the form every error message uses).
+    pub fn range_text(&self) -> RangeText {
+        RangeText { min: self.min, max: self.max, unit: self.unit }
+    }
+
+    /// Parse a value typed by a person (CLI, scenario file, URL, app field): surrounding
+    /// white space is ignored; the number must parse as an `f64` and lie in the range.
+    /// This is the one parsing path of every front end.
+    pub fn parse(&self, text: &str) -> Result<f64, ParamError> {
+        let t = text.trim();
+        let value: f64 = t
+            .parse()
+            .map_err(|_| ParamError::NotANumber { name: self.name, text: NameBuf::new(t) })?;
+        self.check(value)?;
+        Ok(value)
+    }
+
     /// Check a value against this parameter's range (not against cross-parameter constraints).
     pub fn check(&self, value: f64) -> Result<(), ParamError> {
         if !value.is_finite() || value < self.min || value > self.max {
@@ -110,6 +127,13 @@ pub enum ParamError {
         max: f64,
         /// Unit of the value.
         unit: &'static str,
+    },
+    /// The text given for a parameter is not a number.
+    NotANumber {
+        /// Parameter name.
+        name: &'static str,
+        /// The text that was given (truncated to 48 bytes).
+        text: NameBuf,
     },
     /// The integration step is too large for the fastest mode of the model.
     StepTooLarge {
@@ -181,14 +205,35 @@ impl fmt::Display for Num {
     }
 }
 
+/// A parameter's allowed range, displayed as `min to max unit`.
+#[derive(Clone, Copy, Debug)]
+pub struct RangeText {
+    min: f64,
+    max: f64,
+    unit: &'static str,
+}
+
+impl fmt::Display for RangeText {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} to {} {}", Num(self.min), Num(self.max), self.unit)
+    }
+}
+
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::Unknown { name } => write!(
-                f,
-                "unknown parameter '{}' (run `downhole params` for the list)",
-                name.as_str()
-            ),
+            Self::Unknown { name } => write!(f, "unknown parameter '{}'", name.as_str()),
+            Self::NotANumber { name, text } => {
+                let range = spec(name).map(|s| s.range_text());
+                match range {
+                    Some(r) => write!(
+                        f,
+                        "parameter '{name}' = '{}' is not a number (allowed range {r})",
+                        text.as_str()
+                    ),
+                    None => write!(f, "parameter '{name}' = '{}' is not a number", text.as_str()),
+                }
+            }
             Self::OutOfRange { name, value, min, max, unit } => write!(
                 f,
                 "parameter '{name}' = {} is outside the allowed range {} to {} {unit}",
@@ -348,6 +393,14 @@ impl Params {
         Ok(())
     }
 
+    /// Set a parameter from text, by public name: [`ParamSpec::parse`] then [`Params::set`].
+    pub fn set_text(&mut self, name: &str, text: &str) -> Result<f64, ParamError> {
+        let s = spec(name).ok_or(ParamError::Unknown { name: NameBuf::new(name) })?;
+        let v = s.parse(text)?;
+        self.set(s.name, v)?;
+        Ok(v)
+    }
+
     /// Set a parameter by public name, checking only its own range; relations between
     /// parameters are checked by [`Params::validate`] once all values are in (use this when
     /// several related values arrive together, e.g. from a scenario file).
@@ -452,6 +505,20 @@ mod tests {
         assert_eq!(e, "parameter 'dt' = 0.5 is outside the allowed range 1e-6 to 0.001 s");
         let e = p.set("youngs", f64::NAN).unwrap_err().to_string();
         assert_eq!(e, "parameter 'youngs' = NaN is outside the allowed range 1e10 to 5e11 Pa");
+    }
+
+    #[test]
+    fn text_is_parsed_the_same_way_everywhere() {
+        let s = spec("wob_kn").unwrap();
+        assert_eq!(s.parse(" 120 "), Ok(120.0));
+        assert_eq!(s.parse("1.2e2"), Ok(120.0));
+        let e = s.parse("zz").unwrap_err().to_string();
+        assert_eq!(e, "parameter 'wob_kn' = 'zz' is not a number (allowed range 0 to 400 kN)");
+        assert!(s.parse("nan").is_err() && s.parse("inf").is_err() && s.parse("").is_err());
+        let mut p = Params::default();
+        assert_eq!(p.set_text("rpm", "90"), Ok(90.0));
+        assert_eq!(p.rpm, 90.0);
+        assert!(p.set_text("bogus", "1").is_err());
     }
 
     #[test]
