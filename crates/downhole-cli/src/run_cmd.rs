@@ -6,53 +6,13 @@ use crate::error::{CliError, CliResult};
 use crate::integrator_opt::{choose, rtol_of};
 use crate::output::{AtomicCsv, check_dest};
 use crate::scenario::{assemble, finish};
-use downhole_model::{Integrator, Metrics, MotionPhase, Params, RunError, RunSummary, Sample};
+use downhole_model::{Integrator, Metrics, MotionPhase, Params, RunError, RunSummary};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
 use std::time::{Duration, Instant};
 
-/// The CSV header of `downhole run`, in SI units.
-pub const RUN_HEADER: [&str; 16] = [
-    "t",
-    "x",
-    "y",
-    "phi",
-    "theta",
-    "vx",
-    "vy",
-    "phi_dot",
-    "theta_dot",
-    "xi",
-    "normal_force",
-    "slip_velocity",
-    "string_torque",
-    "bit_torque",
-    "wall_torque",
-    "motor_torque",
-];
-
-/// One CSV row of a sample, in [`RUN_HEADER`] order.
-pub fn sample_row(s: &Sample) -> [f64; 16] {
-    let st = &s.state;
-    [
-        s.t,
-        st.x,
-        st.y,
-        st.phi,
-        st.theta,
-        st.vx,
-        st.vy,
-        st.phi_dot,
-        st.theta_dot,
-        st.xi,
-        s.normal_force,
-        s.slip_velocity,
-        s.string_torque,
-        s.bit_torque,
-        s.wall_torque,
-        s.motor_torque,
-    ]
-}
+/// The CSV header of `downhole run`, in SI units: the model's trace columns.
+pub const RUN_HEADER: [&str; 16] = downhole_model::TRACE_COLUMNS;
 
 /// Largest accepted `--duration` (s), the model's own limit.
 pub const MAX_DURATION_S: f64 = 1e6;
@@ -192,7 +152,7 @@ pub fn execute(args: &RunArgs) -> CliResult<()> {
     let result = downhole_model::run_with(&params, args.duration, args.every, integrator, |s| {
         let t0 = Instant::now();
         if write_err.is_none()
-            && let Err(e) = out.write_numbers(&sample_row(s))
+            && let Err(e) = out.write_numbers(&s.trace_row())
         {
             write_err = Some(e);
         }

@@ -60,7 +60,51 @@ pub struct Sample {
     pub penetration: f64,
 }
 
+/// The columns of a recorded trace (CLI `run` CSV, the app's CSV export), SI units, in the
+/// order of [`Sample::trace_row`].
+pub const TRACE_COLUMNS: [&str; 16] = [
+    "t",
+    "x",
+    "y",
+    "phi",
+    "theta",
+    "vx",
+    "vy",
+    "phi_dot",
+    "theta_dot",
+    "xi",
+    "normal_force",
+    "slip_velocity",
+    "string_torque",
+    "bit_torque",
+    "wall_torque",
+    "motor_torque",
+];
+
 impl Sample {
+    /// The values of [`TRACE_COLUMNS`] for this sample.
+    pub fn trace_row(&self) -> [f64; 16] {
+        let st = &self.state;
+        [
+            self.t,
+            st.x,
+            st.y,
+            st.phi,
+            st.theta,
+            st.vx,
+            st.vy,
+            st.phi_dot,
+            st.theta_dot,
+            st.xi,
+            self.normal_force,
+            self.slip_velocity,
+            self.string_torque,
+            self.bit_torque,
+            self.wall_torque,
+            self.motor_torque,
+        ]
+    }
+
     /// True when the rotor touches the wall (F_n > 0).
     pub fn in_contact(&self) -> bool {
         self.normal_force > 0.0

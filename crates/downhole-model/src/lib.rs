@@ -80,7 +80,7 @@ pub use batch::{
 pub use bit::BitLaw;
 pub use contact::{WallContact, WallLaw};
 pub use derived::{Derived, G};
-pub use dynamics::{Model, Sample};
+pub use dynamics::{Model, Sample, TRACE_COLUMNS};
 pub use fluid::FluidLaw;
 pub use integrator::rk4_step;
 pub use metrics::{
