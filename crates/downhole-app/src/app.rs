@@ -674,6 +674,7 @@ impl eframe::App for DownholeApp {
             self.top_bar(ui);
             ui.add_space(2.0);
         });
+        crate::failsafe::frame(ui, self);
         if !self.notices.is_empty() {
             egui::Panel::top("notices").show(ui, |ui| self.notices_banner(ui));
         }

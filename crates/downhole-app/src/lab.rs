@@ -6,7 +6,7 @@ use std::collections::VecDeque;
 
 use downhole_model::{
     LateralState, Metrics, MetricsWindow, MotionPhase, Params, PhaseTracker, Sample, Simulation,
-    TorsionalState,
+    State, TorsionalState, health_check,
 };
 
 /// Simulated time between two recorded samples (s).
@@ -59,6 +59,8 @@ pub struct Lab {
     pub paused: bool,
     /// Simulation speed: simulated seconds per wall-clock second.
     pub speed: f64,
+    /// Numerical failure that stopped the run (the model's text naming the likely cause).
+    failure: Option<String>,
 }
 
 impl Lab {
@@ -87,6 +89,7 @@ impl Lab {
             debt: 0.0,
             paused: false,
             speed: 1.0,
+            failure: None,
         };
         lab.record();
         (lab, err)
@@ -148,6 +151,54 @@ impl Lab {
         self.wear = [0.0; WEAR_SECTORS];
     }
 
+    /// The numerical failure that stopped the run, if any: the model's
+    /// [`health_check`] text naming the likely cause. While it is set the lab does not step
+    /// (it stays paused); [`Lab::reset`] clears it.
+    pub fn failure(&self) -> Option<&str> {
+        self.failure.as_deref()
+    }
+
+    /// Replace the simulation state (the time carries on): for tests and the failure
+    /// paths, e.g. a state pushed deep into the wall.
+    pub fn set_state(&mut self, state: State) {
+        self.sim.set_state(state);
+    }
+
+    /// Bytes reserved by the trace buffer (its capacity, not its length). The metrics
+    /// window is a fixed ring of [`Lab::window_capacity`] samples allocated at start.
+    pub fn buffer_bytes(&self) -> usize {
+        self.trace.capacity() * size_of::<Rec>()
+    }
+
+    /// Samples in the trace buffer and its capacity.
+    pub fn trace_len_capacity(&self) -> (usize, usize) {
+        (self.trace.len(), self.trace.capacity())
+    }
+
+    /// Capacity of the metrics window ring (samples).
+    pub fn window_capacity(&self) -> usize {
+        self.window.capacity()
+    }
+
+    /// Check the newest state with the model's [`health_check`]; on failure stop the run
+    /// (paused, no more stepping) and keep the reason. Returns true when healthy.
+    fn check_health(&mut self) -> bool {
+        if self.failure.is_some() {
+            return false;
+        }
+        let s = self.sim.sample();
+        match health_check(&s, self.sim.model().derived.clearance) {
+            Ok(()) => true,
+            Err(why) => {
+                log::warn!("numerical failure at t = {:.4} s: {why}", s.t);
+                self.failure = Some(why.to_owned());
+                self.paused = true;
+                self.debt = 0.0;
+                false
+            }
+        }
+    }
+
     /// Model steps between two recorded samples.
     fn record_steps(&self) -> u64 {
         ((RECORD_INTERVAL_S / self.sim.params().dt).round() as u64).max(1)
@@ -176,10 +227,11 @@ impl Lab {
     }
 
     /// Take `n` model steps, recording every [`RECORD_INTERVAL_S`].
+    /// Stops early (not counted as a budget hit) at a numerical failure.
     fn run_steps(&mut self, mut n: u64, deadline: Option<&dyn Fn() -> bool>) -> (u64, bool) {
         let chunk = self.record_steps();
         let mut done = 0;
-        while n > 0 {
+        while n > 0 && self.failure.is_none() {
             // Align to the record grid so samples stay evenly spaced.
             let into = self.sim.steps() % chunk;
             let k = (chunk - into).min(n);
@@ -188,6 +240,9 @@ impl Lab {
             done += k;
             if self.sim.steps().is_multiple_of(chunk) {
                 self.record();
+            }
+            if !self.check_health() {
+                return (done, false);
             }
             if let Some(over) = deadline
                 && over()
@@ -207,6 +262,9 @@ impl Lab {
     /// unless `over_budget()` says the frame's time budget is spent; the time not simulated
     /// then is dropped (the simulation slows down instead of freezing the page).
     pub fn advance(&mut self, wall_dt: f64, over_budget: &dyn Fn() -> bool) -> Advance {
+        if self.failure.is_some() {
+            self.paused = true;
+        }
         if self.paused {
             self.debt = 0.0;
             return Advance::default();
@@ -251,8 +309,10 @@ impl Lab {
     }
 
     /// Back to t = 0 and the initial state, keeping the parameters; clears the trace, the
-    /// metrics window and the wall-wear histogram.
+    /// metrics window and the wall-wear histogram. Clears a numerical failure too (the lab
+    /// then stays paused, so the parameters can be changed before pressing Play).
     pub fn reset(&mut self) {
+        self.failure = None;
         self.sim.reset();
         self.window.clear();
         self.tracker.reset();
@@ -431,5 +491,55 @@ mod tests {
         assert_eq!(header.split(',').count(), 16);
         assert!(header.starts_with("t,x,y,phi,theta,vx,vy"));
         assert_eq!(lines.count(), lab.trace().len());
+    }
+
+    #[test]
+    fn deep_penetration_stops_the_run_with_the_model_text_and_reset_clears_it() {
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.advance_steps(100);
+        let drawn = lab.trace().len();
+        let clearance = lab.sim().model().derived.clearance;
+        lab.set_state(State { x: 20.0 * clearance, ..State::default() });
+        let a = lab.advance_steps(1000);
+        assert!(a.steps <= 10, "stepping stops at the failure: {a:?}");
+        assert!(lab.paused, "a failure pauses the lab");
+        let why = lab.failure().expect("a failure is reported").to_owned();
+        assert!(why.contains("penetrated") && why.contains("k_wall"), "{why}");
+        assert!(lab.trace().len() >= drawn, "what was recorded is kept");
+        // No more stepping, whatever is asked, and Play does not restart it.
+        lab.paused = false;
+        assert_eq!(lab.advance(0.05, &|| false).steps, 0);
+        assert!(lab.paused);
+        assert_eq!(lab.single_step().steps, 0);
+        // Parameters still change.
+        assert!(lab.set_param("rpm", 80.0).is_ok());
+        lab.reset();
+        assert_eq!(lab.failure(), None);
+        assert_eq!(lab.time(), 0.0);
+        assert_eq!(lab.params().rpm, 80.0, "reset keeps the parameters");
+        lab.paused = false;
+        assert_eq!(lab.advance(0.01, &|| false).steps, 100);
+        assert_eq!(lab.failure(), None);
+    }
+
+    #[test]
+    fn non_finite_state_is_a_failure_naming_the_step_size() {
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.set_state(State { vx: f64::NAN, ..State::default() });
+        lab.advance_steps(20);
+        let why = lab.failure().expect("a failure is reported");
+        assert!(why.contains("non-finite") && why.contains("dt"), "{why}");
+        assert!(lab.latest().state.is_finite(), "the last drawn sample stays finite");
+    }
+
+    #[test]
+    fn buffers_are_bounded() {
+        let (mut lab, _) = Lab::new(Params::default());
+        let bytes = lab.buffer_bytes();
+        lab.advance_steps(((TRACE_S + 5.0) / lab.params().dt) as u64);
+        let (len, cap) = lab.trace_len_capacity();
+        assert_eq!(len, (TRACE_S / RECORD_INTERVAL_S) as usize);
+        assert!(cap < 2 * len, "{cap}");
+        assert_eq!(lab.buffer_bytes(), bytes, "capacity reserved at start is not exceeded");
     }
 }

@@ -7,13 +7,17 @@
 //! operating parameters on live sliders.
 //!
 //! Modules: [`app`] (the UI), [`lab`] (stepping, trace, metrics window), [`url_params`]
-//! (the URL query), [`shared`] (status and commands for the JS API), [`units`], [`views`].
+//! (the URL query), [`shared`] (status and commands for the JS API), [`units`], [`views`],
+//! [`failsafe`] (numerical-failure banner, saved settings, test hooks), [`saved_state`]
+//! (the settings kept in browser storage).
 
 pub mod app;
 pub mod clock;
 pub mod colors;
+pub mod failsafe;
 pub mod lab;
 pub mod platform;
+pub mod saved_state;
 pub mod shared;
 pub mod teaching;
 pub mod units;

@@ -41,6 +41,8 @@ pub struct Status {
     pub paused: bool,
     /// The notices currently shown.
     pub notices: Vec<String>,
+    /// The numerical failure that stopped the run (the model's text), if any.
+    pub failure: Option<String>,
     /// Frames rendered so far.
     pub frames: u64,
 }
@@ -76,7 +78,7 @@ impl Status {
         format!(
             "{{\"t\":{},\"alpha_deg\":{},\"wob_kn\":{},\"rpm\":{},\"lateral_state\":{},\
              \"torsional_state\":{},\"motion_phase\":{},\"fps\":{},\"realtime_factor\":{},\
-             \"paused\":{},\"notices\":[{}],\"frames\":{}}}",
+             \"paused\":{},\"notices\":[{}],\"failure\":{},\"frames\":{}}}",
             json_num(self.t),
             json_num(self.params.alpha_deg),
             json_num(self.params.wob_kn),
@@ -88,6 +90,7 @@ impl Status {
             json_num(self.realtime_factor),
             self.paused,
             notices.join(","),
+            self.failure.as_deref().map(json_str).unwrap_or_else(|| "null".to_owned()),
             self.frames
         )
     }
@@ -100,6 +103,16 @@ pub struct Shared {
     pub status: Status,
     /// Commands not yet applied.
     pub commands: Vec<Command>,
+    /// Notices from before the app started (e.g. unreadable saved settings), moved into the
+    /// app's notices on its first frame.
+    pub startup_notices: Vec<String>,
+    /// Display preferences restored from saved settings, applied on the first frame.
+    pub restore_prefs: Option<crate::saved_state::Prefs>,
+    /// What was last written to browser storage (to write only on change).
+    pub last_saved: Option<crate::saved_state::Saved>,
+    /// Test hook: panic inside the app on the next frame (`window.downhole.test_panic()`,
+    /// only installed with `?test_hooks=1`).
+    pub test_panic: bool,
 }
 
 /// Handle shared by the app and the JS closures.
@@ -156,6 +169,9 @@ mod tests {
         assert!(j.contains("\"notices\":[\"bad \\\"x\\\"\\n\"]"), "{j}");
         assert!(j.contains("\"fps\":null"));
         assert!(j.contains("\"paused\":false") && j.ends_with("\"frames\":7}"));
+        assert!(j.contains("\"failure\":null,"), "{j}");
+        let f = Status { failure: Some("the \"state\"".into()), ..Status::default() };
+        assert!(f.to_json().contains("\"failure\":\"the \\\"state\\\"\","), "{}", f.to_json());
     }
 
     #[test]

@@ -4,9 +4,19 @@
 //! JS API (available once the app has started):
 //! - `downhole.status()` → JSON string: `t`, `alpha_deg`, `wob_kn`, `rpm`, `lateral_state`,
 //!   `torsional_state`, `motion_phase`, `fps`, `realtime_factor`, `paused`, `notices`,
-//!   `frames`.
+//!   `failure` (the numerical failure that stopped the run, or `null`), `frames`.
 //! - `downhole.set(name, value)` → `null`, or the model's error text.
-//! - `downhole.pause()`, `downhole.play()`, `downhole.reset()`.
+//! - `downhole.pause()`, `downhole.play()`, `downhole.reset()` (reset also clears a
+//!   numerical failure; the run then stays paused until `play()`).
+//!
+//! Test hook, installed only when the page is opened with `?test_hooks=1` (the key is taken
+//! out of the query before the app reads it):
+//! - `downhole.test_panic()`: the app panics inside its next frame, to test the panic page.
+//!
+//! Saved settings: the parameters and display preferences are written to
+//! `localStorage["downhole.v1"]` when they change ([`crate::saved_state`]) and restored at
+//! start when the URL has no parameters (the URL wins). An unreadable entry is removed and
+//! a notice says the defaults are used.
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
@@ -37,14 +47,49 @@ fn hide(id: &str) {
     }
 }
 
-/// Show a message in place of the app (start failure, panic).
+/// Show a message in place of the app (start failure, panic), with the page's Reload button
+/// (`#error_message` holds `#error_text` and `#reload_button`, see `web/index.html`).
 pub fn show_error(msg: &str) {
     hide("loading");
-    set_text("error_message", msg, true);
+    set_text("error_text", msg, true);
+    if let Some(el) = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.get_element_by_id("error_message"))
+        && let Ok(h) = el.dyn_into::<web_sys::HtmlElement>()
+    {
+        let _ = h.style().set_property("display", "block");
+    }
 }
 
-/// Attach `window.downhole`.
-fn install_api(shared: SharedHandle) -> Result<(), JsValue> {
+fn storage() -> Option<web_sys::Storage> {
+    web_sys::window()?.local_storage().ok().flatten()
+}
+
+/// Write the saved settings (errors such as a full or disabled storage are ignored).
+pub fn store_settings(json: &str) {
+    if let Some(s) = storage() {
+        let _ = s.set_item(crate::saved_state::STORAGE_KEY, json);
+    }
+}
+
+/// The saved settings to start with, when the URL has no parameters: `(query, prefs)` for a
+/// readable entry; an unreadable one is removed and its notice pushed to `notices`.
+fn restore_settings(notices: &mut Vec<String>) -> Option<(String, crate::saved_state::Prefs)> {
+    let s = storage()?;
+    let text = s.get_item(crate::saved_state::STORAGE_KEY).ok().flatten()?;
+    match crate::saved_state::parse(&text) {
+        Ok(saved) => Some((crate::url_params::to_query(&saved.params), saved.prefs)),
+        Err(why) => {
+            log::warn!("saved settings ignored: {why}");
+            let _ = s.remove_item(crate::saved_state::STORAGE_KEY);
+            notices.push(crate::saved_state::notice(&why));
+            None
+        }
+    }
+}
+
+/// Attach `window.downhole` (with the test hooks when `test_hooks`).
+fn install_api(shared: SharedHandle, test_hooks: bool) -> Result<(), JsValue> {
     let window = web_sys::window().ok_or("no window")?;
     let api = js_sys::Object::new();
 
@@ -96,6 +141,11 @@ fn install_api(shared: SharedHandle) -> Result<(), JsValue> {
         let c = Closure::<dyn Fn()>::new(move || f(&mut sh.borrow_mut()));
         js_sys::Reflect::set(&api, &key.into(), &c.into_js_value())?;
     }
+    if test_hooks {
+        let sh = shared.clone();
+        let c = Closure::<dyn Fn()>::new(move || sh.borrow_mut().test_panic = true);
+        js_sys::Reflect::set(&api, &"test_panic".into(), &c.into_js_value())?;
+    }
     js_sys::Reflect::set(&window, &"downhole".into(), &api)?;
     Ok(())
 }
@@ -114,8 +164,17 @@ pub fn start() {
             show_error("Downhole: the page has no canvas to draw on.");
             return;
         };
-        let query = window.location().search().unwrap_or_default();
+        let search = window.location().search().unwrap_or_default();
+        let (mut query, test_hooks) = crate::failsafe::split_test_hooks(&search);
         let shared: SharedHandle = Default::default();
+        if !crate::failsafe::has_params(&query) {
+            let mut notices = Vec::new();
+            if let Some((q, prefs)) = restore_settings(&mut notices) {
+                query = q;
+                shared.borrow_mut().restore_prefs = Some(prefs);
+            }
+            shared.borrow_mut().startup_notices = notices;
+        }
         let sh = shared.clone();
         let result = runner
             .start(
@@ -130,7 +189,7 @@ pub fn start() {
         match result {
             Ok(()) => {
                 hide("loading");
-                if let Err(e) = install_api(shared) {
+                if let Err(e) = install_api(shared, test_hooks) {
                     log::error!("could not install window.downhole: {e:?}");
                 }
                 watch_for_panic(runner);
@@ -150,13 +209,15 @@ pub fn start() {
 /// Poll the runner for a panic and replace the canvas by a message if one happened.
 fn watch_for_panic(runner: eframe::WebRunner) {
     let Some(window) = web_sys::window() else { return };
+    let mut shown = false;
     let cb = Closure::<dyn FnMut()>::new(move || {
-        if runner.has_panicked() {
+        if !shown && runner.has_panicked() {
+            shown = true;
             let msg = runner.panic_summary().map(|s| s.message()).unwrap_or_default();
             hide(CANVAS_ID);
             show_error(&format!(
-                "Downhole stopped because of an internal error: {msg}. Reload the page to \
-                 start again (your parameters are in the address bar)."
+                "Downhole stopped because of an internal error (panic): {msg}. Reload the \
+                 page to start again (your parameters are in the address bar)."
             ));
         }
     });
