@@ -182,11 +182,12 @@ impl Lab {
 
     /// Check the newest state with the model's [`health_check`]; on failure stop the run
     /// (paused, no more stepping) and keep the reason. Returns true when healthy.
-    fn check_health(&mut self) -> bool {
+    /// `sample` is the current sample when the caller already has it.
+    fn check_health(&mut self, sample: Option<Sample>) -> bool {
         if self.failure.is_some() {
             return false;
         }
-        let s = self.sim.sample();
+        let s = sample.unwrap_or_else(|| self.sim.sample());
         match health_check(&s, self.sim.model().derived.clearance) {
             Ok(()) => true,
             Err(why) => {
@@ -204,10 +205,11 @@ impl Lab {
         ((RECORD_INTERVAL_S / self.sim.params().dt).round() as u64).max(1)
     }
 
-    fn record(&mut self) {
+    /// Record the current sample (skipped when non-finite) and return it.
+    fn record(&mut self) -> Sample {
         let s = self.sim.sample();
         if !s.state.is_finite() {
-            return;
+            return s;
         }
         self.phase = self.tracker.update(&s);
         self.window.push(&s);
@@ -224,6 +226,7 @@ impl Lab {
             self.trace.pop_front();
         }
         self.trace.push_back(Rec { s, phase: Some(self.phase) });
+        s
     }
 
     /// Take `n` model steps, recording every [`RECORD_INTERVAL_S`].
@@ -238,10 +241,8 @@ impl Lab {
             self.sim.step_n(k);
             n -= k;
             done += k;
-            if self.sim.steps().is_multiple_of(chunk) {
-                self.record();
-            }
-            if !self.check_health() {
+            let recorded = self.sim.steps().is_multiple_of(chunk).then(|| self.record());
+            if !self.check_health(recorded) {
                 return (done, false);
             }
             if let Some(over) = deadline

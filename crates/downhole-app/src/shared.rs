@@ -113,6 +113,9 @@ pub struct Shared {
     /// Test hook: panic inside the app on the next frame (`window.downhole.test_panic()`,
     /// only installed with `?test_hooks=1`).
     pub test_panic: bool,
+    /// The app's context, to wake it up when a command arrives while it is idle (paused, or
+    /// stopped by a numerical failure, it does not repaint by itself).
+    pub repaint: Option<egui::Context>,
 }
 
 /// Handle shared by the app and the JS closures.
@@ -125,25 +128,38 @@ impl Shared {
         let mut p = self.status.params;
         p.set(name, value).map_err(|e| e.to_string())?;
         self.status.params = p;
-        self.commands.push(Command::Set(name.to_owned(), value));
+        self.push(Command::Set(name.to_owned(), value));
         Ok(())
+    }
+
+    /// Queue a command and wake the app up.
+    fn push(&mut self, c: Command) {
+        self.commands.push(c);
+        self.wake();
+    }
+
+    /// Ask the app for a frame (it idles while paused).
+    pub fn wake(&self) {
+        if let Some(ctx) = &self.repaint {
+            ctx.request_repaint();
+        }
     }
 
     /// Queue a pause.
     pub fn pause(&mut self) {
         self.status.paused = true;
-        self.commands.push(Command::Pause);
+        self.push(Command::Pause);
     }
 
     /// Queue a play.
     pub fn play(&mut self) {
         self.status.paused = false;
-        self.commands.push(Command::Play);
+        self.push(Command::Play);
     }
 
     /// Queue a reset.
     pub fn reset(&mut self) {
-        self.commands.push(Command::Reset);
+        self.push(Command::Reset);
     }
 }
 

@@ -143,7 +143,11 @@ fn install_api(shared: SharedHandle, test_hooks: bool) -> Result<(), JsValue> {
     }
     if test_hooks {
         let sh = shared.clone();
-        let c = Closure::<dyn Fn()>::new(move || sh.borrow_mut().test_panic = true);
+        let c = Closure::<dyn Fn()>::new(move || {
+            let mut s = sh.borrow_mut();
+            s.test_panic = true;
+            s.wake();
+        });
         js_sys::Reflect::set(&api, &"test_panic".into(), &c.into_js_value())?;
     }
     js_sys::Reflect::set(&window, &"downhole".into(), &api)?;
@@ -181,6 +185,7 @@ pub fn start() {
                 canvas,
                 eframe::WebOptions::default(),
                 Box::new(move |cc| {
+                    sh.borrow_mut().repaint = Some(cc.egui_ctx.clone());
                     let opts = AppOptions { query, shared: Some(sh), ..Default::default() };
                     Ok(Box::new(DownholeApp::new(&cc.egui_ctx, opts)))
                 }),
@@ -197,9 +202,10 @@ pub fn start() {
             Err(e) => {
                 let detail = e.as_string().unwrap_or_else(|| format!("{e:?}"));
                 show_error(&format!(
-                    "Downhole could not start: {detail}. This lab needs WebGL2 (or WebGPU); \
-                     try an up-to-date Chrome, Edge, Firefox or Safari with hardware \
-                     acceleration enabled."
+                    "Downhole could not start: this lab needs WebGL2 (or WebGPU) to draw, and \
+                     this browser did not provide it. Try an up-to-date Chrome, Edge, Firefox \
+                     or Safari with hardware acceleration enabled.\n\n(Technical detail: \
+                     {detail})"
                 ));
             }
         }
