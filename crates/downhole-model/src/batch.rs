@@ -5,6 +5,7 @@
 //! on where the metrics window starts and how often it is sampled.
 
 use crate::adaptive::Dopri5;
+use alloc::boxed::Box;
 use crate::dynamics::{Model, Sample};
 use crate::math::round;
 use crate::metrics::{LateralState, Metrics, MetricsWindow, TorsionalState};
@@ -144,12 +145,13 @@ pub fn run<F: FnMut(&Sample)>(
 }
 
 /// Advances the state to given step indices n (time n·dt) with either integrator.
-enum Driver<'a> {
+#[derive(Clone, Debug)]
+enum Driver {
     Fixed { sim: Simulation, n: u64 },
-    Adaptive { model: &'a Model, stepper: Dopri5, dt: f64 },
+    Adaptive { model: Model, stepper: Box<Dopri5>, dt: f64 },
 }
 
-impl Driver<'_> {
+impl Driver {
     fn advance_to(&mut self, n: u64) -> Result<State, &'static str> {
         match self {
             Self::Fixed { sim, n: done } => {
@@ -159,7 +161,8 @@ impl Driver<'_> {
             }
             Self::Adaptive { model, stepper, dt } => {
                 let t = n as f64 * *dt;
-                let f = |s: &State| model.rhs(s);
+                let m = &*model;
+                let f = |s: &State| m.rhs(s);
                 while stepper.t() < t {
                     stepper.step(&f)?;
                 }
@@ -179,6 +182,150 @@ impl Driver<'_> {
     }
 }
 
+/// A batch run that can be advanced a piece at a time (for example a slice of each frame of
+/// an interactive app) and gives the same result as [`run_with`].
+#[derive(Clone, Debug)]
+pub struct BatchRun {
+    model: Model,
+    driver: Driver,
+    window: MetricsWindow,
+    tracker: PhaseTracker,
+    phase_counts: [u64; 5],
+    max_penetration: f64,
+    every: u64,
+    metrics_every: u64,
+    steps: u64,
+    half: u64,
+    done: u64,
+    started: bool,
+}
+
+impl BatchRun {
+    /// Validate everything and set up the run (nothing is integrated yet).
+    pub fn new(
+        params: &Params,
+        duration_s: f64,
+        every: u64,
+        integrator: Integrator,
+    ) -> Result<Self, RunError> {
+        if !(duration_s.is_finite() && duration_s > 0.0 && duration_s <= 1e6) {
+            return Err(RunError::BadOptions("duration must be a number of seconds in (0, 1e6]"));
+        }
+        if every == 0 {
+            return Err(RunError::BadOptions(
+                "the output interval `every` must be at least 1 step",
+            ));
+        }
+        if let Integrator::Adaptive { rtol } = integrator {
+            let (lo, hi) = Integrator::RTOL_RANGE;
+            if !(rtol.is_finite() && (lo..=hi).contains(&rtol)) {
+                return Err(RunError::BadOptions("rtol must be in the range 1e-10 to 1e-2"));
+            }
+        }
+        params.validate()?;
+        let model = Model::new(params);
+        let dt = params.dt;
+        let steps = (round(duration_s / dt) as u64).max(1);
+        let half = steps / 2;
+        let metrics_every = (round(METRICS_INTERVAL_S / dt) as u64).max(1);
+        let window_len = ((steps - half) / metrics_every + 1) as usize;
+        let start = State::default();
+        let driver = match integrator {
+            Integrator::Rk4 => Driver::Fixed { sim: Simulation::with_state(*params, start)?, n: 0 },
+            Integrator::Adaptive { rtol } => {
+                let f = |s: &State| model.rhs(s);
+                let atol = adaptive_atol(rtol, model.derived.clearance);
+                let stepper =
+                    Box::new(Dopri5::new(&f, 0.0, start, rtol, atol, ADAPTIVE_MAX_STEP_S));
+                Driver::Adaptive { model, stepper, dt }
+            }
+        };
+        Ok(Self {
+            model,
+            driver,
+            window: MetricsWindow::new(window_len),
+            tracker: PhaseTracker::new(model.derived.gravity_load),
+            phase_counts: [0; 5],
+            max_penetration: f64::NEG_INFINITY,
+            every,
+            metrics_every,
+            steps,
+            half,
+            done: 0,
+            started: false,
+        })
+    }
+
+    /// Share of the run done, 0 to 1.
+    pub fn progress(&self) -> f64 {
+        self.done as f64 / self.steps as f64
+    }
+
+    /// True when the whole duration has been integrated.
+    pub fn is_finished(&self) -> bool {
+        self.done >= self.steps
+    }
+
+    /// Integrate until the run ends or about `max_steps` more output steps of `dt` have been
+    /// covered (at least one sampling interval), calling `on_row` for every row due. Returns
+    /// the summary once the run is finished, `None` while it is not.
+    pub fn advance<F: FnMut(&Sample)>(
+        &mut self,
+        max_steps: u64,
+        mut on_row: F,
+    ) -> Result<Option<RunSummary>, RunError> {
+        let dt = self.model.params.dt;
+        let clearance = self.model.derived.clearance;
+        if !self.started {
+            self.started = true;
+            on_row(&self.model.observe(0.0, &State::default()));
+        }
+        let stop_at = self.done.saturating_add(max_steps.max(1));
+        while self.done < self.steps && self.done < stop_at {
+            // Advance to the next step where something has to look at the state.
+            let next_row = (self.done / self.every + 1) * self.every;
+            let next_metric = (self.done / self.metrics_every + 1) * self.metrics_every;
+            let next = next_row.min(next_metric).min(self.steps);
+            let state = self
+                .driver
+                .advance_to(next)
+                .map_err(|reason| RunError::Diverged { t: next as f64 * dt, reason })?;
+            self.done = next;
+            let s = self.model.observe(next as f64 * dt, &state);
+            if next.is_multiple_of(self.metrics_every) || next == self.steps {
+                health_check(&s, clearance)
+                    .map_err(|reason| RunError::Diverged { t: s.t, reason })?;
+                self.max_penetration = self.max_penetration.max(s.penetration);
+                let phase: MotionPhase = self.tracker.update(&s);
+                self.phase_counts[phase.index()] += self.metrics_every;
+                if next >= self.half {
+                    self.window.push(&s);
+                }
+            }
+            if next.is_multiple_of(self.every) {
+                on_row(&s);
+            }
+        }
+        if !self.is_finished() {
+            return Ok(None);
+        }
+        let metrics = self.window.metrics();
+        let (rhs_evaluations, accepted_steps, rejected_steps) = self.driver.rhs_evaluations();
+        Ok(Some(RunSummary {
+            metrics,
+            lateral_state: metrics.lateral_state(),
+            torsional_state: metrics.torsional_state(),
+            steps: self.steps,
+            duration_s: self.steps as f64 * dt,
+            phase_counts: self.phase_counts,
+            max_penetration: self.max_penetration,
+            rhs_evaluations,
+            accepted_steps,
+            rejected_steps,
+        }))
+    }
+}
+
 /// [`run`] with a choice of integrator. Rows and metrics samples are taken at the same
 /// times, t = k · every · dt, whatever the integrator.
 pub fn run_with<F: FnMut(&Sample)>(
@@ -188,79 +335,10 @@ pub fn run_with<F: FnMut(&Sample)>(
     integrator: Integrator,
     mut on_row: F,
 ) -> Result<RunSummary, RunError> {
-    if !(duration_s.is_finite() && duration_s > 0.0 && duration_s <= 1e6) {
-        return Err(RunError::BadOptions("duration must be a number of seconds in (0, 1e6]"));
-    }
-    if every == 0 {
-        return Err(RunError::BadOptions("the output interval `every` must be at least 1 step"));
-    }
-    if let Integrator::Adaptive { rtol } = integrator {
-        let (lo, hi) = Integrator::RTOL_RANGE;
-        if !(rtol.is_finite() && (lo..=hi).contains(&rtol)) {
-            return Err(RunError::BadOptions("rtol must be in the range 1e-10 to 1e-2"));
+    let mut run = BatchRun::new(params, duration_s, every, integrator)?;
+    loop {
+        if let Some(summary) = run.advance(u64::MAX, &mut on_row)? {
+            return Ok(summary);
         }
     }
-    params.validate()?;
-    let model = Model::new(params);
-    let dt = params.dt;
-    let steps = round(duration_s / dt) as u64;
-    let half = steps / 2;
-    let metrics_every = (round(METRICS_INTERVAL_S / dt) as u64).max(1);
-    let window_len = ((steps - half) / metrics_every + 1) as usize;
-    let mut window = MetricsWindow::new(window_len);
-    let clearance = model.derived.clearance;
-    let mut tracker = PhaseTracker::new(model.derived.gravity_load);
-    let mut phase_counts = [0u64; 5];
-    let mut max_penetration = f64::NEG_INFINITY;
-
-    let start = State::default();
-    let mut driver = match integrator {
-        Integrator::Rk4 => Driver::Fixed { sim: Simulation::with_state(*params, start)?, n: 0 },
-        Integrator::Adaptive { rtol } => {
-            let f = |s: &State| model.rhs(s);
-            let atol = adaptive_atol(rtol, clearance);
-            let stepper = Dopri5::new(&f, 0.0, start, rtol, atol, ADAPTIVE_MAX_STEP_S);
-            Driver::Adaptive { model: &model, stepper, dt }
-        }
-    };
-
-    on_row(&model.observe(0.0, &start));
-    let mut done = 0u64;
-    while done < steps {
-        // Advance to the next step where something has to look at the state.
-        let next_row = (done / every + 1) * every;
-        let next_metric = (done / metrics_every + 1) * metrics_every;
-        let next = next_row.min(next_metric).min(steps);
-        let state = driver
-            .advance_to(next)
-            .map_err(|reason| RunError::Diverged { t: next as f64 * dt, reason })?;
-        done = next;
-        let s = model.observe(done as f64 * dt, &state);
-        if done.is_multiple_of(metrics_every) || done == steps {
-            health_check(&s, clearance).map_err(|reason| RunError::Diverged { t: s.t, reason })?;
-            max_penetration = max_penetration.max(s.penetration);
-            let phase: MotionPhase = tracker.update(&s);
-            phase_counts[phase.index()] += metrics_every;
-            if done >= half {
-                window.push(&s);
-            }
-        }
-        if done.is_multiple_of(every) {
-            on_row(&s);
-        }
-    }
-    let metrics = window.metrics();
-    let (rhs_evaluations, accepted_steps, rejected_steps) = driver.rhs_evaluations();
-    Ok(RunSummary {
-        metrics,
-        lateral_state: metrics.lateral_state(),
-        torsional_state: metrics.torsional_state(),
-        steps,
-        duration_s: steps as f64 * dt,
-        phase_counts,
-        max_penetration,
-        rhs_evaluations,
-        accepted_steps,
-        rejected_steps,
-    })
 }

@@ -32,3 +32,26 @@ fn batch_runs_repeat_exactly() {
     assert_eq!(rows_a, rows_b);
     assert_eq!(sa, sb);
 }
+
+#[test]
+fn a_batch_run_advanced_in_slices_equals_one_run() {
+    use downhole_model::{BatchRun, Integrator, run_with};
+    for integrator in [Integrator::Rk4, Integrator::Adaptive { rtol: 1e-6 }] {
+        let p = common::params(&[("rpm", 90.0)]);
+        let mut rows_whole = Vec::new();
+        let whole = run_with(&p, 3.0, 50, integrator, |s| rows_whole.push(s.trace_row())).unwrap();
+        let mut run = BatchRun::new(&p, 3.0, 50, integrator).unwrap();
+        let mut rows = Vec::new();
+        let mut slices = 0;
+        let sliced = loop {
+            slices += 1;
+            assert!(run.progress() < 1.0 || run.is_finished());
+            if let Some(s) = run.advance(777, |s| rows.push(s.trace_row())).unwrap() {
+                break s;
+            }
+        };
+        assert!(slices > 30, "{slices}");
+        assert_eq!(whole, sliced, "{integrator:?}");
+        assert_eq!(rows_whole, rows);
+    }
+}
