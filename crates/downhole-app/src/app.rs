@@ -20,6 +20,9 @@ use crate::views::{self, CrossOptions, Projection, TRACE_WINDOWS};
 pub const PHYSICS_BUDGET_S: f64 = 0.008;
 /// Width below which the layout becomes one scrolling column (points).
 pub const NARROW_WIDTH: f32 = 900.0;
+/// Zoom factor of the projector mode: 1280×720 then lays out as 1024×576 points, still the
+/// wide layout (above [`NARROW_WIDTH`]) with the traces readable (checked by a snapshot).
+pub const PROJECTOR_ZOOM: f32 = 1.25;
 /// Simulation speeds offered.
 pub const SPEEDS: [f64; 7] = [0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0];
 
@@ -72,6 +75,8 @@ pub struct DownholeApp {
     pub ui_ms: f64,
     /// Last status line of an action (export, share).
     pub action_note: String,
+    /// The regime map window ([`crate::map_view`]).
+    pub map: crate::map_view::MapPanel,
     fixed_steps: Option<u64>,
     export_dir: std::path::PathBuf,
     shared: SharedHandle,
@@ -108,6 +113,7 @@ impl DownholeApp {
             physics_ms: 0.0,
             ui_ms: 0.0,
             action_note: String::new(),
+            map: Default::default(),
             fixed_steps: opts.fixed_steps_per_frame,
             export_dir: opts.export_dir.unwrap_or_else(|| std::path::PathBuf::from(".")),
             shared,
@@ -146,7 +152,7 @@ impl DownholeApp {
             s.spacing.interact_size.y = 26.0;
             s.spacing.button_padding = vec2(8.0, 4.0);
         });
-        ctx.set_zoom_factor(if self.projector { 1.3 } else { 1.0 });
+        ctx.set_zoom_factor(if self.projector { PROJECTOR_ZOOM } else { 1.0 });
     }
 
     /// Apply a parameter change from any control; errors are kept for display.
@@ -199,6 +205,8 @@ impl DownholeApp {
         status.realtime_factor = self.realtime_factor;
         status.paused = self.lab.paused;
         status.notices.clone_from(&self.notices);
+        status.physics_ms = self.physics_ms;
+        status.ui_ms = self.ui_ms;
         status.frames = self.frames;
     }
 
@@ -306,6 +314,7 @@ impl DownholeApp {
             {
                 self.dark = !self.dark;
             }
+            ui.toggle_value(&mut self.map.open, "Map").on_hover_text("Regime map (inclination or WOB × rotary speed)");
             if ui.button("Share link").on_hover_text("Copy a link with these parameters").clicked()
             {
                 let q = to_query(self.lab.params());
@@ -416,8 +425,8 @@ impl DownholeApp {
             self.set_param("rpm", rpm);
         }
         let d = self.lab.sim().model().derived;
-        let len = units.param("m");
-        let digits = if units == Units::Si { 4 } else { 2 };
+        let len = units.small_length();
+        let digits = units.small_length_decimals();
         ui.label(
             RichText::new(format!(
                 "hole {:.*} {u} · collar {:.*} {u} · clearance {:.*} {u}",
@@ -443,11 +452,16 @@ impl DownholeApp {
         let tor = self.lab.torsional_state();
         ui.label(RichText::new(format!("STATE: {}", lat.as_str())).size(22.0).strong());
         ui.label(
-            RichText::new(format!("bit: {}", tor.as_str())).size(18.0).strong().color(colors::BIT),
+            RichText::new(format!("bit: {}", tor.as_str()))
+                .size(18.0)
+                .strong()
+                .color(colors::text(colors::BIT, self.dark)),
         );
         let m = *self.lab.metrics();
+        let now = self.lab.latest();
+        let (force, torque) = (self.units.force(), self.units.torque());
         egui::Grid::new("metrics").num_columns(2).spacing([16.0, 2.0]).show(ui, |ui| {
-            let rows: [(&str, String, &str); 6] = [
+            let rows: [(&str, String, &str); 8] = [
                 (
                     "contact",
                     format!("{:.0} %", 100.0 * m.contact_fraction),
@@ -473,6 +487,16 @@ impl DownholeApp {
                     "bit stuck",
                     format!("{:.0} %", 100.0 * m.bit_stick_fraction),
                     "share of time the bit is stopped",
+                ),
+                (
+                    "wall force",
+                    format!("{:.2} {}", force.show(now.normal_force), force.unit),
+                    "normal force of the wall on the collar, now",
+                ),
+                (
+                    "string torque",
+                    format!("{:.2} {}", torque.show(now.string_torque), torque.unit),
+                    "torque in the drill pipe, now",
                 ),
             ];
             for (k, v, tip) in rows {
@@ -562,6 +586,9 @@ impl DownholeApp {
 
     fn controls(&mut self, ui: &mut Ui) {
         ui.add_space(4.0);
+        // The sliders take what the value box and the label ("Rotary speed") leave, so
+        // nothing is clipped in a narrower panel or at the projector's zoom.
+        ui.spacing_mut().slider_width = (ui.available_width() - 200.0).clamp(90.0, 150.0);
         self.operation_sliders(ui);
         ui.separator();
         self.metrics_readout(ui);
@@ -596,12 +623,15 @@ impl DownholeApp {
     }
 
     fn wide_layout(&mut self, ui: &mut Ui) {
-        egui::Panel::right("controls").resizable(false).exact_size(350.0).show(ui, |ui| {
+        let panel_w = if self.projector { 340.0 } else { 350.0 };
+        egui::Panel::right("controls").resizable(false).exact_size(panel_w).show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
         });
         egui::CentralPanel::default().show(ui, |ui| {
             let avail = ui.available_size();
-            let top_h = (avail.y * 0.56).max(200.0);
+            // The projector's larger text needs more room for the traces' axes and legends.
+            let top_share = if self.projector { 0.52 } else { 0.56 };
+            let top_h = (avail.y * top_share).max(200.0);
             let half = (avail.x - 8.0) * 0.5;
             ui.horizontal(|ui| {
                 ui.vertical(|ui| {
@@ -683,6 +713,7 @@ impl eframe::App for DownholeApp {
         } else {
             self.wide_layout(ui);
         }
+        crate::map_view::frame(ui, self);
 
         self.frames += 1;
         if self.fixed_steps.is_none() && t0 > 0.0 {

@@ -18,3 +18,14 @@ pub const NORMAL: Color32 = Color32::from_rgb(0xCC, 0x79, 0xA7);
 pub const FAN: Color32 = Color32::from_rgb(0x56, 0xB4, 0xE9);
 /// Warnings and notices (yellow).
 pub const NOTICE: Color32 = Color32::from_rgb(0xF0, 0xE4, 0x42);
+
+/// A quantity's colour for *text*: as is on a dark background; darkened on a light one, where
+/// the pale Okabe–Ito hues (orange, sky blue, green) are too faint to read from a distance.
+pub fn text(c: Color32, dark: bool) -> Color32 {
+    if dark {
+        c
+    } else {
+        let d = |v: u8| (f32::from(v) * 0.62) as u8;
+        Color32::from_rgb(d(c.r()), d(c.g()), d(c.b()))
+    }
+}

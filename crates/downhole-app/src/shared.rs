@@ -41,6 +41,10 @@ pub struct Status {
     pub paused: bool,
     /// The notices currently shown.
     pub notices: Vec<String>,
+    /// Physics time per frame (ms, smoothed; 0 in test mode).
+    pub physics_ms: f64,
+    /// UI time per frame (ms, smoothed, without rendering; 0 in test mode).
+    pub ui_ms: f64,
     /// The numerical failure that stopped the run (the model's text), if any.
     pub failure: Option<String>,
     /// Frames rendered so far.
@@ -78,7 +82,8 @@ impl Status {
         format!(
             "{{\"t\":{},\"alpha_deg\":{},\"wob_kn\":{},\"rpm\":{},\"lateral_state\":{},\
              \"torsional_state\":{},\"motion_phase\":{},\"fps\":{},\"realtime_factor\":{},\
-             \"paused\":{},\"notices\":[{}],\"failure\":{},\"frames\":{}}}",
+             \"paused\":{},\"notices\":[{}],\"physics_ms\":{},\"ui_ms\":{},\"failure\":{},\
+             \"frames\":{}}}",
             json_num(self.t),
             json_num(self.params.alpha_deg),
             json_num(self.params.wob_kn),
@@ -90,6 +95,8 @@ impl Status {
             json_num(self.realtime_factor),
             self.paused,
             notices.join(","),
+            json_num(self.physics_ms),
+            json_num(self.ui_ms),
             self.failure.as_deref().map(json_str).unwrap_or_else(|| "null".to_owned()),
             self.frames
         )
@@ -186,6 +193,7 @@ mod tests {
         assert!(j.contains("\"fps\":null"));
         assert!(j.contains("\"paused\":false") && j.ends_with("\"frames\":7}"));
         assert!(j.contains("\"failure\":null,"), "{j}");
+        assert!(j.contains("\"physics_ms\":0,\"ui_ms\":0,"), "{j}");
         let f = Status { failure: Some("the \"state\"".into()), ..Status::default() };
         assert!(f.to_json().contains("\"failure\":\"the \\\"state\\\"\","), "{}", f.to_json());
     }

@@ -1,13 +1,14 @@
 //! Display units: SI or oilfield ("Field"). Only what is *shown* is converted; the
-//! simulation always runs on the model's own units.
+//! simulation always runs on the model's own units. Every conversion of the app lives here:
+//! the views and panels ask for a [`Conv`] and never multiply by a unit factor themselves.
 
 /// The unit system of the display.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Units {
-    /// SI (mm, kN, kN·m, kg/m³).
+    /// SI (mm, kN, kN·m, m/s, kg/m³).
     #[default]
     Si,
-    /// Oilfield units (in, klbf, kft·lbf, ppg).
+    /// Oilfield units (in, klbf, kft·lbf, ft/s, ppg).
     Field,
 }
 
@@ -19,6 +20,14 @@ pub const KLBF_PER_KN: f64 = 1.0 / 4.448_221_615_260_5;
 pub const FTLBF_PER_NM: f64 = 1.0 / 1.355_817_948_331_4;
 /// kg/m³ to pounds per US gallon.
 pub const PPG_PER_KGM3: f64 = 1.0 / 119.826_427_316_6;
+/// Metres to feet.
+pub const FT_PER_M: f64 = IN_PER_M / 12.0;
+/// Newtons to pounds-force.
+pub const LBF_PER_N: f64 = 1.0 / 4.448_221_615_260_5;
+/// Pascals to pounds-force per square inch.
+pub const PSI_PER_PA: f64 = 1.0 / 6_894.757_293_168;
+/// kg·m² to lb·ft² (pound-mass).
+pub const LBFT2_PER_KGM2: f64 = 1.0 / (0.453_592_37 * 0.3048 * 0.3048);
 
 /// A display conversion: shown = model value × factor, in `unit`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,7 +65,12 @@ impl Units {
             (Self::Field, "m") => Conv { factor: IN_PER_M, unit: "in" },
             (Self::Field, "kN") => Conv { factor: KLBF_PER_KN, unit: "klbf" },
             (Self::Field, "kg/m3") => Conv { factor: PPG_PER_KGM3, unit: "ppg" },
-            (Self::Field, "m/s") => Conv { factor: IN_PER_M / 12.0, unit: "ft/s" },
+            (Self::Field, "m/s") => Conv { factor: FT_PER_M, unit: "ft/s" },
+            (Self::Field, "N/m") => Conv { factor: LBF_PER_N / IN_PER_M, unit: "lbf/in" },
+            (Self::Field, "Pa") => Conv { factor: PSI_PER_PA, unit: "psi" },
+            (Self::Field, "kg m2") => Conv { factor: LBFT2_PER_KGM2, unit: "lb ft2" },
+            (Self::Field, "N m/rad") => Conv { factor: FTLBF_PER_NM, unit: "ft lbf/rad" },
+            (Self::Field, "N m s/rad") => Conv { factor: FTLBF_PER_NM, unit: "ft lbf s/rad" },
             (_, u) => Conv { factor: 1.0, unit: u },
         }
     }
@@ -85,11 +99,19 @@ impl Units {
         }
     }
 
-    /// Speed of a point (m/s) shown in mm/s or in/s.
-    pub fn small_speed(self) -> Conv {
+    /// Velocity of a point (lateral velocities, slip velocity) from m/s.
+    pub fn velocity(self) -> Conv {
         match self {
-            Self::Si => Conv { factor: 1000.0, unit: "mm/s" },
-            Self::Field => Conv { factor: IN_PER_M, unit: "in/s" },
+            Self::Si => Conv { factor: 1.0, unit: "m/s" },
+            Self::Field => Conv { factor: FT_PER_M, unit: "ft/s" },
+        }
+    }
+
+    /// Decimals that show a small length (geometry line, readout) to about 0.1 mm.
+    pub const fn small_length_decimals(self) -> usize {
+        match self {
+            Self::Si => 1,
+            Self::Field => 2,
         }
     }
 }
@@ -107,5 +129,16 @@ mod tests {
         assert_eq!(Units::Si.param("kN").factor, 1.0);
         assert_eq!(Units::Field.param("deg").unit, "deg");
         assert!((Units::Field.torque().show(1_355.817_948_331_4) - 1.0).abs() < 1e-12);
+        assert!((Units::Field.velocity().show(0.3048) - 1.0).abs() < 1e-12);
+        assert!((Units::Si.small_length().show(0.2159) - 215.9).abs() < 1e-9);
+        assert!((Units::Field.param("Pa").show(210e9) - 30.457_8e6).abs() < 1e3);
+        assert!((Units::Field.param("kg m2").show(1.0) - 23.730_36).abs() < 1e-4);
+        assert!((Units::Field.param("N/m").show(175.126_8) - 1.0).abs() < 1e-6);
+        // Every parameter unit of the model has a Field conversion or is unit-free.
+        for s in downhole_model::PARAM_SPECS {
+            let c = Units::Field.param(s.unit);
+            let same = ["deg", "rpm", "-", "s", "s/rad", "rad/s"];
+            assert!(c.factor != 1.0 || same.contains(&s.unit), "{}: {}", s.name, s.unit);
+        }
     }
 }

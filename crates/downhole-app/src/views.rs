@@ -31,6 +31,31 @@ impl Default for CrossOptions {
     }
 }
 
+/// Gap between the wall and the fan arc (px).
+const FAN_GAP_PX: f32 = 7.0;
+/// Line width of the fan arc (px).
+const FAN_WIDTH_PX: f32 = 8.0;
+
+/// The 2nd and 98th percentiles of β (degrees from the low side) over the samples of the
+/// metrics window that touch the wall, or `None` without contact.
+pub fn fan_percentiles(lab: &Lab) -> Option<(f64, f64)> {
+    let t_end = lab.latest().t;
+    let mut betas: Vec<f64> = lab
+        .trace()
+        .iter()
+        .rev()
+        .take_while(|r| t_end - r.s.t <= crate::lab::METRICS_WINDOW_S)
+        .filter(|r| r.s.in_contact())
+        .map(|r| r.s.beta.to_degrees())
+        .collect();
+    if betas.is_empty() {
+        return None;
+    }
+    betas.sort_unstable_by(f64::total_cmp);
+    let q = |f: f64| betas[((f * (betas.len() - 1) as f64).round() as usize).min(betas.len() - 1)];
+    Some((q(0.02), q(0.98)))
+}
+
 /// Points of an arc (model angles, counter-clockwise from +x) around `c`.
 fn arc(c: Pos2, r: f32, a0: f64, a1: f64) -> Vec<Pos2> {
     let n = (((a1 - a0).abs() / TAU) * 96.0).ceil().max(4.0) as usize;
@@ -96,8 +121,9 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     let max_e = (0.7 * hole_r / clr).max(1.0);
     let e = opts.exaggeration.clamp(1.0, max_e);
     let shown_collar = hole_r - e * clr;
-    let c = rect.center() + vec2(0.0, 6.0);
-    let radius_px = 0.34 * rect.width().min(rect.height() - 40.0).max(40.0);
+    // Room above and below the hole for the header, HIGH / LOW SIDE and the state line.
+    let c = rect.center() + vec2(0.0, 10.0);
+    let radius_px = (0.34 * rect.width()).min((rect.height() - 120.0) / 2.5).max(30.0);
     let k = radius_px as f64 / hole_r; // px per metre (of the hole)
     let to_screen = |x: f64, y: f64| c + vec2((x * k) as f32, -(y * k) as f32);
 
@@ -113,7 +139,7 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
                 let a0 = -PI + TAU * i as f64 / WEAR_SECTORS as f64;
                 let a1 = a0 + TAU / WEAR_SECTORS as f64;
                 let len = 0.22 * radius_px * (*w / max) as f32;
-                let r_in = radius_px + 12.0;
+                let r_in = radius_px + FAN_GAP_PX + FAN_WIDTH_PX + 2.0;
                 let mut pts = arc(c, r_in, a0, a1);
                 pts.extend(arc(c, r_in + len, a1, a0));
                 p.add(Shape::convex_polygon(pts, colors::WALL.gamma_multiply(0.55), Stroke::NONE));
@@ -125,17 +151,38 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     let wall_col = if dark { Color32::from_gray(170) } else { Color32::from_gray(70) };
     p.circle_stroke(c, radius_px, Stroke::new(3.0, wall_col));
 
-    // Fan region of the last 5 s: fan_center ± span/2, measured from the low side.
-    let m = lab.metrics();
-    if m.contact_fraction > 0.0 && m.samples > 0 {
-        let b0 = (m.fan_center_deg - 0.5 * m.fan_span_deg).to_radians();
-        let b1 = (m.fan_center_deg + 0.5 * m.fan_span_deg).to_radians();
-        // β is measured from the low side (ψ = −90°).
-        let (a0, a1) = (b0 - PI / 2.0, (b1 - PI / 2.0).max(b0 - PI / 2.0 + 0.02));
-        p.add(Shape::line(
-            arc(c, radius_px - 4.0, a0, a1),
-            Stroke::new(7.0, colors::FAN.gamma_multiply(0.8)),
-        ));
+    // Fan region of the metrics window: a thick sky-blue arc just outside the wall from the
+    // 2nd to the 98th percentile of β (measured from the low side) while in contact.
+    if let Some((b_lo, b_hi)) = fan_percentiles(lab) {
+        // β is measured from the low side (ψ = −90°); at least 2° so a pinned fan shows.
+        let mid = 0.5 * (b_lo + b_hi);
+        let half = (0.5 * (b_hi - b_lo)).max(1.0);
+        let (a0, a1) = ((mid - half).to_radians() - PI / 2.0, (mid + half).to_radians() - PI / 2.0);
+        let r_fan = radius_px + FAN_GAP_PX;
+        p.add(Shape::line(arc(c, r_fan, a0, a1), Stroke::new(FAN_WIDTH_PX, colors::FAN)));
+        // End ticks across the wall mark the extent even where arrows cover the arc.
+        for a in [a0, a1] {
+            let d = vec2(a.cos() as f32, -a.sin() as f32);
+            p.line_segment(
+                [c + d * (radius_px - 6.0), c + d * (r_fan + 0.5 * FAN_WIDTH_PX + 3.0)],
+                Stroke::new(2.5, colors::FAN),
+            );
+        }
+        // Label beside the wall at the height of the arc end farthest from the vertical axis,
+        // on that side (on the left for a fan around the low or high side: the gravity arrow
+        // is on the right), clear of the wear bars, the side labels and the whirl arrow.
+        let end = if a1.cos().abs() > a0.cos().abs() { a1 } else { a0 };
+        let right = end.cos() > 0.2;
+        let y = c.y - (radius_px * 0.85) * (end.sin() as f32).clamp(-1.0, 1.0);
+        let x = if right { c.x + radius_px * 1.12 } else { c.x - radius_px * 1.12 };
+        let align = if right { Align2::LEFT_CENTER } else { Align2::RIGHT_CENTER };
+        p.text(
+            pos2(x, y),
+            align,
+            format!("fan {:.0}°", b_hi - b_lo),
+            FontId::proportional(15.0),
+            colors::text(colors::FAN, dark),
+        );
     }
 
     // Fading trail of the centre.
@@ -191,7 +238,7 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
                 Align2::RIGHT_BOTTOM,
                 kind,
                 FontId::proportional(14.0),
-                colors::LATERAL,
+                colors::text(colors::LATERAL, dark),
             );
         }
     }
@@ -298,13 +345,31 @@ impl Projection {
     }
 }
 
+/// The axis labels (x, y) of the phase portrait in a projection, in the display units.
+pub fn portrait_axis_labels(proj: Projection, units: Units) -> (String, String) {
+    let (len, spd) = (units.small_length(), units.velocity());
+    match proj {
+        Projection::XVx => (format!("x ({})", len.unit), format!("vx ({})", spd.unit)),
+        Projection::YVy => (format!("y ({})", len.unit), format!("vy ({})", spd.unit)),
+        Projection::Orbit => (format!("x ({})", len.unit), format!("y ({})", len.unit)),
+        Projection::BetaSlip => {
+            ("β from low side (°)".to_owned(), format!("slip velocity ({})", spd.unit))
+        }
+    }
+}
+
+/// The y-axis label of the torque trace, in the display units.
+pub fn torque_axis_label(units: Units) -> String {
+    format!("torque ({})", units.torque().unit)
+}
+
 /// Seconds of tail in the phase portrait.
 pub const PORTRAIT_TAIL_S: f64 = 3.0;
 
 /// Draw the phase portrait with a fading tail.
 pub fn phase_portrait(ui: &mut Ui, lab: &Lab, proj: Projection, units: Units, size: Vec2) {
     let len = units.small_length();
-    let spd = units.small_speed();
+    let spd = units.velocity();
     let latest = lab.latest();
     let f = |r: &downhole_model::Sample| -> [f64; 2] {
         let s = &r.state;
@@ -312,17 +377,10 @@ pub fn phase_portrait(ui: &mut Ui, lab: &Lab, proj: Projection, units: Units, si
             Projection::XVx => [len.show(s.x), spd.show(s.vx)],
             Projection::YVy => [len.show(s.y), spd.show(s.vy)],
             Projection::Orbit => [len.show(s.x), len.show(s.y)],
-            Projection::BetaSlip => [r.beta.to_degrees(), r.slip_velocity],
+            Projection::BetaSlip => [r.beta.to_degrees(), spd.show(r.slip_velocity)],
         }
     };
-    let (xl, yl) = match proj {
-        Projection::XVx => (format!("x ({})", len.unit), format!("vx ({})", spd.unit)),
-        Projection::YVy => (format!("y ({})", len.unit), format!("vy ({})", spd.unit)),
-        Projection::Orbit => (format!("x ({})", len.unit), format!("y ({})", len.unit)),
-        Projection::BetaSlip => {
-            ("β from low side (°)".to_owned(), "slip velocity (m/s)".to_owned())
-        }
-    };
+    let (xl, yl) = portrait_axis_labels(proj, units);
     let tail: Vec<[f64; 2]> = lab
         .trace()
         .iter()
@@ -374,6 +432,12 @@ pub fn phase_portrait(ui: &mut Ui, lab: &Lab, proj: Projection, units: Units, si
     });
 }
 
+/// The legend of the traces: small text in the top-left corner, so it hides little of a
+/// short plot (projector mode).
+fn legend() -> Legend {
+    Legend::default().position(egui_plot::Corner::LeftTop).text_style(egui::TextStyle::Small)
+}
+
 /// Which time window the trace shows (s).
 pub const TRACE_WINDOWS: [f64; 4] = [2.0, 5.0, 10.0, 30.0];
 
@@ -395,8 +459,8 @@ pub fn torque_trace(ui: &mut Ui, lab: &Lab, units: Units, window_s: f64, size: V
     Plot::new("torque_trace")
         .width(size.x)
         .height(h_top)
-        .legend(Legend::default().position(egui_plot::Corner::LeftTop))
-        .y_axis_label(format!("torque ({})", tq.unit))
+        .legend(legend())
+        .y_axis_label(if h_top < 120.0 { tq.unit.to_owned() } else { torque_axis_label(units) })
         .link_axis(group, [true, false])
         .link_cursor(group, [true, false])
         .show_x(false)
@@ -425,8 +489,8 @@ pub fn torque_trace(ui: &mut Ui, lab: &Lab, units: Units, window_s: f64, size: V
     Plot::new("speed_trace")
         .width(size.x)
         .height(h_bot)
-        .legend(Legend::default().position(egui_plot::Corner::LeftTop))
-        .y_axis_label("speed (rpm)")
+        .legend(legend())
+        .y_axis_label(if h_bot < 110.0 { "rpm" } else { "speed (rpm)" })
         .x_axis_label("simulated time (s)")
         .link_axis(group, [true, false])
         .link_cursor(group, [true, false])

@@ -100,19 +100,33 @@ fn a_preset_loads_its_parameters() {
 #[test]
 fn the_unit_switch_converts_the_display_not_the_physics() {
     let mut h = harness("");
-    h.run_steps(2);
+    h.run_steps(20);
     let before = *h.state().lab.params();
-    assert!(h.query_by_label_contains("hole 0.2159 m").is_some(), "SI geometry shown");
+    assert!(h.query_by_label_contains("hole 215.9 mm").is_some(), "SI geometry shown");
+    assert!(h.query_by_label_contains(" kN·m").is_some(), "SI torque in the readout");
     h.get_by_label("Field").click();
     h.run_steps(2);
     assert_eq!(h.state().units, Units::Field);
     assert_eq!(*h.state().lab.params(), before, "physics unchanged");
     // The geometry now reads in inches: the 8.5 in hole of the defaults.
     assert!(h.query_by_label_contains("hole 8.50 in").is_some(), "geometry shown in inches");
-    assert!(h.query_by_label_contains("hole 0.2159 m").is_none());
+    assert!(h.query_by_label_contains("clearance 1.00 in").is_some());
+    assert!(h.query_by_label_contains("hole 215.9 mm").is_none());
+    // The metrics readout: forces in klbf, torques in kft·lbf, nothing left in SI.
+    assert!(h.query_by_label_contains(" klbf").is_some(), "force readout in klbf");
+    assert!(h.query_by_label_contains(" kft·lbf").is_some(), "torque readout in kft·lbf");
+    assert!(h.query_by_label_contains(" kN·m").is_none());
+    // The plot axes follow (egui_plot paints its axis labels, so ask the views' labels).
+    assert_eq!(downhole_app::views::torque_axis_label(Units::Field), "torque (kft·lbf)");
+    let (x, y) = downhole_app::views::portrait_axis_labels(
+        downhole_app::views::Projection::BetaSlip,
+        Units::Field,
+    );
+    assert_eq!((x.as_str(), y.as_str()), ("β from low side (°)", "slip velocity (ft/s)"));
     h.get_by_label("SI").click();
     h.run_steps(2);
     assert!(h.query_by_label_contains("hole 8.50 in").is_none());
+    assert!(h.query_by_label_contains("hole 215.9 mm").is_some());
     assert_eq!(*h.state().lab.params(), before);
 }
 
@@ -126,7 +140,7 @@ fn url_notices_are_shown_and_the_app_keeps_running() {
     assert!(h.query_by_label_contains("'abc'").is_some(), "notice visible");
     assert!(h.state().lab.time() > 0.0);
     let status = h.state().shared().borrow().status.to_json();
-    assert!(status.contains("\"notices\":[\"URL: 'rpm' = 'abc'"), "{status}");
+    assert!(status.contains("\"notices\":[\"URL: parameter 'rpm' = 'abc'"), "{status}");
     h.get_by_label("Dismiss").click();
     h.run_steps(1);
     assert!(h.state().notices.is_empty());
@@ -148,6 +162,11 @@ fn commands_from_the_js_api_are_applied() {
 }
 
 fn snapshot_after(query: &str, name: &str, seconds: f64) {
+    snapshot_with(query, name, seconds, |_| {});
+}
+
+/// Like [`snapshot_after`], with a change to the app (theme, projector mode) made first.
+fn snapshot_with(query: &str, name: &str, seconds: f64, setup: impl FnOnce(&mut DownholeApp)) {
     let mut h = Harness::builder().with_size([1280.0, 720.0]).wgpu().build_eframe(move |cc| {
         DownholeApp::new(
             &cc.egui_ctx,
@@ -158,6 +177,7 @@ fn snapshot_after(query: &str, name: &str, seconds: f64) {
             },
         )
     });
+    setup(h.state_mut());
     let frames = (seconds / (STEPS as f64 * 1e-4)).round() as usize;
     // Fixed steps per frame: the same simulated time on every machine.
     h.run_steps(frames);
@@ -174,6 +194,16 @@ fn snapshot_horizontal_preset() {
 #[test]
 fn snapshot_vertical_preset() {
     snapshot_after("?preset=vertical", "vertical", 6.0);
+}
+
+#[test]
+fn snapshot_projector_mode() {
+    snapshot_with("?preset=horizontal", "projector", 6.0, |app| app.projector = true);
+}
+
+#[test]
+fn snapshot_light_theme() {
+    snapshot_with("?preset=horizontal", "light", 6.0, |app| app.dark = false);
 }
 
 #[test]
