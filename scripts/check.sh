@@ -39,6 +39,28 @@ section() {
   printf -- '---- %s: ok (%d s)\n' "$name" "$dt"
 }
 
+# The model natively and as wasm (Node): bit-identical trajectories, speed ratio reported.
+native_vs_wasm() {
+  cargo build --release -p downhole-wasm-bench --bin native-bench &&
+    cargo build --release -p downhole-wasm-bench --lib --target wasm32-unknown-unknown &&
+    wasm-bindgen --target nodejs --out-dir "$ROOT/target/wasm-bench" \
+      "$ROOT/target/wasm32-unknown-unknown/release/downhole_wasm_bench.wasm" &&
+    node --test "$ROOT"/tests/wasm/*.test.js
+}
+
+# cargo-fuzz targets for a fixed time each, where a nightly toolchain and cargo-fuzz exist;
+# their bodies always run on stable in `cargo test` (fuzz_like.rs, fuzz_regressions.rs).
+fuzz() {
+  if cargo +nightly --version >/dev/null 2>&1 && cargo +nightly fuzz --version >/dev/null 2>&1; then
+    local target
+    for target in scenario_text integrate_params; do
+      (cd "$ROOT/fuzz" && cargo +nightly fuzz run "$target" -- -max_total_time="${FUZZ_SECONDS:-60}") || return 1
+    done
+  else
+    echo "skipped: no nightly toolchain with cargo-fuzz here (the fuzz bodies ran on stable in cargo test)"
+  fi
+}
+
 e2e() {
   [ -f "$ROOT/dist/index.html" ] || { echo "dist/index.html missing: trunk build did not produce the bundle" >&2; return 1; }
   node --test --test-concurrency=1 "$ROOT"/tests/e2e/*.test.js
@@ -47,9 +69,11 @@ e2e() {
 section "install missing dependencies"        bash "$ROOT/scripts/install-deps.sh"
 section "cargo fmt --check"                    cargo fmt --all --check
 section "clippy (host, all targets)"           cargo clippy --workspace --all-targets -- -D warnings
-section "clippy (downhole-app, wasm32)"        cargo clippy -p downhole-app --target wasm32-unknown-unknown -- -D warnings
+section "clippy (app, wasm bench; wasm32)"      cargo clippy -p downhole-app -p downhole-wasm-bench --target wasm32-unknown-unknown -- -D warnings
 section "cargo test (workspace)"               cargo test --workspace
 section "no_std build (x86_64-unknown-none)"   cargo build -p downhole-model --no-default-features --features libm --target x86_64-unknown-none
+section "native vs wasm (bit-identical, speed)" native_vs_wasm
+section "fuzz targets (nightly only)"          fuzz
 section "trunk build --release"                trunk build --release
 section "e2e tests (headless Chromium)"        e2e
 
