@@ -1,0 +1,529 @@
+//! The regime map's computation: a grid over two operating parameters (inclination × rotary
+//! speed, or WOB × rotary speed) at the other parameters of the live simulation, one
+//! adaptive [`BatchRun`] per cell, advanced a slice at a time within a per-frame time budget
+//! so the UI and the live simulation stay responsive. Pure logic, tested natively; drawing is
+//! in [`crate::map_view`].
+//!
+//! The standard map is the CLI's `downhole sweep --x alpha_deg=0:90:5 --y rpm=0:160:10` with
+//! 20 s cells: 19 × 17 cells. Cells are classified like the CLI's sweep (second-half
+//! metrics of the run).
+
+use downhole_model::{BatchRun, Integrator, LateralState, Params, TorsionalState};
+
+/// Relative tolerance of the cells' adaptive integrator (the CLI's sweep default).
+pub const MAP_RTOL: f64 = 1e-6;
+/// Simulated time integrated per call into a cell's run before the budget is checked (s).
+pub const SLICE_S: f64 = 0.1;
+/// Simulated time per cell offered in the UI (s); the default is [`DEFAULT_CELL_S`].
+pub const CELL_TIMES_S: [f64; 5] = [4.0, 10.0, 20.0, 30.0, 60.0];
+/// Default simulated time per cell (s), the standard map's.
+pub const DEFAULT_CELL_S: f64 = 20.0;
+
+/// Which two parameters span the map (x to the right, y upward).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MapAxes {
+    /// Inclination `alpha_deg` (x) × rotary speed `rpm` (y), at the current WOB.
+    AlphaRpm,
+    /// Weight on bit `wob_kn` (x) × rotary speed `rpm` (y), at the current inclination.
+    WobRpm,
+}
+
+impl MapAxes {
+    /// Every choice.
+    pub const ALL: [MapAxes; 2] = [Self::AlphaRpm, Self::WobRpm];
+
+    /// Label for the UI.
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::AlphaRpm => "inclination × rotary speed",
+            Self::WobRpm => "WOB × rotary speed",
+        }
+    }
+}
+
+/// Grid resolution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Resolution {
+    /// Half the standard's values per axis (10° or 40 kN × 20 rpm).
+    Coarse,
+    /// The standard map (5° or 20 kN × 10 rpm).
+    Standard,
+    /// Twice the standard's density (2.5° or 10 kN × 5 rpm).
+    Fine,
+}
+
+impl Resolution {
+    /// Every choice.
+    pub const ALL: [Resolution; 3] = [Self::Coarse, Self::Standard, Self::Fine];
+
+    /// Label for the UI.
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::Coarse => "coarse",
+            Self::Standard => "standard",
+            Self::Fine => "fine",
+        }
+    }
+
+    fn factor(self) -> f64 {
+        match self {
+            Self::Coarse => 2.0,
+            Self::Standard => 1.0,
+            Self::Fine => 0.5,
+        }
+    }
+}
+
+/// One axis of the map: a parameter and its values, ascending, both ends included.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    /// Public parameter name (`alpha_deg`, `wob_kn`, `rpm`).
+    pub name: &'static str,
+    /// Axis title with the unit.
+    pub title: &'static str,
+    /// Unit, for ticks and tooltips.
+    pub unit: &'static str,
+    /// The values.
+    pub values: Vec<f64>,
+}
+
+impl Axis {
+    /// `start, start + step, …, end` (the count is `floor((end − start)/step + 1e-9) + 1`,
+    /// as in the CLI, so float rounding does not drop the last value).
+    pub fn range(
+        name: &'static str,
+        title: &'static str,
+        unit: &'static str,
+        (start, end, step): (f64, f64, f64),
+    ) -> Self {
+        let n = ((end - start) / step + 1e-9).floor() as usize + 1;
+        let values = (0..n).map(|i| (start + i as f64 * step).min(end)).collect();
+        Self { name, title, unit, values }
+    }
+
+    /// Number of values.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    /// True when the axis has no values (never for the built-in axes).
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+}
+
+/// What a map computes: axes, resolution and simulated time per cell. A change of any of
+/// them restarts the map.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapSpec {
+    /// The two parameters.
+    pub axes: MapAxes,
+    /// Grid resolution.
+    pub resolution: Resolution,
+    /// Simulated time per cell (s).
+    pub cell_s: f64,
+}
+
+impl Default for MapSpec {
+    fn default() -> Self {
+        Self { axes: MapAxes::AlphaRpm, resolution: Resolution::Standard, cell_s: DEFAULT_CELL_S }
+    }
+}
+
+impl MapSpec {
+    /// The x and y axes.
+    pub fn grid(&self) -> (Axis, Axis) {
+        let f = self.resolution.factor();
+        let rpm = Axis::range("rpm", "rotary speed (rpm)", "rpm", (0.0, 160.0, 10.0 * f));
+        let x = match self.axes {
+            MapAxes::AlphaRpm => {
+                Axis::range("alpha_deg", "inclination (deg)", "deg", (0.0, 90.0, 5.0 * f))
+            }
+            MapAxes::WobRpm => {
+                Axis::range("wob_kn", "weight on bit (kN)", "kN", (0.0, 200.0, 20.0 * f))
+            }
+        };
+        (x, rpm)
+    }
+}
+
+/// The result of one cell.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CellResult {
+    /// Not computed yet.
+    Pending,
+    /// Classified over the second half of the run.
+    Done {
+        /// Lateral state.
+        lateral: LateralState,
+        /// Torsional state.
+        torsional: TorsionalState,
+    },
+    /// The integration failed (or the parameters were rejected): the model's text.
+    Failed(String),
+}
+
+/// One grid point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cell {
+    /// Index along x.
+    pub i: usize,
+    /// Index along y.
+    pub j: usize,
+    /// Value of the x parameter.
+    pub x: f64,
+    /// Value of the y parameter.
+    pub y: f64,
+    /// Its result so far.
+    pub result: CellResult,
+}
+
+/// A regime map being computed: the cells, the run in progress and the scheduler state.
+#[derive(Clone, Debug)]
+pub struct RegimeMap {
+    spec: MapSpec,
+    base: Params,
+    x: Axis,
+    y: Axis,
+    cells: Vec<Cell>,
+    next: usize,
+    current: Option<(usize, BatchRun)>,
+    running: bool,
+    /// Wall time spent computing (s), summed over [`RegimeMap::advance`] calls.
+    compute_s: f64,
+}
+
+impl RegimeMap {
+    /// A map of `spec` around `base` (the parameters not on an axis), not started.
+    pub fn new(spec: MapSpec, base: Params) -> Self {
+        let (x, y) = spec.grid();
+        let mut cells = Vec::with_capacity(x.len() * y.len());
+        // Row by row from the bottom (y ascending), x ascending within a row: the order of
+        // the CLI's CSV rows.
+        for (j, &yv) in y.values.iter().enumerate() {
+            for (i, &xv) in x.values.iter().enumerate() {
+                cells.push(Cell { i, j, x: xv, y: yv, result: CellResult::Pending });
+            }
+        }
+        Self { spec, base, x, y, cells, next: 0, current: None, running: false, compute_s: 0.0 }
+    }
+
+    /// What this map computes.
+    pub fn spec(&self) -> MapSpec {
+        self.spec
+    }
+
+    /// The parameters off the axes (those of the live simulation when the map was made).
+    pub fn base(&self) -> &Params {
+        &self.base
+    }
+
+    /// The x axis.
+    pub fn x_axis(&self) -> &Axis {
+        &self.x
+    }
+
+    /// The y axis.
+    pub fn y_axis(&self) -> &Axis {
+        &self.y
+    }
+
+    /// Every cell, row by row from the bottom.
+    pub fn cells(&self) -> &[Cell] {
+        &self.cells
+    }
+
+    /// The cell at (i, j).
+    pub fn cell(&self, i: usize, j: usize) -> Option<&Cell> {
+        (i < self.x.len() && j < self.y.len()).then(|| &self.cells[j * self.x.len() + i])
+    }
+
+    /// The full parameter set of a cell: the base with the two axis values.
+    pub fn cell_params(&self, cell: &Cell) -> Result<Params, String> {
+        let mut p = self.base;
+        p.set(self.x.name, cell.x).map_err(|e| e.to_string())?;
+        p.set(self.y.name, cell.y).map_err(|e| e.to_string())?;
+        Ok(p)
+    }
+
+    /// Make this map compute `spec`: when it differs from the current one, the map is
+    /// replaced by a fresh one around `base` (restarted if it was running). Returns true
+    /// when it restarted.
+    pub fn respec(&mut self, spec: MapSpec, base: Params) -> bool {
+        if spec == self.spec {
+            return false;
+        }
+        let running = self.running;
+        *self = Self::new(spec, base);
+        if running {
+            self.start();
+        }
+        true
+    }
+
+    /// Start (or resume after a cancel) computing the remaining cells.
+    pub fn start(&mut self) {
+        self.running = self.next < self.cells.len() || self.current.is_some();
+    }
+
+    /// Stop computing; the finished cells stay, the cell in progress is dropped (a later
+    /// [`RegimeMap::start`] recomputes it from the beginning).
+    pub fn cancel(&mut self) {
+        if let Some((k, _)) = self.current.take() {
+            self.next = self.next.min(k);
+        }
+        self.running = false;
+    }
+
+    /// True while cells remain and computing has not been cancelled.
+    pub fn is_running(&self) -> bool {
+        self.running
+    }
+
+    /// True when every cell has a result.
+    pub fn is_complete(&self) -> bool {
+        self.cells_done() == self.cells.len()
+    }
+
+    /// Cells with a result.
+    pub fn cells_done(&self) -> usize {
+        self.cells.iter().filter(|c| c.result != CellResult::Pending).count()
+    }
+
+    /// Share of the map computed, 0 to 1 (the cell in progress counts by its progress).
+    pub fn progress(&self) -> f64 {
+        let partial = self.current.as_ref().map_or(0.0, |(_, r)| r.progress());
+        (self.cells_done() as f64 + partial) / self.cells.len().max(1) as f64
+    }
+
+    /// Wall time spent computing so far (s).
+    pub fn compute_s(&self) -> f64 {
+        self.compute_s
+    }
+
+    /// Compute until `over_budget()` says stop (checked after every slice of
+    /// [`SLICE_S`] simulated seconds of a cell), the map is finished, or it is not running.
+    /// `now()` is the wall clock in seconds (for [`RegimeMap::compute_s`]). Returns the
+    /// number of cells finished by this call.
+    pub fn advance(
+        &mut self,
+        over_budget: &mut dyn FnMut() -> bool,
+        now: &dyn Fn() -> f64,
+    ) -> usize {
+        if !self.running {
+            return 0;
+        }
+        let t0 = now();
+        let mut finished = 0;
+        loop {
+            if self.current.is_none() {
+                // Skip cells already done (after a cancel and restart).
+                while self.next < self.cells.len()
+                    && self.cells[self.next].result != CellResult::Pending
+                {
+                    self.next += 1;
+                }
+                if self.next >= self.cells.len() {
+                    self.running = false;
+                    break;
+                }
+                let k = self.next;
+                self.next += 1;
+                let started = self.cell_params(&self.cells[k]).and_then(|p| {
+                    let steps = (SLICE_S / p.dt).round().max(1.0) as u64;
+                    BatchRun::new(
+                        &p,
+                        self.spec.cell_s,
+                        steps,
+                        Integrator::Adaptive { rtol: MAP_RTOL },
+                    )
+                    .map_err(|e| e.to_string())
+                });
+                match started {
+                    Ok(run) => self.current = Some((k, run)),
+                    Err(e) => {
+                        self.cells[k].result = CellResult::Failed(e);
+                        finished += 1;
+                        continue;
+                    }
+                }
+            }
+            if let Some((k, run)) = self.current.as_mut() {
+                let k = *k;
+                let slice = (SLICE_S / self.base.dt).round().max(1.0) as u64;
+                let outcome = run.advance(slice, |_row| {});
+                let result = match outcome {
+                    Ok(None) => None,
+                    Ok(Some(s)) => Some(CellResult::Done {
+                        lateral: s.lateral_state,
+                        torsional: s.torsional_state,
+                    }),
+                    Err(e) => Some(CellResult::Failed(e.to_string())),
+                };
+                if let Some(r) = result {
+                    self.cells[k].result = r;
+                    self.current = None;
+                    finished += 1;
+                }
+            }
+            if over_budget() {
+                break;
+            }
+        }
+        self.compute_s += now() - t0;
+        finished
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::clock::now_s;
+
+    fn budget(slices: usize) -> impl FnMut() -> bool {
+        let mut left = slices;
+        move || {
+            left = left.saturating_sub(1);
+            left == 0
+        }
+    }
+
+    #[test]
+    fn the_standard_map_is_19_by_17_with_the_right_corners() {
+        let m = RegimeMap::new(MapSpec::default(), Params::default());
+        assert_eq!((m.x_axis().len(), m.y_axis().len()), (19, 17));
+        assert_eq!(m.cells().len(), 19 * 17);
+        let c = |i, j| m.cell(i, j).map(|c| (c.x, c.y));
+        assert_eq!(c(0, 0), Some((0.0, 0.0)));
+        assert_eq!(c(18, 0), Some((90.0, 0.0)));
+        assert_eq!(c(0, 16), Some((0.0, 160.0)));
+        assert_eq!(c(18, 16), Some((90.0, 160.0)));
+        assert_eq!(c(19, 0), None);
+        assert_eq!(m.x_axis().name, "alpha_deg");
+        assert_eq!(m.y_axis().name, "rpm");
+        // The other parameters are the base's.
+        let base = Params { wob_kn: 150.0, ..Params::default() };
+        let m = RegimeMap::new(MapSpec::default(), base);
+        let p = m.cell_params(&m.cells()[20]).expect("valid");
+        assert_eq!((p.alpha_deg, p.rpm, p.wob_kn), (5.0, 10.0, 150.0));
+        // Coarse and fine, and WOB × rpm.
+        let coarse = MapSpec { resolution: Resolution::Coarse, ..MapSpec::default() };
+        let (x, y) = coarse.grid();
+        assert_eq!((x.len(), y.len()), (10, 9));
+        let fine = MapSpec { resolution: Resolution::Fine, ..MapSpec::default() };
+        let (x, y) = fine.grid();
+        assert_eq!((x.len(), y.len()), (37, 33));
+        assert_eq!(*x.values.last().expect("values"), 90.0);
+        let wob = MapSpec { axes: MapAxes::WobRpm, ..MapSpec::default() };
+        let (x, _) = wob.grid();
+        assert_eq!((x.name, x.len(), x.values[1]), ("wob_kn", 11, 20.0));
+    }
+
+    #[test]
+    fn a_small_budget_computes_some_cells_but_not_all() {
+        let spec = MapSpec { resolution: Resolution::Coarse, cell_s: 1.0, ..MapSpec::default() };
+        let mut m = RegimeMap::new(spec, Params::default());
+        // Not started: nothing happens.
+        assert_eq!(m.advance(&mut budget(100), &now_s), 0);
+        assert_eq!(m.progress(), 0.0);
+        m.start();
+        // 1 s cells are 10 slices each: 35 slices finish 3 cells and part of a fourth.
+        let done = m.advance(&mut budget(35), &now_s);
+        assert_eq!(done, 3);
+        assert_eq!(m.cells_done(), 3);
+        assert!(m.progress() > 3.0 / 90.0 && m.progress() < 4.0 / 90.0, "{}", m.progress());
+        assert!(m.is_running() && !m.is_complete());
+        assert!(matches!(m.cells()[0].result, CellResult::Done { .. }));
+        assert_eq!(m.cells()[3].result, CellResult::Pending);
+        // More budget, more cells.
+        m.advance(&mut budget(20), &now_s);
+        assert_eq!(m.cells_done(), 5);
+    }
+
+    #[test]
+    fn a_tiny_map_finishes_with_pure_rotation_when_vertical() {
+        // 2 × 2 cells of 4 s: alpha 0 and 90, rpm 60 and 120 (coarse grid subsampled).
+        let spec = MapSpec { cell_s: 4.0, ..MapSpec::default() };
+        let mut m = RegimeMap::new(spec, Params::default());
+        m.x = Axis { values: vec![0.0, 90.0], ..m.x.clone() };
+        m.y = Axis { values: vec![60.0, 120.0], ..m.y.clone() };
+        m.cells = vec![
+            Cell { i: 0, j: 0, x: 0.0, y: 60.0, result: CellResult::Pending },
+            Cell { i: 1, j: 0, x: 90.0, y: 60.0, result: CellResult::Pending },
+            Cell { i: 0, j: 1, x: 0.0, y: 120.0, result: CellResult::Pending },
+            Cell { i: 1, j: 1, x: 90.0, y: 120.0, result: CellResult::Pending },
+        ];
+        m.start();
+        let t0 = now_s();
+        while m.is_running() {
+            m.advance(&mut || true, &now_s);
+        }
+        println!("2 x 2 map of 4 s cells: {:.3} s wall", now_s() - t0);
+        assert!(m.is_complete());
+        assert_eq!(m.progress(), 1.0);
+        let lat = |i, j| match &m.cell(i, j).expect("cell").result {
+            CellResult::Done { lateral, .. } => Some(*lateral),
+            _ => None,
+        };
+        assert_eq!(lat(0, 0), Some(LateralState::PureRotation));
+        assert!(lat(1, 0).is_some_and(|s| s != LateralState::PureRotation), "{:?}", lat(1, 0));
+    }
+
+    #[test]
+    fn cancel_stops_and_start_resumes() {
+        let spec = MapSpec { resolution: Resolution::Coarse, cell_s: 1.0, ..MapSpec::default() };
+        let mut m = RegimeMap::new(spec, Params::default());
+        m.start();
+        m.advance(&mut budget(25), &now_s);
+        assert_eq!(m.cells_done(), 2);
+        m.cancel();
+        assert!(!m.is_running());
+        let p = m.progress();
+        assert_eq!(p, 2.0 / 90.0, "the cell in progress is dropped");
+        assert_eq!(m.advance(&mut budget(100), &now_s), 0);
+        assert_eq!(m.progress(), p, "no progress after cancel");
+        m.start();
+        m.advance(&mut budget(10), &now_s);
+        assert_eq!(m.cells_done(), 3, "resumes at the dropped cell");
+        assert_eq!(m.cells()[3].result, CellResult::Pending);
+    }
+
+    #[test]
+    fn changing_the_axes_restarts() {
+        let spec = MapSpec { resolution: Resolution::Coarse, cell_s: 1.0, ..MapSpec::default() };
+        let mut m = RegimeMap::new(spec, Params::default());
+        m.start();
+        m.advance(&mut budget(25), &now_s);
+        assert_eq!(m.cells_done(), 2);
+        assert!(!m.respec(spec, Params::default()), "same spec: kept");
+        assert_eq!(m.cells_done(), 2);
+        let wob = MapSpec { axes: MapAxes::WobRpm, ..spec };
+        assert!(m.respec(wob, Params::default()));
+        assert_eq!((m.cells_done(), m.progress()), (0, 0.0));
+        assert_eq!(m.x_axis().name, "wob_kn");
+        assert!(m.is_running(), "still running, from the start");
+        m.advance(&mut budget(10), &now_s);
+        assert_eq!(m.cells_done(), 1);
+        let finer = MapSpec { resolution: Resolution::Standard, ..wob };
+        assert!(m.respec(finer, Params::default()));
+        assert_eq!(m.cells_done(), 0);
+        assert_eq!(m.cells().len(), 11 * 17);
+    }
+
+    /// The standard 19 × 17 map of 20 s cells, timed (printed, not asserted). Slow in debug
+    /// builds: `cargo test -p downhole-app --release --lib standard_map_timing -- --ignored
+    /// --nocapture`.
+    #[test]
+    #[ignore = "about a minute in debug builds; run with --release --ignored to time"]
+    fn standard_map_timing() {
+        let mut m = RegimeMap::new(MapSpec::default(), Params::default());
+        m.start();
+        let t0 = now_s();
+        while m.is_running() {
+            m.advance(&mut || true, &now_s);
+        }
+        let wall = now_s() - t0;
+        println!("standard 19 x 17 map of 20 s cells: {wall:.2} s wall on one core (native)");
+        assert!(m.is_complete());
+    }
+}
