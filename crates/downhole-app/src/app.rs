@@ -314,7 +314,8 @@ impl DownholeApp {
             {
                 self.dark = !self.dark;
             }
-            ui.toggle_value(&mut self.map.open, "Map").on_hover_text("Regime map (inclination or WOB × rotary speed)");
+            ui.toggle_value(&mut self.map.open, "Map")
+                .on_hover_text("Regime map (inclination or WOB × rotary speed)");
             if ui.button("Share link").on_hover_text("Copy a link with these parameters").clicked()
             {
                 let q = to_query(self.lab.params());
