@@ -418,6 +418,9 @@ fn legend(painter: &egui::Painter, at: Pos2, ink: Color32, pending: Color32) {
     let mut row = |fill: Color32, mark: Option<TorsionalState>, text: &str| {
         let r = Rect::from_min_size(pos2(at.x, y), vec2(sw, sw));
         painter.rect_filled(r, 0.0, fill);
+        if fill == pending {
+            painter.rect_stroke(r, 0.0, Stroke::new(1.0, ink), egui::StrokeKind::Inside);
+        }
         if let Some(t) = mark {
             torsional_mark(painter, r, t, marker_color(fill));
             painter.rect_stroke(r, 0.0, Stroke::new(1.0, ink), egui::StrokeKind::Inside);

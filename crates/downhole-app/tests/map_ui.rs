@@ -1,0 +1,112 @@
+//! UI test of the regime map window with egui_kittest: open it from the top bar, compute a
+//! tiny map (coarse grid of 4 s cells, here narrowed to a few cells) by stepping frames,
+//! click a cell and check that the live simulation took that cell's parameters. Writes a
+//! picture of the window to `$CARGO_TARGET_TMPDIR/map_window.png` for a look (not compared).
+
+use downhole_app::regime_map::{MapSpec, RegimeMap, Resolution};
+use downhole_app::{AppOptions, DownholeApp};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+
+fn app() -> Harness<'static, DownholeApp> {
+    Harness::builder().with_size([1280.0, 800.0]).build_eframe(|cc| {
+        DownholeApp::new(
+            &cc.egui_ctx,
+            AppOptions { fixed_steps_per_frame: Some(20), ..Default::default() },
+        )
+    })
+}
+
+fn click_at(h: &Harness<'static, DownholeApp>, p: egui::Pos2) {
+    h.event(egui::Event::PointerMoved(p));
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: p,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+    }
+}
+
+#[test]
+fn map_computes_progressively_and_a_click_loads_the_cell() {
+    let mut h = app();
+    h.run_steps(2);
+    assert!(h.query_by_label("Regime map").is_none(), "closed at start");
+    h.get_by_label("Map").click();
+    h.run_steps(2);
+    h.get_by_label_contains("Press Start");
+    // A coarse map of 4 s cells (10 × 9 cells) keeps the test short.
+    h.state_mut().map.spec =
+        MapSpec { resolution: Resolution::Coarse, cell_s: 4.0, ..MapSpec::default() };
+    h.get_by_label("Start").click();
+    h.run_steps(1);
+    let mut frames = 0;
+    let mut partial_seen = false;
+    while h.state().map.map.as_ref().is_some_and(RegimeMap::is_running) && frames < 5000 {
+        h.run_steps(1);
+        let m = h.state().map.map.as_ref().map(|m| (m.cells_done(), m.cells().len()));
+        if let Some((done, all)) = m {
+            partial_seen |= done > 0 && done < all;
+        }
+        frames += 1;
+    }
+    let map = h.state().map.map.as_ref().expect("a map").clone();
+    assert!(map.is_complete(), "finished within {frames} frames");
+    assert!(partial_seen, "cells appear progressively, over several frames");
+    assert_eq!(map.cells().len(), 10 * 9);
+    h.run_steps(2);
+    h.get_by_label_contains("90 / 90 cells");
+
+    // Click cell (i, j) = (3, 6): alpha 30°, rpm 120 (the live default is 90°, 60 rpm).
+    let grid = h.state().map.grid_rect.expect("grid drawn");
+    let (nx, ny) = (10.0, 9.0);
+    let cw = grid.width() / nx;
+    let ch = grid.height() / ny;
+    let p = egui::pos2(grid.left() + 3.5 * cw, grid.bottom() - 6.5 * ch);
+    let before = *h.state().lab.params();
+    assert_eq!((before.alpha_deg, before.rpm), (90.0, 60.0));
+    h.ctx.all_styles_mut(|s| {
+        s.interaction.tooltip_delay = 0.0;
+        s.interaction.show_tooltips_only_when_still = false;
+    });
+    h.hover_at(p);
+    h.run_steps(3);
+    h.get_by_label_contains("alpha_deg = 30 deg");
+    click_at(&h, p);
+    h.run_steps(2);
+    let after = *h.state().lab.params();
+    assert_eq!((after.alpha_deg, after.rpm), (30.0, 120.0), "the cell's parameters are live");
+    assert_eq!(after.wob_kn, before.wob_kn, "the others unchanged");
+    assert_eq!(h.state().map.loaded, Some(("alpha_deg", 30.0, "rpm", 120.0)));
+    h.run_steps(3);
+    let img = h.render().expect("render");
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("map_window.png");
+    img.save(&path).expect("save");
+    println!("map window picture: {}", path.display());
+}
+
+#[test]
+fn cancel_stops_the_map_and_changing_the_axes_restarts_it() {
+    let mut h = app();
+    h.get_by_label("Map").click();
+    h.run_steps(2);
+    h.state_mut().map.spec = MapSpec { cell_s: 4.0, ..MapSpec::default() };
+    h.get_by_label("Start").click();
+    h.run_steps(3);
+    assert!(h.state().map.progress().is_some_and(|p| p > 0.0 && p < 1.0));
+    h.get_by_label("Cancel").click();
+    h.run_steps(2);
+    let p = h.state().map.progress().expect("map");
+    h.run_steps(5);
+    assert_eq!(h.state().map.progress(), Some(p), "no progress after Cancel");
+    h.get_by_label("Start").click();
+    h.run_steps(5);
+    assert!(h.state().map.progress().is_some_and(|q| q > p), "Start resumes");
+    h.state_mut().map.spec.axes = downhole_app::regime_map::MapAxes::WobRpm;
+    h.run_steps(1);
+    let m = h.state().map.map.as_ref().expect("map");
+    assert_eq!(m.x_axis().name, "wob_kn", "new axes");
+    assert!(m.cells_done() <= 2 && m.is_running(), "restarted from the first cell");
+}
