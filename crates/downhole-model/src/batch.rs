@@ -5,7 +5,6 @@
 //! on where the metrics window starts and how often it is sampled.
 
 use crate::adaptive::Dopri5;
-use alloc::boxed::Box;
 use crate::dynamics::{Model, Sample};
 use crate::math::round;
 use crate::metrics::{LateralState, Metrics, MetricsWindow, TorsionalState};
@@ -13,6 +12,7 @@ use crate::params::{ParamError, Params};
 use crate::phase::{MotionPhase, PhaseTracker};
 use crate::simulation::Simulation;
 use crate::state::{STATE_LEN, State};
+use alloc::boxed::Box;
 use core::fmt;
 
 /// Interval between samples fed to the metrics window of a batch run (s).
