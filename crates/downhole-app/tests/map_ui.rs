@@ -108,5 +108,10 @@ fn cancel_stops_the_map_and_changing_the_axes_restarts_it() {
     h.run_steps(1);
     let m = h.state().map.map.as_ref().expect("map");
     assert_eq!(m.x_axis().name, "wob_kn", "new axes");
-    assert!(m.cells_done() <= 2 && m.is_running(), "restarted from the first cell");
+    // One frame's wall-clock budget computes a handful of cells, more on an idle machine:
+    // far fewer than the map holds if it restarted from the first cell.
+    assert!(
+        m.cells_done() < m.cells().len() / 2 && m.is_running(),
+        "restarted from the first cell"
+    );
 }
