@@ -23,6 +23,18 @@ pub const NARROW_WIDTH: f32 = 900.0;
 /// Zoom factor of the projector mode: 1280×720 then lays out as 1024×576 points, still the
 /// wide layout (above [`NARROW_WIDTH`]) with the traces readable (checked by a snapshot).
 pub const PROJECTOR_ZOOM: f32 = 1.25;
+/// Row height of the controls on a touch screen or a narrow screen (points).
+pub const TOUCH_ROW_HEIGHT: f32 = 40.0;
+/// The keyboard shortcuts, shown in the help window.
+pub const SHORTCUTS: [(&str, &str); 7] = [
+    ("Space", "play / pause"),
+    ("R", "reset to t = 0"),
+    ("?  or  F1", "this help (Esc closes it)"),
+    ("Tab / Shift+Tab", "move between the controls"),
+    ("Enter", "press the focused button"),
+    ("Left / Right", "move the focused slider"),
+    ("Ctrl + / Ctrl -", "zoom (or use Projector)"),
+];
 /// Simulation speeds offered.
 pub const SPEEDS: [f64; 7] = [0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0];
 
@@ -63,6 +75,10 @@ pub struct DownholeApp {
     pub dark: bool,
     /// Projector mode (larger zoom).
     pub projector: bool,
+    /// The help window (shortcuts) is open.
+    pub show_help: bool,
+    /// Touch-sized controls (a touch screen was used, or the screen is narrow).
+    pub touch: bool,
     /// Frames rendered.
     pub frames: u64,
     /// Smoothed frames per second.
@@ -83,7 +99,7 @@ pub struct DownholeApp {
     screenshot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
     last_frame: Option<f64>,
     last_query: String,
-    style_applied: Option<(bool, bool)>,
+    style_applied: Option<(bool, bool, bool)>,
 }
 
 impl DownholeApp {
@@ -107,6 +123,8 @@ impl DownholeApp {
             trace_window_s: 10.0,
             dark: true,
             projector: false,
+            show_help: false,
+            touch: false,
             frames: 0,
             fps: 0.0,
             realtime_factor: 0.0,
@@ -133,10 +151,11 @@ impl DownholeApp {
     }
 
     fn apply_style(&mut self, ctx: &egui::Context) {
-        if self.style_applied == Some((self.dark, self.projector)) {
+        let key = (self.dark, self.projector, self.touch);
+        if self.style_applied == Some(key) {
             return;
         }
-        self.style_applied = Some((self.dark, self.projector));
+        self.style_applied = Some(key);
         ctx.set_theme(if self.dark { egui::Theme::Dark } else { egui::Theme::Light });
         ctx.all_styles_mut(|s| {
             use egui::{FontFamily, FontId, TextStyle};
@@ -151,6 +170,13 @@ impl DownholeApp {
             s.spacing.slider_width = 150.0;
             s.spacing.interact_size.y = 26.0;
             s.spacing.button_padding = vec2(8.0, 4.0);
+            if self.touch {
+                // A finger needs about 9 mm: taller rows, fatter slider handles and rails.
+                s.spacing.interact_size.y = TOUCH_ROW_HEIGHT;
+                s.spacing.button_padding = vec2(12.0, 9.0);
+                s.spacing.item_spacing.y = 8.0;
+                s.spacing.slider_rail_height = 10.0;
+            }
         });
         ctx.set_zoom_factor(if self.projector { PROJECTOR_ZOOM } else { 1.0 });
     }
@@ -233,12 +259,22 @@ impl DownholeApp {
         if ui.ctx().egui_wants_keyboard_input() {
             return;
         }
-        let (space, r) = ui.input_mut(|i| {
+        let (space, r, help, esc) = ui.input_mut(|i| {
             (
                 i.consume_key(egui::Modifiers::NONE, egui::Key::Space),
                 i.consume_key(egui::Modifiers::NONE, egui::Key::R),
+                i.consume_key(egui::Modifiers::NONE, egui::Key::F1)
+                    || i.consume_key(egui::Modifiers::SHIFT, egui::Key::Questionmark)
+                    || i.consume_key(egui::Modifiers::NONE, egui::Key::Questionmark),
+                i.key_pressed(egui::Key::Escape),
             )
         });
+        if help {
+            self.show_help = !self.show_help;
+        }
+        if esc {
+            self.show_help = false;
+        }
         if space {
             self.lab.paused = !self.lab.paused;
         }
@@ -350,6 +386,9 @@ impl DownholeApp {
                     ui.close();
                 }
             });
+            if ui.button("?").on_hover_text("Keyboard shortcuts and help (? or F1)").clicked() {
+                self.show_help = !self.show_help;
+            }
             if self.fixed_steps.is_none() {
                 ui.label(
                     RichText::new(format!(
@@ -370,6 +409,32 @@ impl DownholeApp {
                 }
             });
         }
+    }
+
+    fn help_window(&mut self, ctx: &egui::Context) {
+        let mut open = self.show_help;
+        egui::Window::new("Help")
+            .open(&mut open)
+            .collapsible(false)
+            .resizable(false)
+            .anchor(egui::Align2::CENTER_CENTER, vec2(0.0, 0.0))
+            .show(ctx, |ui| {
+                ui.label(RichText::new("Keyboard shortcuts").strong());
+                egui::Grid::new("shortcuts").num_columns(2).spacing([24.0, 6.0]).show(ui, |ui| {
+                    for (k, what) in SHORTCUTS {
+                        ui.label(RichText::new(k).monospace().strong());
+                        ui.label(what);
+                        ui.end_row();
+                    }
+                });
+                ui.add_space(6.0);
+                ui.label(
+                    "Move the sliders on the right and watch the cross-section: the state \
+                     label and its explanation change with the motion. Units: SI or Field \
+                     (oilfield) in the top bar; Projector makes everything larger.",
+                );
+            });
+        self.show_help = open && self.show_help;
     }
 
     fn notices_banner(&mut self, ui: &mut Ui) {
@@ -698,6 +763,8 @@ impl eframe::App for DownholeApp {
         }
         self.step_physics();
         let t_ui = now_s();
+        let touch_screen = ui.input(|i| i.has_touch_screen());
+        self.touch = touch_screen || ui.available_width() < NARROW_WIDTH;
         self.apply_style(&ui.ctx().clone());
 
         egui::Panel::top("top_bar").show(ui, |ui| {
@@ -715,6 +782,9 @@ impl eframe::App for DownholeApp {
             self.wide_layout(ui);
         }
         crate::map_view::frame(ui, self);
+        if self.show_help {
+            self.help_window(&ui.ctx().clone());
+        }
 
         self.frames += 1;
         if self.fixed_steps.is_none() && t0 > 0.0 {

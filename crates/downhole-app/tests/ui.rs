@@ -84,6 +84,35 @@ fn keyboard_space_pauses_and_r_resets() {
 }
 
 #[test]
+fn the_help_window_lists_the_shortcuts_and_tab_walks_the_controls() {
+    let mut h = harness("");
+    h.run_steps(2);
+    h.get_by_label("?").click();
+    h.run_steps(2);
+    assert!(h.state().show_help);
+    assert!(h.query_by_label_contains("Tab / Shift+Tab").is_some(), "shortcuts listed");
+    h.key_press(egui::Key::Escape);
+    h.run_steps(2);
+    assert!(!h.state().show_help, "Esc closes the help");
+    h.key_press(egui::Key::F1);
+    h.run_steps(2);
+    assert!(h.state().show_help, "F1 opens it");
+    h.key_press(egui::Key::F1);
+    h.run_steps(2);
+    assert!(!h.state().show_help);
+    // Tab moves the keyboard focus from control to control.
+    let mut seen = std::collections::HashSet::new();
+    for _ in 0..16 {
+        h.key_press(egui::Key::Tab);
+        h.run_steps(1);
+        if let Some(id) = h.ctx.memory(|m| m.focused()) {
+            seen.insert(id);
+        }
+    }
+    assert!(seen.len() >= 12, "Tab reached {} controls", seen.len());
+}
+
+#[test]
 fn a_preset_loads_its_parameters() {
     let mut h = harness("");
     h.run_steps(1);
@@ -258,4 +287,40 @@ fn export_menu_writes_csv_and_png() {
     h.run_steps(5);
     let png = std::fs::read(dir.join("downhole-view.png")).unwrap();
     assert_eq!(&png[1..4], b"PNG");
+}
+
+/// The native frame-time figures (reported, not asserted): physics and UI milliseconds per
+/// frame at 1× speed and 60 frames/s (1/60 s of simulated time per frame), default scenario,
+/// 1280×720, after 3 s of simulated time. UI = the app's `ui()` (layout and painting into
+/// shapes) without tessellation and GPU rendering. Run with
+/// `cargo test --release -p downhole-app --test ui frame_time -- --ignored --nocapture`.
+#[test]
+#[ignore = "a timing figure, not a test: run it by hand with --ignored --nocapture"]
+fn frame_time_figures() {
+    use std::time::Instant;
+    let steps_per_frame = (1.0 / 60.0 / 1e-4_f64).round() as u64;
+    let mut h = harness("");
+    h.run_steps(300); // 3 s of simulated time at 100 steps a frame
+    let frames = 300;
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let mut phys = Vec::with_capacity(frames);
+    let mut ui = Vec::with_capacity(frames);
+    h.state_mut().lab.paused = true;
+    for _ in 0..frames {
+        let t = Instant::now();
+        let _ = h.state_mut().lab.advance_steps(steps_per_frame);
+        phys.push(t.elapsed().as_secs_f64() * 1e3);
+        let t = Instant::now();
+        h.step();
+        ui.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    println!(
+        "{{\"native_frame_at_1x\":{{\"steps_per_frame\":{steps_per_frame},\"frames\":{frames},\
+         \"physics_ms_median\":{:.3},\"ui_ms_median\":{:.3}}}}}",
+        median(phys),
+        median(ui)
+    );
 }
