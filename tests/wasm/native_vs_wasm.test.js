@@ -30,7 +30,7 @@ test('a 2 s default run gives the same bits natively and in wasm', () => {
   assert.notStrictEqual(wasm.trajectory_hash(90, 61, 100, 2), w);
 });
 
-test('wasm speed relative to native (reported, not asserted: shared machines are noisy)', () => {
+test('wasm speed relative to native (reported, not asserted: shared machines are noisy)', (t) => {
   // Interleave native and wasm runs so both see the same machine load.
   const ratios = [];
   let nativeBest = 0;
@@ -51,7 +51,7 @@ test('wasm speed relative to native (reported, not asserted: shared machines are
     ratios.push(w / n.steps_per_second);
   }
   ratios.sort((a, b) => a - b);
-  console.log(
+  t.diagnostic(
     `native ${(nativeBest / 1e6).toFixed(2)} M steps/s, wasm (Node ${process.version}) ` +
       `${(wasmBest / 1e6).toFixed(2)} M steps/s, median ratio wasm/native ${ratios[1].toFixed(2)}`,
   );
