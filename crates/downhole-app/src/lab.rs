@@ -327,31 +327,10 @@ impl Lab {
     /// The recorded trace as CSV, the CLI's columns.
     pub fn trace_csv(&self) -> String {
         let mut out = String::with_capacity(self.trace.len() * 200);
-        out.push_str(
-            "t,x,y,phi,theta,vx,vy,phi_dot,theta_dot,xi,normal_force,slip_velocity,\
-             string_torque,bit_torque,wall_torque,motor_torque\n",
-        );
+        out.push_str(&downhole_model::TRACE_COLUMNS.join(","));
+        out.push('\n');
         for r in &self.trace {
-            let s = &r.s;
-            let st = &s.state;
-            let cols = [
-                s.t,
-                st.x,
-                st.y,
-                st.phi,
-                st.theta,
-                st.vx,
-                st.vy,
-                st.phi_dot,
-                st.theta_dot,
-                st.xi,
-                s.normal_force,
-                s.slip_velocity,
-                s.string_torque,
-                s.bit_torque,
-                s.wall_torque,
-                s.motor_torque,
-            ];
+            let cols = r.s.trace_row();
             let line: Vec<String> = cols.iter().map(|v| format!("{v}")).collect();
             out.push_str(&line.join(","));
             out.push('\n');
