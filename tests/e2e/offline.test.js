@@ -1,0 +1,57 @@
+'use strict';
+// Offline (issue 3): after the first visit the service worker has cached the bundle, and the
+// app starts and runs with the server gone. Same server and Chromium launch as app.test.js.
+// Run: node --test tests/e2e/offline.test.js   (after `trunk build --release`)
+
+const { test, after } = require('node:test');
+const assert = require('node:assert/strict');
+const fs = require('node:fs');
+const h = require('./helpers');
+
+let browser;
+after(async () => {
+  if (browser) {
+    await browser.context.close().catch(() => {});
+    fs.rmSync(browser.userDataDir, { recursive: true, force: true });
+  }
+});
+
+test('after the first visit the app starts and runs without the server', { timeout: 400_000 }, async (t) => {
+  const srv = await h.startServer();
+  browser = await h.launchBrowser();
+  const first = await h.openPage(browser.context, srv.url, 'online');
+  await h.waitForRunningApp(first);
+  // The service worker takes control and has cached every asset of this build.
+  const cached = await first.page.evaluate(async () => {
+    const reg = await navigator.serviceWorker.ready;
+    for (let i = 0; i < 600 && !navigator.serviceWorker.controller; i++) {
+      await new Promise((r) => setTimeout(r, 100));
+    }
+    const names = (await caches.keys()).filter((k) => k.startsWith('downhole-'));
+    const urls = [];
+    for (const n of names) {
+      for (const req of await (await caches.open(n)).keys()) urls.push(new URL(req.url).pathname);
+    }
+    return { active: !!reg.active, controlled: !!navigator.serviceWorker.controller, names, urls };
+  });
+  t.diagnostic(`service worker caches ${JSON.stringify(cached.names)}: ${cached.urls.length} entries`);
+  assert.ok(cached.active && cached.controlled, `service worker not in control: ${JSON.stringify(cached)}`);
+  assert.equal(cached.names.length, 1, 'exactly one cache of this build');
+  assert.ok(cached.urls.some((u) => u.endsWith('.wasm')), `the wasm is not cached: ${cached.urls}`);
+  assert.ok(cached.urls.some((u) => u.endsWith('.js')), `the JS glue is not cached: ${cached.urls}`);
+  await first.page.close();
+
+  // The network goes away: the server stops, nothing answers on its port.
+  await new Promise((resolve) => srv.server.close(resolve));
+  srv.server.closeAllConnections?.();
+  const problems = [];
+  const second = await h.openPage(browser.context, `${srv.url}?rpm=80`, 'offline', problems);
+  const ms = await h.waitForRunningApp(second);
+  const s0 = await h.status(second.page);
+  await h.waitForStatus(second.page, (s) => s.t > s0.t + 0.5, 'simulated time advancing offline');
+  const s = await h.status(second.page);
+  t.diagnostic(`offline start in ${ms} ms; t = ${s.t.toFixed(2)} s, rpm = ${s.rpm}`);
+  assert.equal(s.rpm, 80, 'the URL parameters still apply offline');
+  await h.screenshot(second.page, 'offline');
+  assert.deepEqual(problems, [], 'no console errors or page errors offline');
+});
