@@ -731,6 +731,8 @@ impl DownholeApp {
     fn narrow_layout(&mut self, ui: &mut Ui) {
         egui::CentralPanel::default().show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
+                self.top_bar(ui);
+                ui.separator();
                 let w = ui.available_width();
                 views::cross_section(ui, &self.lab, &self.cross, vec2(w, w.min(420.0)));
                 self.controls(ui);
@@ -767,16 +769,22 @@ impl eframe::App for DownholeApp {
         self.touch = touch_screen || ui.available_width() < NARROW_WIDTH;
         self.apply_style(&ui.ctx().clone());
 
-        egui::Panel::top("top_bar").show(ui, |ui| {
-            ui.add_space(2.0);
-            self.top_bar(ui);
-            ui.add_space(2.0);
-        });
+        // On a narrow screen the top bar wraps onto several rows: it scrolls with the single
+        // column there (a top panel would keep the height of its first, shorter layout and
+        // clip the last row).
+        let narrow = ui.available_width() < NARROW_WIDTH;
+        if !narrow {
+            egui::Panel::top("top_bar").show(ui, |ui| {
+                ui.add_space(2.0);
+                self.top_bar(ui);
+                ui.add_space(2.0);
+            });
+        }
         crate::failsafe::frame(ui, self);
         if !self.notices.is_empty() {
             egui::Panel::top("notices").show(ui, |ui| self.notices_banner(ui));
         }
-        if ui.available_width() < NARROW_WIDTH {
+        if narrow {
             self.narrow_layout(ui);
         } else {
             self.wide_layout(ui);
