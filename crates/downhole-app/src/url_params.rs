@@ -1,7 +1,7 @@
 //! The URL query: parsed in this one place, into a parameter set plus the notices to show
 //! for anything that could not be used. Pure functions, tested natively.
 
-use downhole_model::{PARAM_SPECS, ParamError, Params, preset, spec};
+use downhole_model::{PARAM_SPECS, Params, preset, spec};
 
 /// What a URL query asked for.
 #[derive(Clone, Debug, PartialEq)]
@@ -109,37 +109,30 @@ pub fn parse_query(query: &str) -> Query {
         }
     }
 
-    // Relations between parameters: put the blamed parameter back until the set is valid.
-    for _ in 0..PARAM_SPECS.len() {
-        match params.validate() {
-            Ok(()) => break,
-            Err(e) => {
-                let name = match &e {
-                    ParamError::OutOfRange { name, .. } | ParamError::Inconsistent { name, .. } => {
-                        *name
-                    }
-                    ParamError::StepTooLarge { .. } => "dt",
-                    // Unknown names cannot come out of `validate`; anything newer: give up
-                    // on the URL values (below) rather than loop.
-                    _ => break,
-                };
-                let Some(s) = spec(name) else { break };
-                let fallback = s.get(&base);
-                notices.push(format!("URL: {e}; using {fallback} {}", s.unit));
-                let _ = params.set_unchecked_relations(name, fallback);
-                if !set_keys.contains(&name) {
-                    // The partner was the one set: restore every key set from the URL.
-                    for k in &set_keys {
-                        if let Some(sk) = spec(k) {
-                            let _ = params.set_unchecked_relations(k, sk.get(&base));
-                        }
-                    }
-                }
-            }
-        }
-    }
-    if params.validate().is_err() {
-        params = base;
+    // Relations between parameters (and the step-size check): while the set is invalid,
+    // give up the URL value whose removal fixes it, newest first, and name that URL key —
+    // the model may blame the partner (e.g. `collar_od` for a too-small `hole_d`), which the
+    // user never typed.
+    while let Err(e) = params.validate() {
+        let culprit = set_keys.iter().rev().copied().find(|k| {
+            let mut trial = params;
+            spec(k).is_some_and(|sk| trial.set_unchecked_relations(k, sk.get(&base)).is_ok())
+                && trial.validate().is_ok()
+        });
+        let Some(k) = culprit else {
+            notices.push(format!("URL: {e}; the URL's values were not used"));
+            params = base;
+            break;
+        };
+        let Some(sk) = spec(k) else { break };
+        let fallback = sk.get(&base);
+        notices.push(format!(
+            "URL: '{k}' = {} not used: {e}; using {fallback} {}",
+            sk.get(&params),
+            sk.unit
+        ));
+        let _ = params.set_unchecked_relations(k, fallback);
+        set_keys.retain(|x| *x != k);
     }
     Query { params, preset: preset_id, notices }
 }
@@ -225,6 +218,18 @@ mod tests {
         assert!(r.notices[0].contains("collar_od < hole_d"), "{:?}", r.notices);
         assert!(r.params.validate().is_ok());
         assert_eq!(r.params.collar_od, Params::default().collar_od);
+        // The model blames collar_od, but the URL set hole_d: hole_d is named and dropped,
+        // and the good rpm value is kept.
+        let r = parse_query("rpm=80&hole_d=0.15");
+        assert_eq!(r.notices.len(), 1, "{:?}", r.notices);
+        assert!(r.notices[0].contains("'hole_d' = 0.15 not used"), "{:?}", r.notices);
+        assert_eq!(r.params.rpm, 80.0);
+        assert_eq!(r.params.hole_d, Params::default().hole_d);
+        assert!(r.params.validate().is_ok());
+        // A step too large for the URL's wall-friction regularisation: v_reg is dropped.
+        let r = parse_query("v_reg=1e-6&wob_kn=120");
+        assert!(r.notices.iter().any(|n| n.contains("'v_reg'")), "{:?}", r.notices);
+        assert_eq!(r.params.wob_kn, 120.0);
         // Both changed together consistently: accepted in any order.
         let r = parse_query("collar_od=0.3&hole_d=0.4");
         assert!(r.notices.is_empty(), "{:?}", r.notices);

@@ -18,6 +18,10 @@ use core::fmt;
 /// Interval between samples fed to the metrics window of a batch run (s).
 pub const METRICS_INTERVAL_S: f64 = 1e-3;
 
+/// Most samples the metrics window of one batch run holds (about 32 MB); runs whose second
+/// half is longer than this many milliseconds are sampled more sparsely.
+pub const MAX_WINDOW_SAMPLES: u64 = 1_000_000;
+
 /// Why a run stopped early.
 #[derive(Clone, Debug, PartialEq)]
 pub enum RunError {
@@ -227,8 +231,12 @@ impl BatchRun {
         let dt = params.dt;
         let steps = (round(duration_s / dt) as u64).max(1);
         let half = steps / 2;
-        let metrics_every = (round(METRICS_INTERVAL_S / dt) as u64).max(1);
-        let window_len = ((steps - half) / metrics_every + 1) as usize;
+        // Sample every 1 ms, or sparser for very long runs so the window never holds more
+        // than MAX_WINDOW_SAMPLES (memory stays bounded whatever the duration).
+        let metrics_every = (round(METRICS_INTERVAL_S / dt) as u64)
+            .max(1)
+            .max((steps - half).div_ceil(MAX_WINDOW_SAMPLES));
+        let window_len = ((steps - half) / metrics_every + 2) as usize;
         let start = State::default();
         let driver = match integrator {
             Integrator::Rk4 => Driver::Fixed { sim: Simulation::with_state(*params, start)?, n: 0 },

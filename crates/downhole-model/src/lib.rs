@@ -74,8 +74,8 @@ mod top_drive;
 
 pub use adaptive::{AdaptiveStats, Dopri5};
 pub use batch::{
-    ADAPTIVE_MAX_STEP_S, BatchRun, Integrator, METRICS_INTERVAL_S, RunError, RunSummary,
-    adaptive_atol, health_check, run, run_with,
+    ADAPTIVE_MAX_STEP_S, BatchRun, Integrator, MAX_WINDOW_SAMPLES, METRICS_INTERVAL_S, RunError,
+    RunSummary, adaptive_atol, health_check, run, run_with,
 };
 pub use bit::BitLaw;
 pub use contact::{WallContact, WallLaw};
