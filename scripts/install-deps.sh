@@ -20,6 +20,19 @@ installed=()
 
 command -v cargo >/dev/null 2>&1 || die "cargo not found: install Rust with rustup first (https://rustup.rs)"
 
+# ---- rustup components (a minimal rustup profile has neither) -------------------------------
+for component in rustfmt clippy; do
+  probe=fmt; [ "$component" = clippy ] && probe=clippy
+  if cargo "$probe" --version >/dev/null 2>&1; then
+    log "rust component $component: present"
+  else
+    command -v rustup >/dev/null 2>&1 || die "cargo $probe is missing and rustup is not installed"
+    log "installing rust component $component (rustup component add)"
+    run rustup component add "$component"
+    installed+=("rust component $component")
+  fi
+done
+
 # ---- rustup targets -------------------------------------------------------------------------
 sysroot="$(rustc --print sysroot)"
 for target in "${RUST_TARGETS[@]}"; do
@@ -78,7 +91,7 @@ for pkg in "${APT_PACKAGES[@]}"; do
   if deb_installed "$pkg"; then log "debian package $pkg: present"; else missing_debs+=("$pkg"); fi
 done
 node_major="$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)"
-if ! command -v npm >/dev/null 2>&1 || [ "$node_major" -lt 18 ]; then
+if ! command -v npm >/dev/null 2>&1 || [ "$node_major" -lt 20 ]; then
   log "node/npm missing or too old (node major: $node_major): adding Debian nodejs + npm"
   missing_debs+=(nodejs npm)
 fi
@@ -92,6 +105,9 @@ if [ "${#missing_debs[@]}" -gt 0 ]; then
   installed+=("debian: ${missing_debs[*]}")
 fi
 [ "$DRY_RUN" = 1 ] || [ -x "$CHROMIUM_BIN" ] || die "$CHROMIUM_BIN not found after installing chromium"
+node_major="$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)"
+[ "$DRY_RUN" = 1 ] || [ "$node_major" -ge 20 ] ||
+  die "Node.js 20 or newer is needed by the browser tests (found major version $node_major)"
 
 # ---- node modules ---------------------------------------------------------------------------
 # npm ci from a committed package-lock.json; a stamp with the lock file's hash makes re-runs free.
