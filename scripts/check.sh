@@ -67,6 +67,7 @@ e2e() {
 }
 
 section "install missing dependencies"        bash "$ROOT/scripts/install-deps.sh"
+use_node20_if_installed   # install-deps may just have added Node.js 20 (a child process)
 section "cargo fmt --check"                    cargo fmt --all --check
 section "clippy (host, all targets)"           cargo clippy --workspace --all-targets -- -D warnings
 section "clippy (app, wasm bench; wasm32)"      cargo clippy -p downhole-app -p downhole-wasm-bench --target wasm32-unknown-unknown -- -D warnings
