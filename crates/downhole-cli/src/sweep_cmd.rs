@@ -24,15 +24,7 @@ use rayon::prelude::*;
 use std::io::IsTerminal;
 
 /// The metric columns of a sweep, by their MODEL.md names.
-pub const METRIC_COLUMNS: [&str; 7] = [
-    "contact_fraction",
-    "roll_fraction",
-    "fan_span_deg",
-    "fan_center_deg",
-    "whirl_revs",
-    "bit_stick_fraction",
-    "ssi",
-];
+pub const METRIC_COLUMNS: [&str; 7] = downhole_model::Metrics::MODEL_NAMES;
 
 /// The state written for a cell whose integration diverged.
 pub const DIVERGED: &str = "diverged";
@@ -89,19 +81,7 @@ pub fn row(cell: &Cell, result: &Result<RunSummary, RunError>) -> Vec<String> {
     let mut r = vec![cell.x.to_string(), cell.y.to_string()];
     match result {
         Ok(s) => {
-            let m = &s.metrics;
-            r.extend(
-                [
-                    m.contact_fraction,
-                    m.roll_fraction,
-                    m.fan_span_deg,
-                    m.fan_center_deg,
-                    m.whirl_revs,
-                    m.bit_stick_fraction,
-                    m.ssi,
-                ]
-                .map(|v| v.to_string()),
-            );
+            r.extend(s.metrics.model_values().map(|v| v.to_string()));
             r.push(s.lateral_state.as_str().to_owned());
             r.push(s.torsional_state.as_str().to_owned());
         }

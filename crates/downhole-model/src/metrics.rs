@@ -322,6 +322,30 @@ impl fmt::Display for TorsionalState {
 }
 
 impl Metrics {
+    /// The MODEL.md section-5 metrics by name, in MODEL.md order (the columns of a sweep).
+    pub const MODEL_NAMES: [&'static str; 7] = [
+        "contact_fraction",
+        "roll_fraction",
+        "fan_span_deg",
+        "fan_center_deg",
+        "whirl_revs",
+        "bit_stick_fraction",
+        "ssi",
+    ];
+
+    /// The values of [`Metrics::MODEL_NAMES`], in the same order.
+    pub fn model_values(&self) -> [f64; 7] {
+        [
+            self.contact_fraction,
+            self.roll_fraction,
+            self.fan_span_deg,
+            self.fan_center_deg,
+            self.whirl_revs,
+            self.bit_stick_fraction,
+            self.ssi,
+        ]
+    }
+
     /// Lateral state of these metrics.
     pub fn lateral_state(&self) -> LateralState {
         LateralState::classify(self)
