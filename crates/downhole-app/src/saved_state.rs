@@ -141,16 +141,8 @@ fn get<'a>(obj: &'a [(String, json::Value)], key: &str) -> Option<&'a json::Valu
     obj.iter().find(|(k, _)| k == key).map(|(_, v)| v)
 }
 
-/// Shorten stored text quoted in a notice.
-fn clip(s: &str) -> String {
-    if s.chars().count() > 40 {
-        let mut c: String = s.chars().take(40).collect();
-        c.push('…');
-        c
-    } else {
-        s.to_owned()
-    }
-}
+/// Shorten stored text quoted in a notice (the same rule as for URL text).
+use crate::url_params::clip;
 
 /// A small strict JSON reader (RFC 8259 values; numbers kept as their text so the model's
 /// parser reads them), with a nesting limit.

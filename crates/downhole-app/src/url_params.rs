@@ -40,7 +40,7 @@ fn percent_decode(s: &str) -> String {
 }
 
 /// Shorten user text for a notice, so a huge query cannot flood the screen.
-fn clip(s: &str) -> String {
+pub(crate) fn clip(s: &str) -> String {
     if s.chars().count() > 40 {
         let mut c: String = s.chars().take(40).collect();
         c.push('…');
