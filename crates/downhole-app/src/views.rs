@@ -37,23 +37,11 @@ const FAN_GAP_PX: f32 = 7.0;
 const FAN_WIDTH_PX: f32 = 8.0;
 
 /// The 2nd and 98th percentiles of β (degrees from the low side) over the samples of the
-/// metrics window that touch the wall, or `None` without contact.
+/// metrics window that touch the wall, as the model's window computes them, or `None`
+/// without contact.
 pub fn fan_percentiles(lab: &Lab) -> Option<(f64, f64)> {
-    let t_end = lab.latest().t;
-    let mut betas: Vec<f64> = lab
-        .trace()
-        .iter()
-        .rev()
-        .take_while(|r| t_end - r.s.t <= crate::lab::METRICS_WINDOW_S)
-        .filter(|r| r.s.in_contact())
-        .map(|r| r.s.beta.to_degrees())
-        .collect();
-    if betas.is_empty() {
-        return None;
-    }
-    betas.sort_unstable_by(f64::total_cmp);
-    let q = |f: f64| betas[((f * (betas.len() - 1) as f64).round() as usize).min(betas.len() - 1)];
-    Some((q(0.02), q(0.98)))
+    let m = lab.metrics();
+    (m.contact_fraction > 0.0).then_some((m.fan_low_deg, m.fan_high_deg))
 }
 
 /// Points of an arc (model angles, counter-clockwise from +x) around `c`.

@@ -51,6 +51,10 @@ pub struct Metrics {
     pub fan_span_deg: f64,
     /// Median of β over contact samples (°; 0 without contact).
     pub fan_center_deg: f64,
+    /// 2nd percentile of β over contact samples (°; 0 without contact): the fan's low edge.
+    pub fan_low_deg: f64,
+    /// 98th percentile of β over contact samples (°; 0 without contact): the fan's high edge.
+    pub fan_high_deg: f64,
     /// Net change of unwrapped ψ / 2π, positive with the spin.
     pub whirl_revs: f64,
     /// Share of samples with φ̇ < 0.1 rad/s.
@@ -172,19 +176,21 @@ impl MetricsWindow {
         let first = self.buf[self.head].psi_unwrapped;
         let last = self.buf[(self.head + self.len - 1) % self.capacity].psi_unwrapped;
         let spin_sign = if mean_w < 0.0 { -1.0 } else { 1.0 };
-        let (fan_span_deg, fan_center_deg) = if betas.is_empty() {
-            (0.0, 0.0)
+        let (fan_low_deg, fan_high_deg, fan_center_deg) = if betas.is_empty() {
+            (0.0, 0.0, 0.0)
         } else {
             betas.sort_unstable_by(f32::total_cmp);
             let p = |q: f64| f64::from(percentile_sorted(&betas, q));
-            (p(0.98) - p(0.02), p(0.5))
+            (p(0.02), p(0.98), p(0.5))
         };
         Metrics {
             samples: self.len,
             contact_fraction: contact as f64 / n,
             roll_fraction: if contact > 0 { rolling as f64 / contact as f64 } else { 0.0 },
-            fan_span_deg,
+            fan_span_deg: fan_high_deg - fan_low_deg,
             fan_center_deg,
+            fan_low_deg,
+            fan_high_deg,
             whirl_revs: spin_sign * (last - first) / (2.0 * PI),
             bit_stick_fraction: stick as f64 / n,
             ssi: if mean_w > 1e-9 { (max_w - min_w) / (2.0 * mean_w) } else { 0.0 },
