@@ -5,7 +5,6 @@
 
 const { test, before, after } = require('node:test');
 const assert = require('node:assert/strict');
-const fs = require('node:fs');
 const fsp = require('node:fs/promises');
 const path = require('node:path');
 const h = require('./helpers');
@@ -32,11 +31,8 @@ after(async () => {
   await fsp.mkdir(h.ARTIFACTS, { recursive: true });
   await fsp.writeFile(path.join(h.ARTIFACTS, 'console.log'), consoleLog.join('\n') + '\n');
   await fsp.writeFile(path.join(h.ARTIFACTS, 'timings.json'), JSON.stringify(timings, null, 2) + '\n');
-  if (browser) {
-    await browser.context.close().catch(() => {});
-    fs.rmSync(browser.userDataDir, { recursive: true, force: true });
-  }
-  if (srv) await new Promise((resolve) => srv.server.close(resolve));
+  await h.closeBrowser(browser);
+  await h.stopServer(srv);
 });
 
 /** Open `query` once (memoised per label) and wait for the running app. */

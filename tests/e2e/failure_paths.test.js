@@ -6,7 +6,6 @@
 
 const { test, before, after } = require('node:test');
 const assert = require('node:assert/strict');
-const fs = require('node:fs');
 const h = require('./helpers');
 
 const TEST_TIMEOUT_MS = 300_000;
@@ -21,11 +20,8 @@ before(async () => {
 });
 
 after(async () => {
-  if (browser) {
-    await browser.context.close().catch(() => {});
-    fs.rmSync(browser.userDataDir, { recursive: true, force: true });
-  }
-  if (srv) await new Promise((resolve) => srv.server.close(resolve));
+  await h.closeBrowser(browser);
+  await h.stopServer(srv);
 });
 
 /**

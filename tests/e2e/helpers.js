@@ -273,7 +273,22 @@ function changedFraction(a, b) {
   return changed / n;
 }
 
+/** Close a browser from launchBrowser() and delete its profile directory (null is fine). */
+async function closeBrowser(browser) {
+  if (!browser) return;
+  await browser.context.close().catch(() => {});
+  fs.rmSync(browser.userDataDir, { recursive: true, force: true });
+}
+
+/** Stop a server from startServer() if it is still listening (null is fine). */
+async function stopServer(srv) {
+  if (!srv || !srv.server.listening) return;
+  await new Promise((resolve) => srv.server.close(resolve));
+}
+
 module.exports = {
+  closeBrowser,
+  stopServer,
   ARTIFACTS,
   DIST,
   APP_START_TIMEOUT_MS,

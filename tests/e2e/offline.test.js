@@ -5,16 +5,10 @@
 
 const { test, after } = require('node:test');
 const assert = require('node:assert/strict');
-const fs = require('node:fs');
 const h = require('./helpers');
 
 let browser;
-after(async () => {
-  if (browser) {
-    await browser.context.close().catch(() => {});
-    fs.rmSync(browser.userDataDir, { recursive: true, force: true });
-  }
-});
+after(() => h.closeBrowser(browser));
 
 test('after the first visit the app starts and runs without the server', { timeout: 400_000 }, async (t) => {
   const srv = await h.startServer();

@@ -7,7 +7,6 @@
 
 const { test, before, after } = require('node:test');
 const assert = require('node:assert/strict');
-const fs = require('node:fs');
 const fsp = require('node:fs/promises');
 const path = require('node:path');
 const h = require('./helpers');
@@ -24,11 +23,8 @@ before(async () => {
 });
 
 after(async () => {
-  if (browser) {
-    await browser.context.close().catch(() => {});
-    fs.rmSync(browser.userDataDir, { recursive: true, force: true });
-  }
-  if (srv) await new Promise((resolve) => srv.server.close(resolve));
+  await h.closeBrowser(browser);
+  await h.stopServer(srv);
 });
 
 async function sample(page, cdp) {
