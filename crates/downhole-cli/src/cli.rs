@@ -91,11 +91,11 @@ pub struct RunArgs {
     /// Print a JSON summary (second-half metrics, states, parameters, speed) to stdout.
     #[arg(long)]
     pub summary: bool,
-    /// Integrator: fixed-step RK4 at dt (the reference, default for `run`) or adaptive
-    /// Dormand-Prince 5(4); rows stay at t = k * every * dt either way.
+    /// Integrator: fixed-step RK4 at dt (the reference, default for `run`), adaptive
+    /// Dormand-Prince 5(4) or stiff BDF; rows stay at t = k * every * dt either way.
     #[arg(long, value_enum, value_name = "NAME")]
     pub integrator: Option<IntegratorChoice>,
-    /// Relative tolerance of the adaptive integrator, 1e-10 to 1e-2 (default 1e-6).
+    /// Relative tolerance of the adaptive and BDF integrators, 1e-10 to 1e-2 (default 1e-6).
     #[arg(long, value_name = "R", allow_hyphen_values = true)]
     pub rtol: Option<String>,
 }
@@ -131,11 +131,11 @@ pub struct SweepArgs {
     /// state, pattern = torsional state; not with --shard).
     #[arg(long, value_name = "FILE.png")]
     pub png: Option<PathBuf>,
-    /// Integrator of every cell: adaptive Dormand-Prince 5(4) (default for `sweep`) or
-    /// fixed-step RK4 at dt.
+    /// Integrator of every cell: adaptive Dormand-Prince 5(4) (default for `sweep`), stiff
+    /// BDF or fixed-step RK4 at dt.
     #[arg(long, value_enum, value_name = "NAME")]
     pub integrator: Option<IntegratorChoice>,
-    /// Relative tolerance of the adaptive integrator, 1e-10 to 1e-2 (default 1e-6).
+    /// Relative tolerance of the adaptive and BDF integrators, 1e-10 to 1e-2 (default 1e-6).
     #[arg(long, value_name = "R", allow_hyphen_values = true)]
     pub rtol: Option<String>,
 }
@@ -147,6 +147,8 @@ pub enum IntegratorChoice {
     Rk4,
     /// Dormand-Prince 5(4) with error control (--rtol) and dense output.
     Adaptive,
+    /// Variable-order BDF with Newton iterations (stiff; --rtol) and dense output.
+    Bdf,
 }
 
 /// Output format of `downhole params`.

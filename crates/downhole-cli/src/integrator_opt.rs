@@ -1,16 +1,16 @@
-//! `--integrator rk4|adaptive` and `--rtol R`, shared by `run` and `sweep`.
+//! `--integrator rk4|adaptive|bdf` and `--rtol R`, shared by `run` and `sweep`.
 
 use crate::cli::IntegratorChoice;
 use crate::error::{CliError, CliResult};
 use downhole_model::Integrator;
 
-/// Default `--rtol` of the adaptive integrator.
+/// Default `--rtol` of the adaptive and BDF integrators.
 pub const DEFAULT_RTOL: f64 = 1e-6;
 
 /// The integrator chosen by `--integrator` (or `default` when absent) and `--rtol`.
 ///
 /// `--rtol` must be a number in [`Integrator::RTOL_RANGE`] and is only accepted with the
-/// adaptive integrator.
+/// adaptive and BDF integrators.
 pub fn choose(
     choice: Option<IntegratorChoice>,
     rtol: Option<&str>,
@@ -23,7 +23,7 @@ pub fn choose(
             let bad = |v: &str| {
                 CliError::Input(format!(
                     "--rtol = {v} is outside the allowed range {lo:e} to {hi:e} (a relative \
-                     tolerance of the adaptive integrator)"
+                     tolerance of the adaptive and BDF integrators)"
                 ))
             };
             let v: f64 = text.trim().parse().map_err(|_| bad(&format!("'{text}'")))?;
@@ -36,29 +36,27 @@ pub fn choose(
     match choice.unwrap_or(default) {
         IntegratorChoice::Rk4 => match rtol {
             Some((_, v)) => Err(CliError::Input(format!(
-                "--rtol = {v} is only used by --integrator adaptive, and the integrator is rk4 \
-                 (allowed: --integrator adaptive --rtol {lo:e}..{hi:e})"
+                "--rtol = {v} is only used by --integrator adaptive or bdf, and the integrator \
+                 is rk4 (allowed: --integrator adaptive|bdf --rtol {lo:e}..{hi:e})"
             ))),
             None => Ok(Integrator::Rk4),
         },
         IntegratorChoice::Adaptive => {
             Ok(Integrator::Adaptive { rtol: rtol.map_or(DEFAULT_RTOL, |r| r.0) })
         }
+        IntegratorChoice::Bdf => Ok(Integrator::Bdf { rtol: rtol.map_or(DEFAULT_RTOL, |r| r.0) }),
     }
 }
 
 /// The tolerance of an integrator, if it has one.
 pub fn rtol_of(integrator: Integrator) -> Option<f64> {
-    match integrator {
-        Integrator::Rk4 => None,
-        Integrator::Adaptive { rtol } => Some(rtol),
-    }
+    integrator.rtol()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use IntegratorChoice::{Adaptive, Rk4};
+    use IntegratorChoice::{Adaptive, Bdf, Rk4};
 
     #[test]
     fn defaults_and_choices() {
@@ -77,12 +75,17 @@ mod tests {
             choose(None, Some("1e-10"), Adaptive).unwrap(),
             Integrator::Adaptive { rtol: 1e-10 }
         );
+        assert_eq!(choose(Some(Bdf), None, Rk4).unwrap(), Integrator::Bdf { rtol: 1e-6 });
+        assert_eq!(choose(Some(Bdf), Some("1e-9"), Rk4).unwrap(), Integrator::Bdf { rtol: 1e-9 });
     }
 
     #[test]
     fn bad_rtol() {
-        for bad in ["0", "1e-11", "0.1", "-1e-6", "nan", "inf", "fast", ""] {
-            let e = choose(Some(Adaptive), Some(bad), Rk4).unwrap_err();
+        for (bad, choice) in ["0", "1e-11", "0.1", "-1e-6", "nan", "inf", "fast", ""]
+            .into_iter()
+            .flat_map(|b| [(b, Adaptive), (b, Bdf)])
+        {
+            let e = choose(Some(choice), Some(bad), Rk4).unwrap_err();
             assert_eq!(e.exit_code(), 2);
             let text = e.to_string();
             assert!(text.contains("--rtol") && text.contains("1e-10 to 1e-2"), "{bad}: {text}");

@@ -6,7 +6,7 @@
 //! ## Commands
 //!
 //! - `downhole run [--alpha DEG] [--rpm RPM] [--wob KN] [--preset NAME] [--set name=value]...
-//!   [--scenario FILE] [--duration S] [--every N] [--integrator rk4|adaptive] [--rtol R]
+//!   [--scenario FILE] [--duration S] [--every N] [--integrator rk4|adaptive|bdf] [--rtol R]
 //!   --out FILE.csv [--summary]`: integrate one
 //!   scenario from the default initial state (default 30 s) and write the time series, one
 //!   row every `N` steps (default 10) from t = 0, with the header
@@ -16,12 +16,13 @@
 //!   `lateral_state`, `torsional_state`, `steps`, `duration_s`, `steps_per_second` (wall
 //!   clock of the integration, CSV writing excluded), `phase_fractions` (share of the run in
 //!   each instantaneous motion phase), `max_penetration` (m) and `params` (every parameter
-//!   by public name), plus `integrator` (`rk4` or `adaptive`), `rtol` (`null` for RK4),
+//!   by public name), plus `integrator` (`rk4`, `adaptive` or `bdf`), `rtol` (`null` for RK4),
 //!   `rhs_evaluations`, `accepted_steps` and `rejected_steps`.
-//! - `--integrator rk4|adaptive` (both commands; default `rk4` for `run`, `adaptive` for
-//!   `sweep`) and `--rtol R` (adaptive only, 1e-10 to 1e-2, default 1e-6): fixed-step RK4 at
-//!   `dt`, or Dormand–Prince 5(4) with error control whose dense output gives the same row
-//!   times t = k · every · dt.
+//! - `--integrator rk4|adaptive|bdf` (both commands; default `rk4` for `run`, `adaptive` for
+//!   `sweep`) and `--rtol R` (adaptive and bdf only, 1e-10 to 1e-2, default 1e-6): fixed-step
+//!   RK4 at `dt`, Dormand–Prince 5(4) with error control, or variable-order BDF with Newton
+//!   iterations (the stiff integrator: fewest evaluations on stick-slip); the dense output
+//!   of both error-controlled ones gives the same row times t = k · every · dt.
 //! - `downhole sweep --x NAME=START:END:STEP --y NAME=START:END:STEP [--preset ..]
 //!   [--scenario ..] [--set ...] [--duration S] [--jobs N] [--integrator ..] [--rtol R]
 //!   [--shard K/N] --out map.csv [--png map.png]`: every cell of the

@@ -1,4 +1,4 @@
-//! `--integrator rk4|adaptive` and `--rtol`: defaults (rk4 for `run`, adaptive for `sweep`),
+//! `--integrator rk4|adaptive|bdf` and `--rtol`: defaults (rk4 for `run`, adaptive for `sweep`),
 //! the summary's integrator fields, rows at t = k·every·dt with either integrator, and bad
 //! values rejected with exit 2 and nothing written.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -36,23 +36,40 @@ fn run_defaults_to_rk4_and_reports_the_integrator() {
     assert!(j["rhs_evaluations"].as_u64().unwrap() > evals, "tighter tolerance, more work");
     let j = run_json(dir.path(), &["--integrator", "rk4", "--out", "c.csv"]);
     assert_eq!(j["integrator"], "rk4");
+
+    // BDF steps over the stiff bit-friction mode: fewer evaluations than Dormand-Prince.
+    let j = run_json(dir.path(), &["--integrator", "bdf", "--out", "d.csv"]);
+    assert_eq!(j["integrator"], "bdf");
+    assert_eq!(j["rtol"], 1e-6);
+    let bdf_evals = j["rhs_evaluations"].as_u64().unwrap();
+    assert!(bdf_evals > 0 && bdf_evals < evals, "bdf {bdf_evals}, adaptive {evals}");
 }
 
 #[test]
 fn adaptive_rows_sit_on_the_rk4_grid() {
     let dir = tempfile::tempdir().unwrap();
     let common = ["run", "--preset", "horizontal", "--duration", "2", "--every", "7"];
-    for (name, extra) in [("rk4.csv", &[][..]), ("a.csv", &["--integrator", "adaptive"][..])] {
+    for (name, extra) in [
+        ("rk4.csv", &[][..]),
+        ("a.csv", &["--integrator", "adaptive"][..]),
+        ("b.csv", &["--integrator", "bdf"][..]),
+    ] {
         let o = downhole(dir.path(), &[&common[..], extra, &["--out", name]].concat());
         assert!(o.status.success(), "{}", stderr(&o));
     }
     let (h1, rk4) = read_csv(&dir.path().join("rk4.csv"));
-    let (h2, ad) = read_csv(&dir.path().join("a.csv"));
-    assert_eq!(h1, h2);
+    for other in ["a.csv", "b.csv"] {
+        let (h2, ad) = read_csv(&dir.path().join(other));
+        assert_eq!(h1, h2);
+        rows_on_the_grid(&rk4, &ad);
+    }
+}
+
+fn rows_on_the_grid(rk4: &[Vec<String>], ad: &[Vec<String>]) {
     assert_eq!(rk4.len(), ad.len());
     assert_eq!(rk4.len(), 20_000 / 7 + 1);
     let dt = 1e-4;
-    for (k, (a, b)) in rk4.iter().zip(&ad).enumerate() {
+    for (k, (a, b)) in rk4.iter().zip(ad).enumerate() {
         // Same time stamps, bit for bit, at t = k * every * dt.
         assert_eq!(a[0], b[0], "row {k}");
         let t: f64 = b[0].parse().unwrap();
@@ -116,7 +133,9 @@ fn bad_integrator_options() {
     );
     rejects(
         &["run", "--duration", "0.1", "--out", "o.csv", "--integrator", "euler"],
-        &["euler", "rk4, adaptive"],
+        &["euler", "rk4, adaptive, bdf"],
     );
-    rejects(&[&sweep[..], &["--integrator", "dopri"]].concat(), &["dopri", "rk4, adaptive"]);
+    rejects(&[&sweep[..], &["--integrator", "dopri"]].concat(), &["dopri", "rk4, adaptive, bdf"]);
+    let bdf = ["run", "--duration", "0.1", "--out", "o.csv", "--integrator", "bdf"];
+    rejects(&[&bdf[..], &["--rtol", "1e-12"]].concat(), &["--rtol", "1e-12", "1e-10 to 1e-2"]);
 }

@@ -5,6 +5,7 @@
 //! on where the metrics window starts and how often it is sampled.
 
 use crate::adaptive::Dopri5;
+use crate::bdf::Bdf;
 use crate::dynamics::{Model, Sample};
 use crate::math::round;
 use crate::metrics::{LateralState, Metrics, MetricsWindow, TorsionalState};
@@ -110,17 +111,33 @@ pub enum Integrator {
         /// of [`adaptive_atol`]).
         rtol: f64,
     },
+    /// Variable-order BDF with Newton iterations ([`Bdf`]) at relative tolerance `rtol`: the
+    /// stiff integrator, fewest right-hand-side evaluations on stick-slip; samples from its
+    /// dense output as for `Adaptive`.
+    Bdf {
+        /// Relative tolerance (absolute tolerances as for `Adaptive`).
+        rtol: f64,
+    },
 }
 
 impl Integrator {
     /// Allowed range of `rtol`.
     pub const RTOL_RANGE: (f64, f64) = (1e-10, 1e-2);
 
-    /// Name for output: `rk4` or `adaptive`.
+    /// Name for output: `rk4`, `adaptive` or `bdf`.
     pub const fn name(&self) -> &'static str {
         match self {
             Self::Rk4 => "rk4",
             Self::Adaptive { .. } => "adaptive",
+            Self::Bdf { .. } => "bdf",
+        }
+    }
+
+    /// The relative tolerance, for the integrators that have one.
+    pub const fn rtol(&self) -> Option<f64> {
+        match self {
+            Self::Rk4 => None,
+            Self::Adaptive { rtol } | Self::Bdf { rtol } => Some(*rtol),
         }
     }
 }
@@ -135,6 +152,11 @@ pub fn adaptive_atol(rtol: f64, clearance: f64) -> [f64; STATE_LEN] {
 
 /// Largest adaptive step (s): short enough not to step over a brief wall contact.
 pub const ADAPTIVE_MAX_STEP_S: f64 = 2e-3;
+
+/// Largest BDF step (s). Longer than the adaptive cap: the point of BDF is to step over the
+/// stiff modes, and its steps on stick-slip average 3 to 7 ms at rtol 1e-8 to 1e-6; 10 ms
+/// still bounds how long a brief wall contact can go unseen in off-wall whirl.
+pub const BDF_MAX_STEP_S: f64 = 1e-2;
 
 /// Integrate `params` from the default initial state for `duration_s` with fixed-step RK4,
 /// calling `on_row` with the sample at t = 0 and after every `every` steps. Returns the
@@ -153,6 +175,7 @@ pub fn run<F: FnMut(&Sample)>(
 enum Driver {
     Fixed { sim: Simulation, n: u64 },
     Adaptive { model: Model, stepper: Box<Dopri5>, dt: f64 },
+    Bdf { model: Model, stepper: Box<Bdf>, dt: f64 },
 }
 
 impl Driver {
@@ -172,6 +195,15 @@ impl Driver {
                 }
                 Ok(stepper.interpolate(t))
             }
+            Self::Bdf { model, stepper, dt } => {
+                let t = n as f64 * *dt;
+                let m = &*model;
+                let f = |s: &State| m.rhs(s);
+                while stepper.t() < t {
+                    stepper.step(&f)?;
+                }
+                Ok(stepper.interpolate(t))
+            }
         }
     }
 
@@ -180,6 +212,10 @@ impl Driver {
             Self::Fixed { n, .. } => (4 * n, *n, 0),
             Self::Adaptive { stepper, .. } => {
                 let s = stepper.stats();
+                (s.rhs_evaluations, s.accepted, s.rejected)
+            }
+            Self::Bdf { stepper, .. } => {
+                let s = stepper.stats().steps;
                 (s.rhs_evaluations, s.accepted, s.rejected)
             }
         }
@@ -220,7 +256,7 @@ impl BatchRun {
                 "the output interval `every` must be at least 1 step",
             ));
         }
-        if let Integrator::Adaptive { rtol } = integrator {
+        if let Some(rtol) = integrator.rtol() {
             let (lo, hi) = Integrator::RTOL_RANGE;
             if !(rtol.is_finite() && (lo..=hi).contains(&rtol)) {
                 return Err(RunError::BadOptions("rtol must be in the range 1e-10 to 1e-2"));
@@ -246,6 +282,12 @@ impl BatchRun {
                 let stepper =
                     Box::new(Dopri5::new(&f, 0.0, start, rtol, atol, ADAPTIVE_MAX_STEP_S));
                 Driver::Adaptive { model, stepper, dt }
+            }
+            Integrator::Bdf { rtol } => {
+                let f = |s: &State| model.rhs(s);
+                let atol = adaptive_atol(rtol, model.derived.clearance);
+                let stepper = Box::new(Bdf::new(&f, 0.0, start, rtol, atol, BDF_MAX_STEP_S));
+                Driver::Bdf { model, stepper, dt }
             }
         };
         Ok(Self {

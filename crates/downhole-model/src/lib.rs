@@ -56,6 +56,7 @@ extern crate alloc;
 
 mod adaptive;
 mod batch;
+mod bdf;
 mod bit;
 mod contact;
 mod derived;
@@ -75,9 +76,10 @@ mod top_drive;
 
 pub use adaptive::{AdaptiveStats, Dopri5};
 pub use batch::{
-    ADAPTIVE_MAX_STEP_S, BatchRun, Integrator, MAX_WINDOW_SAMPLES, METRICS_INTERVAL_S, RunError,
-    RunSummary, adaptive_atol, health_check, run, run_with,
+    ADAPTIVE_MAX_STEP_S, BDF_MAX_STEP_S, BatchRun, Integrator, MAX_WINDOW_SAMPLES,
+    METRICS_INTERVAL_S, RunError, RunSummary, adaptive_atol, health_check, run, run_with,
 };
+pub use bdf::{Bdf, BdfStats};
 pub use bit::BitLaw;
 pub use contact::{WallContact, WallLaw};
 pub use derived::{Derived, G};
