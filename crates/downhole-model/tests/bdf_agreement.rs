@@ -73,8 +73,7 @@ fn fewest_evaluations_through_stick_slip() {
 #[test]
 fn tightening_the_tolerance_brings_it_closer_to_a_fine_rk4_run() {
     // Over 1 s (the drop onto the wall and the first stick), against RK4 at dt = 2e-5.
-    let mut fine = Params::default();
-    fine.dt = 2e-5;
+    let fine = Params { dt: 2e-5, ..Params::default() };
     let mut reference = Vec::new();
     run_with(&fine, 1.0, 50, Integrator::Rk4, |s| reference.push(s.state)).unwrap();
     let error = |rtol: f64| {
