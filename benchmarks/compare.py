@@ -3,7 +3,8 @@
 
 Runs the same 30 s default scenario (alpha 90 deg, 60 rpm, 100 kN) with
   - the downhole CLI, RK4 at dt = 1e-4 (the project's reference path) and at a coarser dt,
-  - the downhole CLI with `--integrator adaptive --rtol R` if this build has it,
+  - the downhole CLI with `--integrator adaptive --rtol R` and `--integrator bdf --rtol R`
+    if this build has them,
   - benchmarks/scipy_reference.py with LSODA at rtol 1e-6 (the baseline of issue 4) and
     a few other scipy settings,
 each `--repeat` times, round-robin over the methods (median reported), and measures every run's error against a tight
@@ -11,7 +12,9 @@ reference solution (scipy DOP853 at rtol 1e-12, computed once), so that speed ca
 at equal accuracy. All CSVs have rows at t = k * 1e-3 s.
 
 Timing: wall time of the whole CLI process (time.perf_counter around subprocess.run,
-including process start and writing the CSV). For scipy two figures: solve_ivp alone
+including process start and writing the CSV); also the same run without CSV rows
+(`--every` beyond the duration: summary only) and the CLI's own integration time (its
+`steps_per_second`, which excludes the CSV). For scipy two figures: solve_ivp alone
 (measured inside the script; this favours scipy) and the whole Python process (interpreter
 start, numpy/scipy import, solve, observables, CSV). Ratios use solve_ivp alone.
 
@@ -75,9 +78,22 @@ def errors(cols, truth, t_early=2.0):
     return e
 
 
-def cli_has_adaptive():
+def cli_integrators():
     p = subprocess.run([CLI, "run", "--help"], capture_output=True, text=True)
-    return "--integrator" in p.stdout
+    if "--integrator" not in p.stdout:
+        return ()
+    return ("adaptive", "bdf") if "bdf" in p.stdout else ("adaptive",)
+
+
+def run_cli_no_rows(out, duration, dt=1e-4, extra=()):
+    """Whole-process wall time of the same run with no CSV rows (summary only)."""
+    cmd = [CLI, "run", "--duration", str(duration), "--every", "1000000000", "--out", out, "--summary", "--set", f"dt={dt:g}", *extra]
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if p.returncode != 0:
+        raise SystemExit(f"{' '.join(cmd)} failed ({p.returncode}): {p.stderr}")
+    return wall
 
 
 def main():
@@ -105,12 +121,17 @@ def main():
     cases = [("downhole rk4 dt=1e-4", "cli", dict(dt=1e-4))]
     if not a.quick:
         cases.append(("downhole rk4 dt=5e-4", "cli", dict(dt=5e-4)))
-    if cli_has_adaptive():
+    integrators = cli_integrators()
+    if "adaptive" in integrators:
         for r in ((1e-6,) if a.quick else (1e-6, 1e-8)):
             cases.append((f"downhole adaptive rtol={r:g}", "cli",
                           dict(dt=1e-4, extra=("--integrator", "adaptive", "--rtol", f"{r:g}"))))
     else:
         print("this downhole build has no --integrator option: RK4 only")
+    if "bdf" in integrators:
+        for r in ((1e-7,) if a.quick else (1e-6, 1e-7, 1e-8, 1e-9)):
+            cases.append((f"downhole bdf rtol={r:g}", "cli",
+                          dict(dt=1e-4, extra=("--integrator", "bdf", "--rtol", f"{r:g}"))))
     cases.append(("scipy LSODA rtol=1e-6", "py", dict(method="LSODA", rtol=1e-6)))
     if not a.quick:
         cases += [
@@ -118,11 +139,13 @@ def main():
             ("scipy LSODA rtol=1e-9", "py", dict(method="LSODA", rtol=1e-9, atol_scale=1e-3)),
             ("scipy RK45 rtol=1e-6", "py", dict(method="RK45", rtol=1e-6)),
             ("scipy DOP853 rtol=1e-6", "py", dict(method="DOP853", rtol=1e-6)),
+            ("scipy BDF rtol=1e-8", "py", dict(method="BDF", rtol=1e-8, atol_scale=1e-2)),
         ]
 
     # Round-robin over the cases (repeat-major), so that a change in machine load hits every
     # method alike instead of biasing whichever block ran during it.
-    runs = {name: {"walls": [], "solves": [], "summ": None, "cmd": None} for name, _, _ in cases}
+    runs = {name: {"walls": [], "solves": [], "norows": [], "integ": [], "summ": None, "cmd": None}
+            for name, _, _ in cases}
     outs = {name: os.path.join(a.workdir, name.replace(" ", "_").replace("=", "") + ".csv")
             for name, _, _ in cases}
     for rep in range(a.repeat):
@@ -130,6 +153,10 @@ def main():
             rr = runs[name]
             if kind == "cli":
                 w, rr["summ"], rr["cmd"] = run_cli(outs[name], a.duration, **kw)
+                rr["norows"].append(run_cli_no_rows(os.path.join(a.workdir, "no_rows.csv"), a.duration, **kw))
+                sps = rr["summ"].get("steps_per_second")
+                if sps:
+                    rr["integ"].append(rr["summ"]["steps"] / sps)
             else:
                 w, rr["summ"], rr["cmd"] = run_py(outs[name], a.duration, **kw)
                 rr["solves"].append(rr["summ"]["wall_time_s"])
@@ -149,6 +176,8 @@ def main():
             steps = summ.get("steps")
             r["rhs_evals"] = summ.get("rhs_evaluations") or (4 * steps if "rk4" in name and steps else None)
             r["steps"] = steps
+            r["no_rows_s"] = statistics.median(rr["norows"])
+            r["integration_s"] = statistics.median(rr["integ"]) if rr["integ"] else None
         else:
             r["time_s"] = statistics.median(solves)
             r["solve_walls"] = solves
@@ -156,7 +185,9 @@ def main():
         r["errors"] = errors(cols, truth)
         r["metrics"] = ref.metrics(cols)
         results.append(r)
-        print(f"  {name:28s} {r['time_s']:.3f} s  (runs: {', '.join(f'{w:.3f}' for w in (solves or walls))})")
+        extra_t = (f"; no rows {r['no_rows_s']:.4f} s, integration {r['integration_s']:.4f} s"
+                   if kind == "cli" else f"; whole process {r['process_wall_s']:.3f} s")
+        print(f"  {name:28s} {r['time_s']:.4f} s  (runs: {', '.join(f'{w:.4f}' for w in (solves or walls))}){extra_t}")
 
     base = next(r for r in results if r["name"] == "scipy LSODA rtol=1e-6")["time_s"]
     tm = ref.metrics(truth)

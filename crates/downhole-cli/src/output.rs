@@ -7,6 +7,9 @@ use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use tempfile::NamedTempFile;
 
+/// Write buffer of a CSV output: a 30 s run's 9 MB go out in 9 writes, not 1 100.
+const OUTPUT_BUFFER_BYTES: usize = 1 << 20;
+
 /// A CSV file being written atomically.
 pub struct AtomicCsv {
     writer: csv::Writer<BufWriter<NamedTempFile>>,
@@ -104,7 +107,8 @@ impl AtomicCsv {
                 parent_dir(dest).display()
             ))
         })?;
-        let mut writer = csv::Writer::from_writer(BufWriter::new(tmp));
+        let mut writer =
+            csv::Writer::from_writer(BufWriter::with_capacity(OUTPUT_BUFFER_BYTES, tmp));
         writer.write_record(header).map_err(|e| io_err(dest, e))?;
         Ok(Self { writer, dest: dest.to_path_buf(), rows: 0 })
     }
@@ -120,9 +124,15 @@ impl AtomicCsv {
         Ok(())
     }
 
-    /// Append one row of numbers (written in shortest round-trip form).
+    /// Append one row of numbers, written in shortest round-trip form (the text of csv's
+    /// own `serialize`, formatted by `zmij` instead of `ryu`: same digits, faster; exponents
+    /// of 16 and more are written with a `+`, `1e+16`).
     pub fn write_numbers(&mut self, fields: &[f64]) -> CliResult<()> {
-        self.writer.serialize(fields).map_err(|e| io_err(&self.dest, e))?;
+        let mut text = zmij::Buffer::new();
+        for &v in fields {
+            self.writer.write_field(text.format(v)).map_err(|e| io_err(&self.dest, e))?;
+        }
+        self.writer.write_record(None::<&[u8]>).map_err(|e| io_err(&self.dest, e))?;
         self.rows += 1;
         Ok(())
     }
