@@ -3,7 +3,9 @@
 //! The dynamics of a bottom-hole-assembly (BHA) span rotating in a deviated borehole: a
 //! four-degree-of-freedom Lagrangian rotor–stator model with penalty wall contact, Stribeck
 //! wall friction, velocity-weakening bit torque, fluid added mass and damping and a PI top
-//! drive, integrated with fixed-step fourth-order Runge–Kutta. The reference is the
+//! drive, integrated with fixed-step fourth-order Runge–Kutta (the reference; [`rk4_step`]),
+//! adaptive Dormand–Prince 5(4) ([`Dopri5`], used by sweeps and maps) or variable-order BDF
+//! with Newton iterations ([`Bdf`], for the stiff stick-slip regime). The reference is the
 //! project's `MODEL.md`; `docs/MODEL-NOTES.md` records where this code refines it.
 //!
 //! ## Conventions
