@@ -5,7 +5,7 @@
 //! Coefficients: Dormand & Prince (1980); error weights and the continuous extension as in
 //! Hairer, Nørsett & Wanner, *Solving ODEs I*, and scipy's `RK45`.
 
-use crate::math::sqrt;
+use crate::math::{powf, sqrt};
 use crate::state::{STATE_LEN, State};
 
 /// Stage nodes (the model is autonomous, so they only enter the tableau check).
@@ -183,7 +183,7 @@ impl Dopri5 {
                 let mut factor = if err == 0.0 {
                     MAX_FACTOR
                 } else {
-                    SAFETY * pow(err, -ALPHA) * pow(self.err_prev, BETA)
+                    SAFETY * powf(err, -ALPHA) * powf(self.err_prev, BETA)
                 };
                 factor = factor.clamp(MIN_FACTOR, MAX_FACTOR);
                 if rejected_once {
@@ -204,7 +204,7 @@ impl Dopri5 {
             self.stats.rejected += 1;
             rejected_once = true;
             let factor = if err.is_finite() {
-                (SAFETY * pow(err, -0.2)).clamp(MIN_FACTOR, 1.0)
+                (SAFETY * powf(err, -0.2)).clamp(MIN_FACTOR, 1.0)
             } else {
                 MIN_FACTOR
             };
@@ -239,11 +239,6 @@ impl Dopri5 {
         }
         sqrt(sum / STATE_LEN as f64)
     }
-}
-
-/// x^y for x > 0 via exp/ln from the float shim.
-fn pow(x: f64, y: f64) -> f64 {
-    crate::math::exp(y * crate::math::ln(x))
 }
 
 /// Hairer's starting-step heuristic, simplified (no second evaluation).

@@ -178,6 +178,50 @@ enum Driver {
     Bdf { model: Model, stepper: Box<Bdf>, dt: f64 },
 }
 
+/// What the driver needs of an error-controlled stepper with dense output.
+trait DenseStepper {
+    fn t(&self) -> f64;
+    fn step<F: Fn(&State) -> State>(&mut self, f: &F) -> Result<(), &'static str>;
+    fn interpolate(&self, t: f64) -> State;
+}
+
+impl DenseStepper for Dopri5 {
+    fn t(&self) -> f64 {
+        Dopri5::t(self)
+    }
+    fn step<F: Fn(&State) -> State>(&mut self, f: &F) -> Result<(), &'static str> {
+        Dopri5::step(self, f)
+    }
+    fn interpolate(&self, t: f64) -> State {
+        Dopri5::interpolate(self, t)
+    }
+}
+
+impl DenseStepper for Bdf {
+    fn t(&self) -> f64 {
+        Bdf::t(self)
+    }
+    fn step<F: Fn(&State) -> State>(&mut self, f: &F) -> Result<(), &'static str> {
+        Bdf::step(self, f)
+    }
+    fn interpolate(&self, t: f64) -> State {
+        Bdf::interpolate(self, t)
+    }
+}
+
+/// Step past `t`, then read the state at `t` from the dense output.
+fn advance_dense<S: DenseStepper>(
+    model: &Model,
+    stepper: &mut S,
+    t: f64,
+) -> Result<State, &'static str> {
+    let f = |s: &State| model.rhs(s);
+    while stepper.t() < t {
+        stepper.step(&f)?;
+    }
+    Ok(stepper.interpolate(t))
+}
+
 impl Driver {
     fn advance_to(&mut self, n: u64) -> Result<State, &'static str> {
         match self {
@@ -187,22 +231,10 @@ impl Driver {
                 Ok(*sim.state())
             }
             Self::Adaptive { model, stepper, dt } => {
-                let t = n as f64 * *dt;
-                let m = &*model;
-                let f = |s: &State| m.rhs(s);
-                while stepper.t() < t {
-                    stepper.step(&f)?;
-                }
-                Ok(stepper.interpolate(t))
+                advance_dense(model, &mut **stepper, n as f64 * *dt)
             }
             Self::Bdf { model, stepper, dt } => {
-                let t = n as f64 * *dt;
-                let m = &*model;
-                let f = |s: &State| m.rhs(s);
-                while stepper.t() < t {
-                    stepper.step(&f)?;
-                }
-                Ok(stepper.interpolate(t))
+                advance_dense(model, &mut **stepper, n as f64 * *dt)
             }
         }
     }

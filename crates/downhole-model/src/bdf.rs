@@ -17,7 +17,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use crate::adaptive::AdaptiveStats;
-use crate::math::{exp, ln, sqrt};
+use crate::math::{powf, sqrt};
 use crate::state::{STATE_LEN, State};
 
 const N: usize = STATE_LEN;
@@ -200,7 +200,7 @@ impl Bdf {
             self.stats.steps.rejected += 1;
             let safety = newton_safety(n_iter);
             let factor = if error_norm.is_finite() {
-                (safety * pow(error_norm, -1.0 / (order + 1) as f64)).max(MIN_FACTOR)
+                (safety * powf(error_norm, -1.0 / (order + 1) as f64)).max(MIN_FACTOR)
             } else {
                 MIN_FACTOR
             };
@@ -256,7 +256,7 @@ impl Bdf {
             } else if e.is_infinite() {
                 0.0
             } else {
-                pow(e, -1.0 / (order + i) as f64)
+                powf(e, -1.0 / (order + i) as f64)
             };
             if factor > best_factor {
                 best_factor = factor;
@@ -513,11 +513,6 @@ fn powi(x: f64, n: usize) -> f64 {
     (0..n).fold(1.0, |p, _| p * x)
 }
 
-/// x^y for x > 0 via exp/ln from the float shim.
-fn pow(x: f64, y: f64) -> f64 {
-    exp(y * ln(x))
-}
-
 /// Hairer's starting-step heuristic for a first-order method (as scipy's
 /// `select_initial_step` with order 1): two evaluations.
 fn initial_step<F: Fn(&State) -> State>(
@@ -539,7 +534,7 @@ fn initial_step<F: Fn(&State) -> State>(
     let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
         (h0 * 1e-3).max(1e-6)
     } else {
-        pow(0.01 / d1.max(d2), 0.5)
+        powf(0.01 / d1.max(d2), 0.5)
     };
     (100.0 * h0).min(h1)
 }
@@ -640,7 +635,7 @@ mod tests {
             while next <= b.t() {
                 let s = b.interpolate(next);
                 let (_, cos_t) = crate::math::sin_cos(next);
-                worst = worst.max((s.x - cos_t).abs()).max((s.vx - exp(-next)).abs());
+                worst = worst.max((s.x - cos_t).abs()).max((s.vx - crate::math::exp(-next)).abs());
                 next += 0.5;
             }
         }

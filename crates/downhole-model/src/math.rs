@@ -105,3 +105,9 @@ pub(crate) fn wrap_deg(a: f64) -> f64 {
     let w = a - 360.0 * floor((a + 180.0) / 360.0);
     if w <= -180.0 { w + 360.0 } else { w }
 }
+
+/// x^y for x > 0, via exp and ln of the backend.
+#[inline]
+pub(crate) fn powf(x: f64, y: f64) -> f64 {
+    exp(y * ln(x))
+}
