@@ -78,31 +78,31 @@ pub fn parse(text: &str) -> Result<Saved, String> {
     if text.len() > MAX_LEN {
         return Err(format!("the entry is {} bytes long", text.len()));
     }
-    let v = json::parse(text).map_err(|e| format!("not JSON: {e}"))?;
-    let obj = v.as_object().ok_or("not a JSON object")?;
-    for (k, _) in obj {
-        if !matches!(k.as_str(), "version" | "params" | "prefs") {
+    let obj = json::parse_object(text)?;
+    for (k, _) in obj.iter() {
+        if !matches!(k, "version" | "params" | "prefs") {
             return Err(format!("unknown key '{}'", clip(k)));
         }
     }
-    match get(obj, "version") {
-        Some(json::Value::Number(n)) if n.trim() == VERSION.to_string() => {}
-        Some(json::Value::Number(n)) => return Err(format!("unknown version {}", clip(n))),
+    match obj.get("version") {
+        Some(json::Value::Number(n)) if n == VERSION.to_string() => {}
+        Some(json::Value::Number(n)) => return Err(format!("unknown version {}", clip(&n))),
         Some(_) => return Err("'version' is not a number".into()),
         None => return Err("no 'version'".into()),
     }
-    let pobj = match get(obj, "params") {
-        Some(p) => p.as_object().ok_or("'params' is not an object")?,
+    let pobj = match obj.get("params") {
+        Some(json::Value::Object(p)) => p,
+        Some(_) => return Err("'params' is not an object".into()),
         None => return Err("no 'params'".into()),
     };
     let mut params = Params::default();
     let mut seen = Vec::new();
-    for (name, value) in pobj {
+    for (name, value) in pobj.iter() {
         let s = spec(name).ok_or_else(|| format!("unknown parameter '{}'", clip(name)))?;
         let json::Value::Number(text) = value else {
             return Err(format!("parameter '{}' is not a number", s.name));
         };
-        let v = s.parse(text).map_err(|e| e.to_string())?;
+        let v = s.parse(&text).map_err(|e| e.to_string())?;
         params.set_unchecked_relations(s.name, v).map_err(|e| e.to_string())?;
         if seen.contains(&s.name) {
             return Err(format!("parameter '{}' appears twice", s.name));
@@ -115,15 +115,17 @@ pub fn parse(text: &str) -> Result<Saved, String> {
     params.validate().map_err(|e| e.to_string())?;
 
     let mut prefs = Prefs::default();
-    if let Some(p) = get(obj, "prefs") {
-        let p = p.as_object().ok_or("'prefs' is not an object")?;
-        for (k, v) in p {
-            match (k.as_str(), v) {
+    if let Some(p) = obj.get("prefs") {
+        let json::Value::Object(p) = p else {
+            return Err("'prefs' is not an object".into());
+        };
+        for (k, v) in p.iter() {
+            match (k, v) {
                 ("units", json::Value::String(u)) if u == "SI" => prefs.units = Units::Si,
                 ("units", json::Value::String(u)) if u == "Field" => prefs.units = Units::Field,
                 ("units", _) => return Err("'units' is not \"SI\" or \"Field\"".into()),
-                ("dark", json::Value::Bool(b)) => prefs.dark = *b,
-                ("projector", json::Value::Bool(b)) => prefs.projector = *b,
+                ("dark", json::Value::Bool(b)) => prefs.dark = b,
+                ("projector", json::Value::Bool(b)) => prefs.projector = b,
                 ("dark" | "projector", _) => return Err(format!("'{k}' is not true or false")),
                 _ => return Err(format!("unknown preference '{}'", clip(k))),
             }
@@ -137,227 +139,86 @@ pub fn notice(reason: &str) -> String {
     format!("{UNREADABLE_NOTICE} ({reason})")
 }
 
-fn get<'a>(obj: &'a [(String, json::Value)], key: &str) -> Option<&'a json::Value> {
-    obj.iter().find(|(k, _)| k == key).map(|(_, v)| v)
-}
-
 /// Shorten stored text quoted in a notice (the same rule as for URL text).
 use crate::url_params::clip;
 
-/// A small strict JSON reader (RFC 8259 values; numbers kept as their text so the model's
-/// parser reads them), with a nesting limit.
+/// Strict JSON reading on `serde_json`: objects as their members in document order with
+/// duplicates kept (so a repeated parameter is reported, not silently overwritten), each
+/// value kept as its JSON text, so numbers reach the model's own parser as written.
 mod json {
-    /// A JSON value.
-    #[derive(Clone, Debug, PartialEq)]
+    use serde::de::{Deserialize, Deserializer, MapAccess, Visitor};
+    use serde_json::value::RawValue;
+    use std::fmt;
+
+    /// A JSON value, one level deep: nested objects are read on demand.
+    #[derive(Debug)]
     pub enum Value {
         Null,
         Bool(bool),
         /// The number's text as written.
         Number(String),
         String(String),
-        Array(Vec<Value>),
-        /// Members in order (duplicates kept).
-        Object(Vec<(String, Value)>),
+        /// An array (its elements are never needed).
+        Array,
+        /// Members in order (duplicates kept), values unread.
+        Object(Members),
     }
 
-    impl Value {
-        pub fn as_object(&self) -> Option<&[(String, Value)]> {
-            match self {
-                Value::Object(o) => Some(o),
-                _ => None,
-            }
+    /// An object's members in document order, each value as its raw JSON text.
+    #[derive(Debug)]
+    pub struct Members(Vec<(String, Box<RawValue>)>);
+
+    impl Members {
+        /// The members, in order.
+        pub fn iter(&self) -> impl Iterator<Item = (&str, Value)> {
+            self.0.iter().map(|(k, v)| (k.as_str(), classify(v)))
+        }
+
+        /// The first member called `key`.
+        pub fn get(&self, key: &str) -> Option<Value> {
+            self.0.iter().find(|(k, _)| k == key).map(|(_, v)| classify(v))
         }
     }
 
-    const MAX_DEPTH: usize = 16;
-
-    struct P<'a> {
-        b: &'a [u8],
-        i: usize,
-    }
-
-    pub fn parse(text: &str) -> Result<Value, String> {
-        let mut p = P { b: text.as_bytes(), i: 0 };
-        let v = p.value(0)?;
-        p.ws();
-        if p.i != p.b.len() {
-            return Err(format!("unexpected text at byte {}", p.i));
-        }
-        Ok(v)
-    }
-
-    impl P<'_> {
-        fn ws(&mut self) {
-            while self.i < self.b.len() && matches!(self.b[self.i], b' ' | b'\t' | b'\n' | b'\r') {
-                self.i += 1;
-            }
-        }
-
-        fn peek(&self) -> Option<u8> {
-            self.b.get(self.i).copied()
-        }
-
-        fn err<T>(&self, what: &str) -> Result<T, String> {
-            Err(format!("{what} at byte {}", self.i))
-        }
-
-        fn lit(&mut self, word: &str, v: Value) -> Result<Value, String> {
-            if self.b[self.i..].starts_with(word.as_bytes()) {
-                self.i += word.len();
-                Ok(v)
-            } else {
-                self.err("unexpected character")
-            }
-        }
-
-        fn value(&mut self, depth: usize) -> Result<Value, String> {
-            if depth > MAX_DEPTH {
-                return self.err("nested too deeply");
-            }
-            self.ws();
-            match self.peek() {
-                None => self.err("unexpected end"),
-                Some(b'{') => self.object(depth),
-                Some(b'[') => self.array(depth),
-                Some(b'"') => Ok(Value::String(self.string()?)),
-                Some(b't') => self.lit("true", Value::Bool(true)),
-                Some(b'f') => self.lit("false", Value::Bool(false)),
-                Some(b'n') => self.lit("null", Value::Null),
-                Some(c) if c == b'-' || c.is_ascii_digit() => self.number(),
-                Some(_) => self.err("unexpected character"),
-            }
-        }
-
-        fn number(&mut self) -> Result<Value, String> {
-            let start = self.i;
-            if self.peek() == Some(b'-') {
-                self.i += 1;
-            }
-            let digits = |p: &mut Self| {
-                let s = p.i;
-                while p.peek().is_some_and(|c| c.is_ascii_digit()) {
-                    p.i += 1;
+    impl<'de> Deserialize<'de> for Members {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            struct MembersVisitor;
+            impl<'de> Visitor<'de> for MembersVisitor {
+                type Value = Members;
+                fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                    f.write_str("a JSON object")
                 }
-                p.i - s
-            };
-            let int_start = self.i;
-            let n = digits(self);
-            if n == 0 || (n > 1 && self.b[int_start] == b'0') {
-                return self.err("bad number");
-            }
-            if self.peek() == Some(b'.') {
-                self.i += 1;
-                if digits(self) == 0 {
-                    return self.err("bad number");
-                }
-            }
-            if matches!(self.peek(), Some(b'e' | b'E')) {
-                self.i += 1;
-                if matches!(self.peek(), Some(b'+' | b'-')) {
-                    self.i += 1;
-                }
-                if digits(self) == 0 {
-                    return self.err("bad number");
-                }
-            }
-            let text = core::str::from_utf8(&self.b[start..self.i]).unwrap_or("");
-            Ok(Value::Number(text.to_owned()))
-        }
-
-        fn string(&mut self) -> Result<String, String> {
-            self.i += 1; // opening quote
-            let mut out: Vec<u8> = Vec::new();
-            loop {
-                let Some(c) = self.peek() else { return self.err("unterminated string") };
-                self.i += 1;
-                match c {
-                    b'"' => break,
-                    b'\\' => {
-                        let Some(e) = self.peek() else { return self.err("bad escape") };
-                        self.i += 1;
-                        let ch = match e {
-                            b'"' => '"',
-                            b'\\' => '\\',
-                            b'/' => '/',
-                            b'b' => '\u{8}',
-                            b'f' => '\u{c}',
-                            b'n' => '\n',
-                            b'r' => '\r',
-                            b't' => '\t',
-                            b'u' => {
-                                let hex = self.b.get(self.i..self.i + 4).unwrap_or(b"");
-                                let hex = core::str::from_utf8(hex).unwrap_or("");
-                                let Ok(code) = u32::from_str_radix(hex, 16) else {
-                                    return self.err("bad \\u escape");
-                                };
-                                self.i += 4;
-                                char::from_u32(code).unwrap_or('\u{fffd}')
-                            }
-                            _ => return self.err("bad escape"),
-                        };
-                        let mut buf = [0u8; 4];
-                        out.extend_from_slice(ch.encode_utf8(&mut buf).as_bytes());
+                fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Members, A::Error> {
+                    let mut members = Vec::new();
+                    while let Some(member) = map.next_entry::<String, Box<RawValue>>()? {
+                        members.push(member);
                     }
-                    c if c < 0x20 => return self.err("control character in string"),
-                    c => out.push(c),
+                    Ok(Members(members))
                 }
             }
-            String::from_utf8(out).or_else(|_| self.err("invalid UTF-8"))
+            d.deserialize_map(MembersVisitor)
         }
+    }
 
-        fn array(&mut self, depth: usize) -> Result<Value, String> {
-            self.i += 1;
-            let mut items = Vec::new();
-            self.ws();
-            if self.peek() == Some(b']') {
-                self.i += 1;
-                return Ok(Value::Array(items));
-            }
-            loop {
-                items.push(self.value(depth + 1)?);
-                self.ws();
-                match self.peek() {
-                    Some(b',') => self.i += 1,
-                    Some(b']') => {
-                        self.i += 1;
-                        return Ok(Value::Array(items));
-                    }
-                    _ => return self.err("expected ',' or ']'"),
-                }
-            }
-        }
+    /// Read `text` as one JSON object. `Err` says whether it is not JSON at all or JSON of
+    /// another kind.
+    pub fn parse_object(text: &str) -> Result<Members, String> {
+        serde_json::from_str::<Members>(text).map_err(|e| {
+            if e.is_data() { "not a JSON object".to_owned() } else { format!("not JSON: {e}") }
+        })
+    }
 
-        fn object(&mut self, depth: usize) -> Result<Value, String> {
-            self.i += 1;
-            let mut members = Vec::new();
-            self.ws();
-            if self.peek() == Some(b'}') {
-                self.i += 1;
-                return Ok(Value::Object(members));
-            }
-            loop {
-                self.ws();
-                if self.peek() != Some(b'"') {
-                    return self.err("expected a key");
-                }
-                let k = self.string()?;
-                self.ws();
-                if self.peek() != Some(b':') {
-                    return self.err("expected ':'");
-                }
-                self.i += 1;
-                let v = self.value(depth + 1)?;
-                members.push((k, v));
-                self.ws();
-                match self.peek() {
-                    Some(b',') => self.i += 1,
-                    Some(b'}') => {
-                        self.i += 1;
-                        return Ok(Value::Object(members));
-                    }
-                    _ => return self.err("expected ',' or '}'"),
-                }
-            }
+    /// What kind of value a raw (already validated) JSON text is.
+    fn classify(raw: &RawValue) -> Value {
+        let text = raw.get();
+        match text.as_bytes().first() {
+            Some(b'{') => serde_json::from_str(text).map_or(Value::Null, Value::Object),
+            Some(b'[') => Value::Array,
+            Some(b'"') => serde_json::from_str(text).map_or(Value::Null, Value::String),
+            Some(b't') => Value::Bool(true),
+            Some(b'f') => Value::Bool(false),
+            Some(b'-' | b'0'..=b'9') => Value::Number(text.to_owned()),
+            _ => Value::Null,
         }
     }
 }
@@ -409,7 +270,13 @@ mod tests {
         }
         assert!(parse("{not json").unwrap_err().starts_with("not JSON"));
         let deep = "[".repeat(10_000);
-        assert!(parse(&deep).unwrap_err().contains("nested too deeply"));
+        assert_eq!(parse(&deep).unwrap_err(), "not a JSON object");
+        // Deep but balanced nesting inside the object is skipped without recursion and then
+        // rejected by its type; unbalanced, it is not JSON.
+        let nested = format!("{{\"version\":{}{}}}", "[".repeat(20_000), "]".repeat(20_000));
+        assert_eq!(parse(&nested).unwrap_err(), "'version' is not a number");
+        let open = format!("{{\"version\":{}", "[".repeat(20_000));
+        assert!(parse(&open).unwrap_err().starts_with("not JSON: "));
         assert!(parse(&" ".repeat(MAX_LEN + 1)).is_err());
         let text = to_json(&valid());
         for cut in [1, text.len() / 2, text.len() - 1] {
