@@ -1,10 +1,15 @@
 //! Property tests over random valid parameters and initial states: the state stays finite,
 //! the wall never pulls, friction never exceeds the static limit, the penalty penetration
-//! stays a small part of the clearance, and the metrics stay in their ranges. Invalid
+//! stays a small part of the clearance, and the metrics stay in their ranges. The
+//! error-controlled integrators (Dormand–Prince and BDF) either finish with physical rows
+//! on the fixed-step time grid or report a divergence; they never panic. Invalid
 //! parameters are rejected and never integrated.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
-use downhole_model::{MetricsWindow, PARAM_SPECS, ParamError, Params, Simulation, State, run};
+use downhole_model::{
+    Integrator, MetricsWindow, PARAM_SPECS, ParamError, Params, RunError, Simulation, State, run,
+    run_with,
+};
 use proptest::prelude::*;
 
 /// Random parameters over the operating envelope the app and CLI expose, plus the friction,
@@ -116,6 +121,40 @@ proptest! {
             worst = worst.max(sim.sample().penetration);
         }
         prop_assert!(worst < 0.08 * clearance, "penetration {} mm", worst * 1e3);
+    }
+
+    #[test]
+    fn error_controlled_runs_stay_physical_on_the_time_grid(
+        p in params(),
+        bdf in any::<bool>(),
+        rtol_exp in 3.0..=9.0f64,
+    ) {
+        let rtol = 10f64.powf(-rtol_exp);
+        let integrator =
+            if bdf { Integrator::Bdf { rtol } } else { Integrator::Adaptive { rtol } };
+        let clearance = Simulation::new(p).unwrap().model().derived.clearance;
+        let every = 50;
+        let mut rows = Vec::new();
+        match run_with(&p, 1.0, every, integrator, |s| rows.push(*s)) {
+            Ok(summary) => {
+                prop_assert_eq!(rows.len(), 201);
+                prop_assert!(summary.rhs_evaluations > 0);
+                for (k, s) in rows.iter().enumerate() {
+                    let t = (k as u64 * every) as f64 * p.dt;
+                    prop_assert_eq!(s.t, t, "row {} off the grid", k);
+                    prop_assert!(s.state.is_finite(), "row {}: {:?}", k, s.state);
+                    prop_assert!(s.normal_force >= 0.0);
+                    prop_assert!(s.penetration < 0.25 * clearance,
+                        "{:?}: penetration {} mm", integrator, s.penetration * 1e3);
+                }
+            }
+            // A divergence is reported with the time and a reason, after good rows only.
+            Err(RunError::Diverged { t, reason }) => {
+                prop_assert!(t > 0.0 && t <= 1.0 && !reason.is_empty());
+                prop_assert!(rows.iter().all(|s| s.state.is_finite()));
+            }
+            Err(e) => prop_assert!(false, "{:?}: {}", integrator, e),
+        }
     }
 
     #[test]
