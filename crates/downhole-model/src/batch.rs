@@ -5,6 +5,7 @@
 //! on where the metrics window starts and how often it is sampled.
 
 use crate::adaptive::Dopri5;
+#[cfg(feature = "bdf")]
 use crate::bdf::Bdf;
 use crate::dynamics::{Model, Sample};
 use crate::math::round;
@@ -111,9 +112,10 @@ pub enum Integrator {
         /// of [`adaptive_atol`]).
         rtol: f64,
     },
-    /// Variable-order BDF with Newton iterations ([`Bdf`]) at relative tolerance `rtol`: the
+    /// Variable-order BDF with Newton iterations (`Bdf`; feature `bdf`) at relative tolerance `rtol`: the
     /// stiff integrator, fewest right-hand-side evaluations on stick-slip; samples from its
     /// dense output as for `Adaptive`.
+    #[cfg(feature = "bdf")]
     Bdf {
         /// Relative tolerance (absolute tolerances as for `Adaptive`).
         rtol: f64,
@@ -129,6 +131,7 @@ impl Integrator {
         match self {
             Self::Rk4 => "rk4",
             Self::Adaptive { .. } => "adaptive",
+            #[cfg(feature = "bdf")]
             Self::Bdf { .. } => "bdf",
         }
     }
@@ -137,7 +140,9 @@ impl Integrator {
     pub const fn rtol(&self) -> Option<f64> {
         match self {
             Self::Rk4 => None,
-            Self::Adaptive { rtol } | Self::Bdf { rtol } => Some(*rtol),
+            Self::Adaptive { rtol } => Some(*rtol),
+            #[cfg(feature = "bdf")]
+            Self::Bdf { rtol } => Some(*rtol),
         }
     }
 }
@@ -156,6 +161,7 @@ pub const ADAPTIVE_MAX_STEP_S: f64 = 2e-3;
 /// Largest BDF step (s). Longer than the adaptive cap: the point of BDF is to step over the
 /// stiff modes, and its steps on stick-slip average 3 to 7 ms at rtol 1e-8 to 1e-6; 10 ms
 /// still bounds how long a brief wall contact can go unseen in off-wall whirl.
+#[cfg(feature = "bdf")]
 pub const BDF_MAX_STEP_S: f64 = 1e-2;
 
 /// Integrate `params` from the default initial state for `duration_s` with fixed-step RK4,
@@ -173,9 +179,21 @@ pub fn run<F: FnMut(&Sample)>(
 /// Advances the state to given step indices n (time n·dt) with either integrator.
 #[derive(Clone, Debug)]
 enum Driver {
-    Fixed { sim: Simulation, n: u64 },
-    Adaptive { model: Model, stepper: Box<Dopri5>, dt: f64 },
-    Bdf { model: Model, stepper: Box<Bdf>, dt: f64 },
+    Fixed {
+        sim: Simulation,
+        n: u64,
+    },
+    Adaptive {
+        model: Model,
+        stepper: Box<Dopri5>,
+        dt: f64,
+    },
+    #[cfg(feature = "bdf")]
+    Bdf {
+        model: Model,
+        stepper: Box<Bdf>,
+        dt: f64,
+    },
 }
 
 /// What the driver needs of an error-controlled stepper with dense output.
@@ -197,6 +215,7 @@ impl DenseStepper for Dopri5 {
     }
 }
 
+#[cfg(feature = "bdf")]
 impl DenseStepper for Bdf {
     fn t(&self) -> f64 {
         Bdf::t(self)
@@ -233,6 +252,7 @@ impl Driver {
             Self::Adaptive { model, stepper, dt } => {
                 advance_dense(model, &mut **stepper, n as f64 * *dt)
             }
+            #[cfg(feature = "bdf")]
             Self::Bdf { model, stepper, dt } => {
                 advance_dense(model, &mut **stepper, n as f64 * *dt)
             }
@@ -246,6 +266,7 @@ impl Driver {
                 let s = stepper.stats();
                 (s.rhs_evaluations, s.accepted, s.rejected)
             }
+            #[cfg(feature = "bdf")]
             Self::Bdf { stepper, .. } => {
                 let s = stepper.stats().steps;
                 (s.rhs_evaluations, s.accepted, s.rejected)
@@ -315,6 +336,7 @@ impl BatchRun {
                     Box::new(Dopri5::new(&f, 0.0, start, rtol, atol, ADAPTIVE_MAX_STEP_S));
                 Driver::Adaptive { model, stepper, dt }
             }
+            #[cfg(feature = "bdf")]
             Integrator::Bdf { rtol } => {
                 let f = |s: &State| model.rhs(s);
                 let atol = adaptive_atol(rtol, model.derived.clearance);

@@ -5,7 +5,7 @@
 //! wall friction, velocity-weakening bit torque, fluid added mass and damping and a PI top
 //! drive, integrated with fixed-step fourth-order Runge–Kutta (the reference; [`rk4_step`]),
 //! adaptive Dormand–Prince 5(4) ([`Dopri5`], used by sweeps and maps) or variable-order BDF
-//! with Newton iterations ([`Bdf`], for the stiff stick-slip regime). The reference is the
+//! with Newton iterations (`Bdf`, feature `bdf`, for the stiff stick-slip regime). The reference is the
 //! project's `MODEL.md`; `docs/MODEL-NOTES.md` records where this code refines it.
 //!
 //! ## Conventions
@@ -49,6 +49,7 @@
 //!   native and WebAssembly trajectories are bit-identical. Without it (and with `std`) the
 //!   platform's float functions are used.
 //! - `serde`: serialisation of parameters and metrics.
+//! - `bdf` (default): the stiff BDF integrator, [`Integrator::Bdf`] (`Bdf`).
 //!
 //! The crate is `no_std` (with `alloc`) without `std`; stepping never allocates.
 
@@ -58,6 +59,7 @@ extern crate alloc;
 
 mod adaptive;
 mod batch;
+#[cfg(feature = "bdf")]
 mod bdf;
 mod bit;
 mod contact;
@@ -77,10 +79,13 @@ mod sweep;
 mod top_drive;
 
 pub use adaptive::{AdaptiveStats, Dopri5};
+#[cfg(feature = "bdf")]
+pub use batch::BDF_MAX_STEP_S;
 pub use batch::{
-    ADAPTIVE_MAX_STEP_S, BDF_MAX_STEP_S, BatchRun, Integrator, MAX_WINDOW_SAMPLES,
-    METRICS_INTERVAL_S, RunError, RunSummary, adaptive_atol, health_check, run, run_with,
+    ADAPTIVE_MAX_STEP_S, BatchRun, Integrator, MAX_WINDOW_SAMPLES, METRICS_INTERVAL_S, RunError,
+    RunSummary, adaptive_atol, health_check, run, run_with,
 };
+#[cfg(feature = "bdf")]
 pub use bdf::{Bdf, BdfStats};
 pub use bit::BitLaw;
 pub use contact::{WallContact, WallLaw};

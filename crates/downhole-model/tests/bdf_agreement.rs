@@ -2,6 +2,7 @@
 //! the tolerance over the first seconds, second-half metrics and states match on every
 //! preset, and through 30 s of stick-slip it needs far fewer right-hand-side evaluations
 //! than both RK4 and the explicit Dormand–Prince method, which is stability-limited there.
+#![cfg(feature = "bdf")]
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;

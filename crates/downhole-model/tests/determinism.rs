@@ -36,9 +36,12 @@ fn batch_runs_repeat_exactly() {
 #[test]
 fn a_batch_run_advanced_in_slices_equals_one_run() {
     use downhole_model::{BatchRun, Integrator, run_with};
-    for integrator in
-        [Integrator::Rk4, Integrator::Adaptive { rtol: 1e-6 }, Integrator::Bdf { rtol: 1e-6 }]
-    {
+    for integrator in [
+        Integrator::Rk4,
+        Integrator::Adaptive { rtol: 1e-6 },
+        #[cfg(feature = "bdf")]
+        Integrator::Bdf { rtol: 1e-6 },
+    ] {
         let p = common::params(&[("rpm", 90.0)]);
         let mut rows_whole = Vec::new();
         let whole = run_with(&p, 3.0, 50, integrator, |s| rows_whole.push(s.trace_row())).unwrap();

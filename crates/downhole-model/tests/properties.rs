@@ -130,8 +130,11 @@ proptest! {
         rtol_exp in 3.0..=9.0f64,
     ) {
         let rtol = 10f64.powf(-rtol_exp);
-        let integrator =
-            if bdf { Integrator::Bdf { rtol } } else { Integrator::Adaptive { rtol } };
+        let integrator = match bdf {
+            #[cfg(feature = "bdf")]
+            true => Integrator::Bdf { rtol },
+            _ => Integrator::Adaptive { rtol },
+        };
         let clearance = Simulation::new(p).unwrap().model().derived.clearance;
         let every = 50;
         let mut rows = Vec::new();
