@@ -28,6 +28,38 @@ const MAX_FACTOR: f64 = 10.0;
 /// NDF coefficients κ of Shampine & Reichelt (order 1 to 4; order 5 is plain BDF).
 const KAPPA: [f64; MAX_ORDER + 1] = [0.0, -0.1850, -1.0 / 9.0, -0.0823, -0.0415, 0.0];
 
+/// γ_k = Σ_{j ≤ k} 1/j.
+const GAMMA: [f64; MAX_ORDER + 1] = {
+    let mut g = [0.0; MAX_ORDER + 1];
+    let mut k = 1;
+    while k <= MAX_ORDER {
+        g[k] = g[k - 1] + 1.0 / k as f64;
+        k += 1;
+    }
+    g
+};
+/// α_k = (1 − κ_k) γ_k.
+const ALPHA: [f64; MAX_ORDER + 1] = {
+    let mut a = [0.0; MAX_ORDER + 1];
+    let mut k = 0;
+    while k <= MAX_ORDER {
+        a[k] = (1.0 - KAPPA[k]) * GAMMA[k];
+        k += 1;
+    }
+    a
+};
+/// The error constant of each order, κ_k γ_k + 1/(k + 1) (and 1/(k + 1) one order up).
+const ERROR_CONST: [f64; MAX_ORDER + 2] = {
+    let mut e = [0.0; MAX_ORDER + 2];
+    let mut k = 0;
+    while k <= MAX_ORDER {
+        e[k] = KAPPA[k] * GAMMA[k] + 1.0 / (k + 1) as f64;
+        k += 1;
+    }
+    e[MAX_ORDER + 1] = 1.0 / (MAX_ORDER + 2) as f64;
+    e
+};
+
 type Vector = [f64; N];
 type Matrix = [[f64; N]; N];
 
@@ -61,9 +93,6 @@ pub struct Bdf {
     jac: Matrix,
     /// LU factors of `I − c J` with their pivots, and the `c` they were made for.
     lu: Option<(Matrix, [usize; N], f64)>,
-    gamma: [f64; MAX_ORDER + 1],
-    alpha: [f64; MAX_ORDER + 1],
-    error_const: [f64; MAX_ORDER + 2],
     stats: BdfStats,
 }
 
@@ -80,17 +109,6 @@ impl Bdf {
     ) -> Self {
         let y = y0.to_array();
         let f0 = f(&y0).to_array();
-        let mut gamma = [0.0; MAX_ORDER + 1];
-        for k in 1..=MAX_ORDER {
-            gamma[k] = gamma[k - 1] + 1.0 / k as f64;
-        }
-        let mut alpha = [0.0; MAX_ORDER + 1];
-        let mut error_const = [0.0; MAX_ORDER + 2];
-        for k in 0..=MAX_ORDER {
-            alpha[k] = (1.0 - KAPPA[k]) * gamma[k];
-            error_const[k] = KAPPA[k] * gamma[k] + 1.0 / (k + 1) as f64;
-        }
-        error_const[MAX_ORDER + 1] = 1.0 / (MAX_ORDER + 2) as f64;
         let h_abs = initial_step(f, &y, &f0, rtol, &atol).min(h_max);
         let mut d = [[0.0; N]; MAX_ORDER + 3];
         d[0] = y;
@@ -107,9 +125,6 @@ impl Bdf {
             newton_tol: (10.0 * f64::EPSILON / rtol).max(sqrt(rtol).min(0.03)),
             jac: [[0.0; N]; N],
             lu: None,
-            gamma,
-            alpha,
-            error_const,
             stats: BdfStats::default(),
         };
         s.stats.steps.rhs_evaluations = 3; // f0 and the two of the initial-step estimate
@@ -145,12 +160,12 @@ impl Bdf {
         }
         let order = self.order;
         let mut jac_is_current = false;
-        let (y_new, d_corr, n_iter, error_norm) = loop {
+        let (y_new, d_corr, n_iter, scale, error_norm) = loop {
             if h_abs.is_nan() || h_abs < min_step {
                 return Err("the BDF step size underflowed: Newton's method did not converge \
                             (check k_wall, v_reg, w_reg)");
             }
-            let c = h_abs / self.alpha[order];
+            let c = h_abs / ALPHA[order];
             let mut predict = [0.0; N];
             for row in &self.d[..=order] {
                 add_assign(&mut predict, 1.0, row);
@@ -158,11 +173,12 @@ impl Bdf {
             let scale = self.scale(&predict);
             let mut psi = [0.0; N];
             for k in 1..=order {
-                add_assign(&mut psi, self.gamma[k] / self.alpha[order], &self.d[k]);
+                add_assign(&mut psi, GAMMA[k] / ALPHA[order], &self.d[k]);
             }
             let result = loop {
                 if self.lu.as_ref().is_none_or(|lu| lu.2 != c) {
-                    self.lu = self.factorize(c);
+                    self.stats.factorizations += 1;
+                    self.lu = factorize(&self.jac, c).map(|(lu, piv)| (lu, piv, c));
                 }
                 let result = match &self.lu {
                     Some((lu, piv, _)) => newton(
@@ -189,13 +205,9 @@ impl Bdf {
                 continue;
             };
             let scale = self.scale(&y_new);
-            let mut error = d_corr;
-            for v in &mut error {
-                *v *= self.error_const[order];
-            }
-            let error_norm = rms(&error, &scale);
+            let error_norm = rms_scaled(ERROR_CONST[order], &d_corr, &scale);
             if error_norm.is_finite() && error_norm <= 1.0 {
-                break (y_new, d_corr, n_iter, error_norm);
+                break (y_new, d_corr, n_iter, scale, error_norm);
             }
             self.stats.steps.rejected += 1;
             let safety = newton_safety(n_iter);
@@ -232,18 +244,13 @@ impl Bdf {
         }
 
         // Order and step selection from the error estimates of orders k−1, k, k+1.
-        let scale = self.scale(&y_new);
         let error_m = if order > 1 {
-            let mut e = self.d[order];
-            e.iter_mut().for_each(|v| *v *= self.error_const[order - 1]);
-            rms(&e, &scale)
+            rms_scaled(ERROR_CONST[order - 1], &self.d[order], &scale)
         } else {
             f64::INFINITY
         };
         let error_p = if order < MAX_ORDER {
-            let mut e = self.d[order + 2];
-            e.iter_mut().for_each(|v| *v *= self.error_const[order + 1]);
-            rms(&e, &scale)
+            rms_scaled(ERROR_CONST[order + 1], &self.d[order + 2], &scale)
         } else {
             f64::INFINITY
         };
@@ -314,43 +321,6 @@ impl Bdf {
         self.stats.jacobians += 1;
         jac
     }
-
-    /// LU factors (partial pivoting) of `I − c J`; `None` if it is singular.
-    fn factorize(&mut self, c: f64) -> Option<(Matrix, [usize; N], f64)> {
-        self.stats.factorizations += 1;
-        let mut a = [[0.0; N]; N];
-        for i in 0..N {
-            for j in 0..N {
-                a[i][j] = -c * self.jac[i][j];
-            }
-            a[i][i] += 1.0;
-        }
-        let mut piv = [0; N];
-        for k in 0..N {
-            let mut p = k;
-            for i in k + 1..N {
-                if a[i][k].abs() > a[p][k].abs() {
-                    p = i;
-                }
-            }
-            if a[p][k] == 0.0 || !a[p][k].is_finite() {
-                return None;
-            }
-            a.swap(k, p);
-            piv[k] = p;
-            let pivot = a[k][k];
-            for i in k + 1..N {
-                let m = a[i][k] / pivot;
-                a[i][k] = m;
-                if m != 0.0 {
-                    for j in k + 1..N {
-                        a[i][j] -= m * a[k][j];
-                    }
-                }
-            }
-        }
-        Some((a, piv, c))
-    }
 }
 
 /// The equations of one BDF step's Newton iteration.
@@ -408,7 +378,43 @@ fn newton_safety(n_iter: usize) -> f64 {
     0.9 * (2 * NEWTON_MAXITER + 1) as f64 / (2 * NEWTON_MAXITER + n_iter) as f64
 }
 
-/// Solve `A x = b` in place from the LU factors of [`Bdf::factorize`].
+/// LU factors (partial pivoting) of `I − c J`; `None` if it is singular.
+fn factorize(jac: &Matrix, c: f64) -> Option<(Matrix, [usize; N])> {
+    let mut a = [[0.0; N]; N];
+    for i in 0..N {
+        for j in 0..N {
+            a[i][j] = -c * jac[i][j];
+        }
+        a[i][i] += 1.0;
+    }
+    let mut piv = [0; N];
+    for k in 0..N {
+        let mut p = k;
+        for i in k + 1..N {
+            if a[i][k].abs() > a[p][k].abs() {
+                p = i;
+            }
+        }
+        if a[p][k] == 0.0 || !a[p][k].is_finite() {
+            return None;
+        }
+        a.swap(k, p);
+        piv[k] = p;
+        let pivot = a[k][k];
+        for i in k + 1..N {
+            let m = a[i][k] / pivot;
+            a[i][k] = m;
+            if m != 0.0 {
+                for j in k + 1..N {
+                    a[i][j] -= m * a[k][j];
+                }
+            }
+        }
+    }
+    Some((a, piv))
+}
+
+/// Solve `A x = b` in place from the LU factors of [`factorize`].
 fn lu_solve(lu: &Matrix, piv: &[usize; N], b: &mut Vector) {
     for k in 0..N {
         b.swap(k, piv[k]);
@@ -503,6 +509,11 @@ fn add_assign(y: &mut Vector, a: f64, x: &Vector) {
     }
 }
 
+/// The RMS norm of `c · x` in units of `scale`.
+fn rms_scaled(c: f64, x: &Vector, scale: &Vector) -> f64 {
+    rms(&x.map(|v| v * c), scale)
+}
+
 fn rms(x: &Vector, scale: &Vector) -> f64 {
     let sum: f64 = x.iter().zip(scale).map(|(v, s)| (v / s) * (v / s)).sum();
     sqrt(sum / N as f64)
@@ -579,32 +590,16 @@ mod tests {
     #[test]
     fn lu_solves_a_pivoting_system() {
         // A = I − c J with a J that needs row exchanges.
-        let mut b = Bdf {
-            rtol: 1e-6,
-            atol: [1e-6; N],
-            h_abs: 1.0,
-            h_max: 1.0,
-            t: 0.0,
-            d: [[0.0; N]; MAX_ORDER + 3],
-            order: 1,
-            n_equal_steps: 0,
-            newton_tol: 1e-3,
-            jac: [[0.0; N]; N],
-            lu: None,
-            gamma: [0.0; MAX_ORDER + 1],
-            alpha: [0.0; MAX_ORDER + 1],
-            error_const: [0.0; MAX_ORDER + 2],
-            stats: BdfStats::default(),
-        };
+        let mut jac = [[0.0; N]; N];
         for i in 0..N {
-            b.jac[i][(i + 3) % N] = 2.0 + i as f64;
-            b.jac[i][i] = 1.0;
+            jac[i][(i + 3) % N] = 2.0 + i as f64;
+            jac[i][i] = 1.0;
         }
-        let (lu, piv, _) = b.factorize(1.0).expect("regular");
+        let (lu, piv) = factorize(&jac, 1.0).expect("regular");
         let x: Vector = core::array::from_fn(|i| i as f64 - 3.0);
         let mut rhs = [0.0; N];
         for i in 0..N {
-            rhs[i] = x[i] - (0..N).map(|j| b.jac[i][j] * x[j]).sum::<f64>();
+            rhs[i] = x[i] - (0..N).map(|j| jac[i][j] * x[j]).sum::<f64>();
         }
         lu_solve(&lu, &piv, &mut rhs);
         for (got, want) in rhs.iter().zip(x) {
