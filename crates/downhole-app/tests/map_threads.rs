@@ -8,8 +8,13 @@ use downhole_app::map_view::MapPanel;
 use downhole_app::regime_map::{CellResult, MapSpec, Resolution};
 use downhole_model::Params;
 
-fn coarse() -> MapSpec {
-    MapSpec { resolution: Resolution::Coarse, cell_s: 4.0, ..MapSpec::default() }
+/// A panel computing the coarse map of 4 s cells with `threads` threads (0: on the UI
+/// thread), started around `live`.
+fn started(threads: usize, live: &Params) -> MapPanel {
+    let mut panel = MapPanel::with_threads(threads);
+    panel.spec = MapSpec { resolution: Resolution::Coarse, cell_s: 4.0, ..MapSpec::default() };
+    panel.start(live);
+    panel
 }
 
 /// Call `advance` like frames do (every 2 ms) until `done` or 120 s.
@@ -41,17 +46,13 @@ fn complete(p: &MapPanel) -> bool {
 #[test]
 fn threads_compute_the_same_cells_as_the_ui_thread() {
     let live = Params::default();
-    let mut threaded = MapPanel::with_threads(2);
-    threaded.spec = coarse();
-    threaded.start(&live);
+    let mut threaded = started(2, &live);
     frames(&mut threaded, &live, complete);
     assert!(complete(&threaded), "the threaded map finished");
     assert_eq!(threaded.workers(), 2);
     assert_eq!(threaded.map.as_ref().expect("map").compute_s(), 0.0, "nothing on the UI thread");
 
-    let mut inline = MapPanel::with_threads(0);
-    inline.spec = coarse();
-    inline.start(&live);
+    let mut inline = started(0, &live);
     frames(&mut inline, &live, complete);
     assert_eq!(inline.workers(), 0);
     assert_eq!(results(&threaded), results(&inline));
@@ -61,9 +62,7 @@ fn threads_compute_the_same_cells_as_the_ui_thread() {
 #[test]
 fn cancel_stops_progress_and_start_finishes_the_map() {
     let live = Params::default();
-    let mut panel = MapPanel::with_threads(2);
-    panel.spec = coarse();
-    panel.start(&live);
+    let mut panel = started(2, &live);
     frames(&mut panel, &live, |p| p.map.as_ref().is_some_and(|m| m.cells_done() >= 10));
     panel.cancel();
     let done = panel.map.as_ref().expect("map").cells_done();
