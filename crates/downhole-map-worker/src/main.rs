@@ -11,18 +11,16 @@ fn main() {
     let reply_to = scope.clone();
     let on_message =
         Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |ev: web_sys::MessageEvent| {
-            let reply = match ev.data().dyn_into::<js_sys::Float64Array>() {
-                Ok(numbers) => match CellJob::decode(&numbers.to_vec()) {
-                    Ok(job) => job.compute().encode(),
-                    Err(e) => CellReply { generation: 0, cell: u32::MAX, outcome: Err(e) }.encode(),
-                },
-                Err(_) => CellReply {
-                    generation: 0,
-                    cell: u32::MAX,
-                    outcome: Err("map job is not a Float64Array".into()),
-                }
-                .encode(),
-            };
+            let job = ev
+                .data()
+                .dyn_into::<js_sys::Float64Array>()
+                .map_err(|_| "map job is not a Float64Array".to_owned())
+                .and_then(|numbers| CellJob::decode(&numbers.to_vec()));
+            let reply = match job {
+                Ok(job) => job.compute(),
+                Err(e) => CellReply { generation: 0, cell: u32::MAX, outcome: Err(e) },
+            }
+            .encode();
             // Posting a string to the page cannot fail in a dedicated worker.
             let _ = reply_to.post_message(&JsValue::from_str(&reply));
         });
