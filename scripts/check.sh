@@ -22,6 +22,14 @@ print_summary() {
   printf '  %-44s %5d s\n' "total" "$((SECONDS - total_start))"
 }
 
+# Free space where target/ lives: a clean run writes about 3 GB there, and a full disk shows
+# up as a linker crash (SIGBUS) rather than as "no space left".
+disk_report() {
+  local dir="$ROOT/target"
+  [ -d "$dir" ] || dir="$ROOT"
+  df -h "$dir" | awk -v d="$dir" 'NR == 2 { printf "disk: %s free of %s (%s used) at %s\n", $4, $2, $5, d }'
+}
+
 # section NAME COMMAND...: run one step with a header and its elapsed time; stop at a failure.
 section() {
   local name="$1"; shift
@@ -32,6 +40,7 @@ section() {
   if [ "$rc" -ne 0 ]; then
     summary+=("$(printf '%-44s %5d s  FAILED (exit %d)' "$name" "$dt" "$rc")")
     print_summary
+    disk_report
     printf '\ncheck FAILED in section "%s" (exit %d, after %d s): see its output above.\n' "$name" "$rc" "$dt" >&2
     exit "$rc"
   fi
@@ -66,6 +75,7 @@ e2e() {
   node --test --test-concurrency=1 "$ROOT"/tests/e2e/*.test.js
 }
 
+disk_report
 section "install missing dependencies"        bash "$ROOT/scripts/install-deps.sh"
 use_node20_if_installed   # install-deps may just have added Node.js 20 (a child process)
 section "cargo fmt --check"                    cargo fmt --all --check
@@ -79,4 +89,5 @@ section "trunk build --release"                trunk build --release
 section "e2e tests (headless Chromium)"        e2e
 
 print_summary
+disk_report
 printf '\ncheck passed: all sections ok.\n'
