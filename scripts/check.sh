@@ -12,6 +12,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$ROOT"
 
 export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
+# CI builds from a clean target/: incremental caches only cost disk there (about 460 MB).
+export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 total_start=$SECONDS
 summary=()
 
@@ -22,7 +24,7 @@ print_summary() {
   printf '  %-44s %5d s\n' "total" "$((SECONDS - total_start))"
 }
 
-# Free space where target/ lives: a clean run writes about 3 GB there, and a full disk shows
+# Free space where target/ lives: a clean run writes about 3.5 GB there, and a full disk shows
 # up as a linker crash (SIGBUS) rather than as "no space left".
 disk_report() {
   local dir="$ROOT/target"
