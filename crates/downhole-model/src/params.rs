@@ -155,6 +155,14 @@ pub enum ParamError {
         /// The other parameter's value.
         other: f64,
     },
+    /// A whole parameter set was given as a list of values ([`Params::from_values`]) with
+    /// the wrong number of entries.
+    WrongValueCount {
+        /// Values given.
+        count: usize,
+        /// Values needed: one per entry of [`PARAM_SPECS`].
+        expected: usize,
+    },
 }
 
 /// A short, fixed-capacity copy of a user-supplied name (no allocation needed in `no_std`).
@@ -252,6 +260,10 @@ impl fmt::Display for ParamError {
                 "parameter '{name}' = {} is not allowed: needs {rule} (= {})",
                 Num(*value),
                 Num(*other)
+            ),
+            Self::WrongValueCount { count, expected } => write!(
+                f,
+                "a parameter set needs {expected} values, one per parameter, but {count} were given"
             ),
         }
     }
@@ -421,11 +433,9 @@ impl Params {
     /// [`PARAM_SPECS`], in order), checked with [`Params::validate`].
     pub fn from_values(values: &[f64]) -> Result<Params, ParamError> {
         if values.len() != PARAM_SPECS.len() {
-            return Err(ParamError::Inconsistent {
-                name: "values",
-                value: values.len() as f64,
-                rule: "one value per parameter",
-                other: PARAM_SPECS.len() as f64,
+            return Err(ParamError::WrongValueCount {
+                count: values.len(),
+                expected: PARAM_SPECS.len(),
             });
         }
         let mut p = Params::default();
@@ -553,10 +563,12 @@ mod tests {
         let v: Vec<f64> = p.values().collect();
         assert_eq!(v.len(), PARAM_SPECS.len());
         assert_eq!(Params::from_values(&v), Ok(p));
-        assert!(matches!(
-            Params::from_values(&v[1..]),
-            Err(ParamError::Inconsistent { name: "values", .. })
-        ));
+        let short = Params::from_values(&v[1..]);
+        let want = ParamError::WrongValueCount { count: v.len() - 1, expected: v.len() };
+        assert_eq!(short, Err(want.clone()));
+        let text = want.to_string();
+        assert!(text.contains(&format!("needs {} values", v.len())), "{text}");
+        assert!(text.contains(&format!("{} were given", v.len() - 1)), "{text}");
         let mut bad = v.clone();
         let k = PARAM_SPECS.iter().position(|s| s.name == "rpm").unwrap();
         bad[k] = f64::NAN;
