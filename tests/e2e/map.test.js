@@ -71,6 +71,8 @@ test('the standard map runs on Web Workers and equals downhole sweep cell for ce
   assert.equal(s.x, 'alpha_deg');
   assert.equal(s.y, 'rpm');
   assert.ok(maxWorkers >= 1, `cells were computed on Web Workers (workers: ${maxWorkers})`);
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  assert.equal(maxWorkers, Math.min(Math.max(cores, 1), 8), `one worker per reported core (${cores}), at most 8`);
   assert.equal(s.compute_s, 0, 'no cell was computed on the UI thread');
   console.log(`standard map: ${s.elapsed_s.toFixed(2)} s on ${maxWorkers} workers`);
   // Physics (MODEL.md section 6): vertical = no wall contact; horizontal at the paper's

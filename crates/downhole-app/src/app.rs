@@ -51,10 +51,10 @@ pub struct AppOptions {
     /// Where exports are written natively (default: the working directory); the web
     /// version downloads them instead.
     pub export_dir: Option<std::path::PathBuf>,
-    /// Native only: threads computing the regime map's cells (the desktop app starts one per
-    /// core). 0 computes them on the UI thread within a frame budget, frame-synchronous (for
-    /// tests). The web version always tries one Web Worker per core.
-    pub map_threads: usize,
+    /// Web Workers (on the web) or threads (natively) computing the regime map's cells: the
+    /// web and desktop apps start one per core. 0 computes them on the UI thread within a
+    /// frame budget, frame-synchronous (for tests).
+    pub map_workers: usize,
 }
 
 /// The app.
@@ -135,7 +135,7 @@ impl DownholeApp {
             physics_ms: 0.0,
             ui_ms: 0.0,
             action_note: String::new(),
-            map: crate::map_view::MapPanel::with_threads(opts.map_threads),
+            map: crate::map_view::MapPanel::with_workers(opts.map_workers),
             fixed_steps: opts.fixed_steps_per_frame,
             export_dir: opts.export_dir.unwrap_or_else(|| std::path::PathBuf::from(".")),
             shared,

@@ -16,8 +16,8 @@ fn main() -> eframe::Result {
         "Downhole",
         options,
         Box::new(move |cc| {
-            let map_threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-            let opts = downhole_app::AppOptions { query, map_threads, ..Default::default() };
+            let map_workers = std::thread::available_parallelism().map_or(1, |n| n.get());
+            let opts = downhole_app::AppOptions { query, map_workers, ..Default::default() };
             Ok(Box::new(downhole_app::DownholeApp::new(&cc.egui_ctx, opts)))
         }),
     )

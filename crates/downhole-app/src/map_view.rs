@@ -67,9 +67,8 @@ pub struct MapPanel {
     /// The Web Workers or threads computing the cells (started with the first map).
     workers: Option<Pool>,
     workers_tried: bool,
-    /// Natively, how many threads to start (0: compute on the UI thread).
-    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
-    threads: usize,
+    /// How many Web Workers or threads to start (0: compute on the UI thread).
+    workers_wanted: usize,
 }
 
 #[cfg(target_arch = "wasm32")]
@@ -91,7 +90,7 @@ impl Default for MapPanel {
             js_installed: false,
             workers: None,
             workers_tried: false,
-            threads: 0,
+            workers_wanted: 0,
         }
     }
 }
@@ -134,10 +133,10 @@ impl MapPanel {
         }
     }
 
-    /// A panel whose maps are computed natively by `threads` background threads (0: on
-    /// the UI thread within [`MAP_BUDGET_S`] per frame). The web version ignores it.
-    pub fn with_threads(threads: usize) -> Self {
-        Self { threads, ..Self::default() }
+    /// A panel whose maps are computed by `workers` Web Workers on the web or background
+    /// threads natively (0: on the UI thread within [`MAP_BUDGET_S`] per frame).
+    pub fn with_workers(workers: usize) -> Self {
+        Self { workers_wanted: workers, ..Self::default() }
     }
 
     /// Background computers of cells: the Web Workers or threads alive (0 when the map is
@@ -159,14 +158,7 @@ impl MapPanel {
         }
         if !self.workers_tried {
             self.workers_tried = true;
-            #[cfg(target_arch = "wasm32")]
-            {
-                self.workers = Pool::spawn();
-            }
-            #[cfg(not(target_arch = "wasm32"))]
-            {
-                self.workers = Pool::spawn(self.threads);
-            }
+            self.workers = Pool::spawn(self.workers_wanted);
         }
         match self.workers.as_mut().filter(|w| w.alive() > 0) {
             Some(w) => w.pump(m),

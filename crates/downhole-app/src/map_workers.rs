@@ -93,14 +93,19 @@ impl std::fmt::Debug for MapWorkers {
     }
 }
 
+/// How many workers the web app starts: one per logical core the browser reports
+/// (`navigator.hardwareConcurrency`), 1 to [`MAX_WORKERS`].
+pub fn browser_cores() -> usize {
+    web_sys::window()
+        .map(|w| w.navigator().hardware_concurrency())
+        .filter(|c| c.is_finite() && *c >= 1.0)
+        .map_or(1, |c| (c as usize).min(MAX_WORKERS))
+}
+
 impl MapWorkers {
-    /// One worker per logical core (`navigator.hardwareConcurrency`, 1 to [`MAX_WORKERS`]).
-    /// `None` when the browser cannot start any (no Worker support).
-    pub fn spawn() -> Option<Self> {
-        let cores = web_sys::window()
-            .map(|w| w.navigator().hardware_concurrency())
-            .filter(|c| c.is_finite() && *c >= 1.0)
-            .map_or(1, |c| c as usize);
+    /// Start `n` workers (at most [`MAX_WORKERS`]); `None` for 0 or when the browser cannot
+    /// start any (no Worker support).
+    pub fn spawn(n: usize) -> Option<Self> {
         let shared = Rc::new(RefCell::new(Shared {
             slots: Vec::new(),
             queue: VecDeque::new(),
@@ -108,7 +113,7 @@ impl MapWorkers {
             events: VecDeque::new(),
         }));
         let mut callbacks = Vec::new();
-        for i in 0..cores.min(MAX_WORKERS) {
+        for i in 0..n.min(MAX_WORKERS) {
             match web_sys::Worker::new(WORKER_SCRIPT) {
                 Ok(worker) => {
                     callbacks.push(listen(i, &worker, &shared));

@@ -186,7 +186,12 @@ pub fn start() {
                 eframe::WebOptions::default(),
                 Box::new(move |cc| {
                     sh.borrow_mut().repaint = Some(cc.egui_ctx.clone());
-                    let opts = AppOptions { query, shared: Some(sh), ..Default::default() };
+                    let opts = AppOptions {
+                        query,
+                        shared: Some(sh),
+                        map_workers: crate::map_workers::browser_cores(),
+                        ..Default::default()
+                    };
                     Ok(Box::new(DownholeApp::new(&cc.egui_ctx, opts)))
                 }),
             )

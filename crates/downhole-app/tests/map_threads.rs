@@ -11,7 +11,7 @@ use downhole_model::Params;
 /// A panel computing the coarse map of 4 s cells with `threads` threads (0: on the UI
 /// thread), started around `live`.
 fn started(threads: usize, live: &Params) -> MapPanel {
-    let mut panel = MapPanel::with_threads(threads);
+    let mut panel = MapPanel::with_workers(threads);
     panel.spec = MapSpec { resolution: Resolution::Coarse, cell_s: 4.0, ..MapSpec::default() };
     panel.start(live);
     panel
