@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Command 2: every check and test of the project, failing fast with a clear message.
 #   install-deps, cargo fmt, clippy (host and wasm32), cargo test (unit, integration, property,
-#   kittest snapshots), the no_std build for x86_64-unknown-none, trunk build --release, and the
-#   headless-Chromium end-to-end tests in tests/e2e.
+#   kittest snapshots), the no_std build for x86_64-unknown-none, native vs wasm, the cargo-fuzz
+#   targets, trunk build --release, and the headless-Chromium end-to-end tests in tests/e2e.
 # Prints a header and the elapsed seconds for every section and a summary at the end.
 # Usage: bash scripts/check.sh
 set -euo pipefail
@@ -59,17 +59,28 @@ native_vs_wasm() {
     node --test "$ROOT"/tests/wasm/*.test.js
 }
 
-# cargo-fuzz targets for a fixed time each, where a nightly toolchain and cargo-fuzz exist;
-# their bodies always run on stable in `cargo test` (fuzz_like.rs, fuzz_regressions.rs).
+# The cargo-fuzz targets (libFuzzer with AddressSanitizer), each for a fixed number of runs
+# from a fixed seed, starting from the hand-written inputs in fuzz/regressions: the same
+# inputs on every machine, so a CI result can be reproduced. Longer runs: fuzz/README.md.
+# cargo-fuzz passes -Z flags to rustc; this machine has only stable Rust, where
+# RUSTC_BOOTSTRAP=1 lets rustc take them (a nightly toolchain is used instead if present).
+FUZZ_RUNS=(scenario_text=300000 integrate_params=60000)
 fuzz() {
-  if cargo +nightly --version >/dev/null 2>&1 && cargo +nightly fuzz --version >/dev/null 2>&1; then
-    local target
-    for target in scenario_text integrate_params; do
-      (cd "$ROOT/fuzz" && cargo +nightly fuzz run "$target" -- -max_total_time="${FUZZ_SECONDS:-60}") || return 1
-    done
-  else
-    echo "skipped: no nightly toolchain with cargo-fuzz here (the fuzz bodies ran on stable in cargo test)"
-  fi
+  local cargo_cmd=(env RUSTC_BOOTSTRAP=1 cargo)
+  if cargo +nightly --version >/dev/null 2>&1; then cargo_cmd=(cargo +nightly); fi
+  local entry target runs corpus rc=0
+  for entry in "${FUZZ_RUNS[@]}"; do
+    target="${entry%%=*}" runs="${entry#*=}"
+    # New corpus entries go to a scratch folder; the committed seeds stay as they are.
+    corpus="$(mktemp -d)"
+    (cd "$ROOT/fuzz" && "${cargo_cmd[@]}" fuzz run "$target" "$corpus" "regressions/$target" -- \
+      -seed=1 -runs="$runs" -max_total_time="${FUZZ_MAX_SECONDS:-300}") || rc=$?
+    rm -rf "$corpus"
+    if [ "$rc" -ne 0 ]; then
+      echo "fuzz target $target failed: the crash input is in fuzz/artifacts/$target (see fuzz/README.md)" >&2
+      return "$rc"
+    fi
+  done
 }
 
 e2e() {
@@ -86,7 +97,7 @@ section "clippy (app, map worker, wasm bench; wasm32)" cargo clippy -p downhole-
 section "cargo test (workspace)"               cargo test --workspace
 section "no_std build (x86_64-unknown-none)"   cargo build -p downhole-model -p downhole-map-worker --lib --no-default-features --features downhole-model/libm,downhole-model/bdf --target x86_64-unknown-none
 section "native vs wasm (bit-identical, speed)" native_vs_wasm
-section "fuzz targets (nightly only)"          fuzz
+section "fuzz targets (libFuzzer)"             fuzz
 section "trunk build --release"                trunk build --release
 section "e2e tests (headless Chromium)"        e2e
 

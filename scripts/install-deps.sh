@@ -3,6 +3,7 @@
 # Starting point: a fresh Debian machine with Rust (rustup), Node.js 20 and npm.
 #   - rustup targets wasm32-unknown-unknown and x86_64-unknown-none
 #   - Trunk 0.21.14                       (cargo install --locked)
+#   - cargo-fuzz 0.13.2                   (cargo install --locked)
 #   - wasm-bindgen-cli == the wasm-bindgen version in Cargo.lock (cargo install, no --locked)
 #   - Debian chromium + mesa-vulkan-drivers (apt-get update, then install)
 #   - tests/e2e node modules (playwright-core) with npm ci from the committed lock file
@@ -57,6 +58,18 @@ else
   run cargo install trunk --version "$TRUNK_VERSION" --locked --force
   log "trunk installed in $((SECONDS - t0)) s"
   installed+=("trunk $TRUNK_VERSION")
+fi
+
+# ---- cargo-fuzz (check.sh runs the fuzz targets) --------------------------------------------
+have_fuzz="$(cargo fuzz --version 2>/dev/null || true)"
+if [ "$have_fuzz" = "cargo-fuzz $CARGO_FUZZ_VERSION" ] && ! assumed_missing cargo-fuzz; then
+  log "cargo-fuzz $CARGO_FUZZ_VERSION: present"
+else
+  log "installing cargo-fuzz $CARGO_FUZZ_VERSION (found: ${have_fuzz:-none}); about 1 minute"
+  t0=$SECONDS
+  run cargo install cargo-fuzz --version "$CARGO_FUZZ_VERSION" --locked --force
+  log "cargo-fuzz installed in $((SECONDS - t0)) s"
+  installed+=("cargo-fuzz $CARGO_FUZZ_VERSION")
 fi
 
 # ---- wasm-bindgen-cli -----------------------------------------------------------------------

@@ -21,6 +21,7 @@ use_node20_if_installed
 # The pinned tool versions. wasm-bindgen-cli is not pinned here: it must equal the
 # wasm-bindgen crate version in Cargo.lock (see wasm_bindgen_lock_version).
 TRUNK_VERSION="0.21.14"
+CARGO_FUZZ_VERSION="0.13.2"
 RUST_TARGETS=(wasm32-unknown-unknown x86_64-unknown-none)
 APT_PACKAGES=(chromium mesa-vulkan-drivers)
 CHROMIUM_BIN="${CHROMIUM_BIN:-/usr/bin/chromium}"
