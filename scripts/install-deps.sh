@@ -47,47 +47,38 @@ for target in "${RUST_TARGETS[@]}"; do
   fi
 done
 
-# ---- Trunk ----------------------------------------------------------------------------------
-have_trunk="$(trunk --version 2>/dev/null || true)"
-if [ "$have_trunk" = "trunk $TRUNK_VERSION" ] && ! assumed_missing trunk; then
-  log "trunk $TRUNK_VERSION: present"
-else
-  log "installing trunk $TRUNK_VERSION (found: ${have_trunk:-none}); about 8 minutes on 2 cores"
-  t0=$SECONDS
-  # --locked: without it a newer lightningcss alpha is picked and fails to compile.
-  run cargo install trunk --version "$TRUNK_VERSION" --locked --force
-  log "trunk installed in $((SECONDS - t0)) s"
-  installed+=("trunk $TRUNK_VERSION")
-fi
+# ---- cargo-installed tools ------------------------------------------------------------------
+# cargo_tool CRATE NAME VERSION ABOUT PROBE [INSTALL_FLAGS...]: `cargo install CRATE` at VERSION
+# unless `PROBE --version` already prints "NAME VERSION". PROBE is split into words
+# ("cargo fuzz"); ABOUT says how long the install takes.
+cargo_tool() {
+  local crate="$1" name="$2" version="$3" about="$4" probe="$5"; shift 5
+  local have
+  # shellcheck disable=SC2086 # PROBE is meant to split ("cargo fuzz")
+  have="$($probe --version 2>/dev/null || true)"
+  if [ "$have" = "$name $version" ] && ! assumed_missing "$name"; then
+    log "$crate $version: present"
+    return
+  fi
+  log "installing $crate $version (found: ${have:-none}); $about"
+  local t0=$SECONDS
+  run cargo install "$crate" --version "$version" "$@" --force
+  log "$crate installed in $((SECONDS - t0)) s"
+  installed+=("$crate $version")
+}
 
-# ---- cargo-fuzz (check.sh runs the fuzz targets) --------------------------------------------
-have_fuzz="$(cargo fuzz --version 2>/dev/null || true)"
-if [ "$have_fuzz" = "cargo-fuzz $CARGO_FUZZ_VERSION" ] && ! assumed_missing cargo-fuzz; then
-  log "cargo-fuzz $CARGO_FUZZ_VERSION: present"
-else
-  log "installing cargo-fuzz $CARGO_FUZZ_VERSION (found: ${have_fuzz:-none}); about 1 minute"
-  t0=$SECONDS
-  run cargo install cargo-fuzz --version "$CARGO_FUZZ_VERSION" --locked --force
-  log "cargo-fuzz installed in $((SECONDS - t0)) s"
-  installed+=("cargo-fuzz $CARGO_FUZZ_VERSION")
-fi
+# --locked: without it a newer lightningcss alpha is picked and fails to compile.
+cargo_tool trunk trunk "$TRUNK_VERSION" "about 8 minutes on 2 cores" trunk --locked
+# check.sh runs the fuzz targets.
+cargo_tool cargo-fuzz cargo-fuzz "$CARGO_FUZZ_VERSION" "about 1 minute" "cargo fuzz" --locked
 
-# ---- wasm-bindgen-cli -----------------------------------------------------------------------
+# wasm-bindgen-cli: the version of the wasm-bindgen crate in Cargo.lock.
 wbg="$(wasm_bindgen_lock_version)"
 if [ -z "$wbg" ]; then
   log "wasm-bindgen: not in Cargo.lock, skipping wasm-bindgen-cli"
 else
-  have_wbg="$(wasm-bindgen --version 2>/dev/null || true)"
-  if [ "$have_wbg" = "wasm-bindgen $wbg" ] && ! assumed_missing wasm-bindgen; then
-    log "wasm-bindgen-cli $wbg: present (matches Cargo.lock)"
-  else
-    log "installing wasm-bindgen-cli $wbg to match Cargo.lock (found: ${have_wbg:-none}); about 4 minutes"
-    t0=$SECONDS
-    # No --locked: one of its locked dependency versions is not served by the registry.
-    run cargo install wasm-bindgen-cli --version "$wbg" --force
-    log "wasm-bindgen-cli installed in $((SECONDS - t0)) s"
-    installed+=("wasm-bindgen-cli $wbg")
-  fi
+  # No --locked: one of its locked dependency versions is not served by the registry.
+  cargo_tool wasm-bindgen-cli wasm-bindgen "$wbg" "about 4 minutes" wasm-bindgen
   # Trunk downloads wasm-bindgen from the internet unless Trunk.toml pins the installed one.
   if [ -f "$ROOT/Trunk.toml" ]; then
     pinned="$(sed -n 's/^[[:space:]]*wasm_bindgen[[:space:]]*=[[:space:]]*"\([^"]*\)".*/\1/p' "$ROOT/Trunk.toml" | head -n1)"
