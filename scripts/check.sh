@@ -24,8 +24,8 @@ print_summary() {
   printf '  %-44s %5d s\n' "total" "$((SECONDS - total_start))"
 }
 
-# Free space where target/ lives: a clean run writes about 3.5 GB there, and a full disk shows
-# up as a linker crash (SIGBUS) rather than as "no space left".
+# Free space where target/ lives: a clean run writes about 3.5 GB (target/ and fuzz/target/),
+# and a full disk shows up as a linker crash (SIGBUS) rather than as "no space left".
 disk_report() {
   local dir="$ROOT/target"
   [ -d "$dir" ] || dir="$ROOT"
