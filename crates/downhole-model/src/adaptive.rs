@@ -5,8 +5,9 @@
 //! Coefficients: Dormand & Prince (1980); error weights and the continuous extension as in
 //! Hairer, Nørsett & Wanner, *Solving ODEs I*, and scipy's `RK45`.
 
-use crate::math::{powf, sqrt};
+use crate::math::powf;
 use crate::state::{STATE_LEN, State};
+use crate::step_control::{first_step_guess, rms};
 
 /// Stage nodes (the model is autonomous, so they only enter the tableau check).
 #[cfg(test)]
@@ -230,28 +231,17 @@ impl Dopri5 {
     }
 
     fn error_norm(&self, err: &State, y0: &State, y1: &State) -> f64 {
-        let (e, a, b) = (err.to_array(), y0.to_array(), y1.to_array());
-        let mut sum = 0.0;
-        for i in 0..STATE_LEN {
-            let sc = self.atol[i] + self.rtol * a[i].abs().max(b[i].abs());
-            let r = e[i] / sc;
-            sum += r * r;
-        }
-        sqrt(sum / STATE_LEN as f64)
+        let (a, b) = (y0.to_array(), y1.to_array());
+        let scale: [f64; STATE_LEN] =
+            core::array::from_fn(|i| self.atol[i] + self.rtol * a[i].abs().max(b[i].abs()));
+        rms(&err.to_array(), &scale)
     }
 }
 
-/// Hairer's starting-step heuristic, simplified (no second evaluation).
+/// Hairer's starting-step heuristic, simplified: the first guess only, no second evaluation
+/// (the BDF in `bdf.rs` refines it with one).
 fn initial_step(y0: &State, f0: &State, rtol: f64, atol: &[f64; STATE_LEN]) -> f64 {
-    let (y, f) = (y0.to_array(), f0.to_array());
-    let (mut d0, mut d1) = (0.0, 0.0);
-    for i in 0..STATE_LEN {
-        let sc = atol[i] + rtol * y[i].abs();
-        d0 += (y[i] / sc) * (y[i] / sc);
-        d1 += (f[i] / sc) * (f[i] / sc);
-    }
-    let (d0, d1) = (sqrt(d0 / STATE_LEN as f64), sqrt(d1 / STATE_LEN as f64));
-    if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 }
+    first_step_guess(&y0.to_array(), &f0.to_array(), rtol, atol).h0
 }
 
 #[cfg(test)]

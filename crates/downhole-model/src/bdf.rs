@@ -19,6 +19,7 @@
 use crate::adaptive::AdaptiveStats;
 use crate::math::{powf, sqrt};
 use crate::state::{STATE_LEN, State};
+use crate::step_control::{FirstStepGuess, first_step_guess, rms};
 
 const N: usize = STATE_LEN;
 const MAX_ORDER: usize = 5;
@@ -514,18 +515,13 @@ fn rms_scaled(c: f64, x: &Vector, scale: &Vector) -> f64 {
     rms(&x.map(|v| v * c), scale)
 }
 
-fn rms(x: &Vector, scale: &Vector) -> f64 {
-    let sum: f64 = x.iter().zip(scale).map(|(v, s)| (v / s) * (v / s)).sum();
-    sqrt(sum / N as f64)
-}
-
 /// x^n for a small whole n.
 fn powi(x: f64, n: usize) -> f64 {
     (0..n).fold(1.0, |p, _| p * x)
 }
 
 /// Hairer's starting-step heuristic for a first-order method (as scipy's
-/// `select_initial_step` with order 1): two evaluations.
+/// `select_initial_step` with order 1): the first guess, refined by a second evaluation.
 fn initial_step<F: Fn(&State) -> State>(
     f: &F,
     y0: &Vector,
@@ -533,10 +529,7 @@ fn initial_step<F: Fn(&State) -> State>(
     rtol: f64,
     atol: &Vector,
 ) -> f64 {
-    let scale: Vector = core::array::from_fn(|i| atol[i] + rtol * y0[i].abs());
-    let d0 = rms(y0, &scale);
-    let d1 = rms(f0, &scale);
-    let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+    let FirstStepGuess { h0, d1, scale } = first_step_guess(y0, f0, rtol, atol);
     let mut y1 = *y0;
     add_assign(&mut y1, h0, f0);
     let f1 = f(&State::from_array(y1)).to_array();

@@ -75,6 +75,7 @@ mod presets;
 mod simulation;
 mod stability;
 mod state;
+mod step_control;
 mod sweep;
 mod top_drive;
 
