@@ -48,11 +48,6 @@ pub fn choose(
     }
 }
 
-/// The tolerance of an integrator, if it has one.
-pub fn rtol_of(integrator: Integrator) -> Option<f64> {
-    integrator.rtol()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,7 +3,7 @@
 
 use crate::cli::{IntegratorChoice, RunArgs};
 use crate::error::{CliError, CliResult};
-use crate::integrator_opt::{choose, rtol_of};
+use crate::integrator_opt::choose;
 use crate::output::{AtomicCsv, check_dest};
 use crate::scenario::{assemble, finish};
 use downhole_model::{Integrator, Metrics, MotionPhase, Params, RunError, RunSummary};
@@ -107,7 +107,7 @@ impl<'a> SummaryJson<'a> {
             duration_s: summary.duration_s,
             steps_per_second: if secs > 0.0 { summary.steps as f64 / secs } else { 0.0 },
             integrator: integrator.name(),
-            rtol: rtol_of(integrator),
+            rtol: integrator.rtol(),
             rhs_evaluations: summary.rhs_evaluations,
             accepted_steps: summary.accepted_steps,
             rejected_steps: summary.rejected_steps,
