@@ -564,6 +564,39 @@ mod tests {
         assert!(lab.latest().state.is_finite(), "the last drawn sample stays finite");
     }
 
+    /// Golden run of the live lab (the invariant: a refactor changes no bit of what the
+    /// screen is drawn from): FNV-1a over every recorded sample, the wall-wear histogram and
+    /// the window metrics after 3 s of the horizontal and the vertical preset, stepped in
+    /// uneven frames. Update the pinned values only with a deliberate physics change (see
+    /// `crates/downhole-model/tests/golden_trajectories.rs`).
+    #[test]
+    fn golden_live_lab() {
+        let hash = |params: Params| {
+            let (mut lab, _) = Lab::new(params);
+            for n in [7u64, 130, 999, 3, 28_861] {
+                lab.advance_steps(n);
+            }
+            let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+            let mut eat = |v: f64| {
+                for b in v.to_bits().to_le_bytes() {
+                    h ^= u64::from(b);
+                    h = h.wrapping_mul(0x0100_0000_01b3);
+                }
+            };
+            for r in lab.trace() {
+                r.s.trace_row().into_iter().for_each(&mut eat);
+                eat(r.phase.map_or(-1.0, |p| p.index() as f64));
+            }
+            lab.wear().iter().copied().for_each(&mut eat);
+            lab.metrics().model_values().into_iter().for_each(&mut eat);
+            h
+        };
+        let horizontal = hash(downhole_model::preset("horizontal").unwrap().params());
+        let vertical = hash(downhole_model::preset("vertical").unwrap().params());
+        println!("golden live lab: horizontal 0x{horizontal:016x}, vertical 0x{vertical:016x}");
+        assert_eq!((horizontal, vertical), (0x959a_a87e_8a6c_aa8a, 0xa1d7_3dd9_d159_9dce));
+    }
+
     #[test]
     fn buffers_are_bounded() {
         let (mut lab, _) = Lab::new(Params::default());
