@@ -93,9 +93,9 @@ section "install missing dependencies"        bash "$ROOT/scripts/install-deps.s
 use_node20_if_installed   # install-deps may just have added Node.js 20 (a child process)
 section "cargo fmt --check"                    cargo fmt --all --check
 section "clippy (host, all targets)"           cargo clippy --workspace --all-targets -- -D warnings
-section "clippy (app, map worker, wasm bench; wasm32)" cargo clippy -p downhole-app -p downhole-map-worker -p downhole-wasm-bench --target wasm32-unknown-unknown -- -D warnings
+section "clippy (app, map worker, wasm bench; wasm32)" cargo clippy -p downhole-app -p downhole-map -p downhole-wasm-bench --target wasm32-unknown-unknown -- -D warnings
 section "cargo test (workspace)"               cargo test --workspace
-section "no_std build (x86_64-unknown-none)"   cargo build -p downhole-model -p downhole-map-worker --lib --no-default-features --features downhole-model/libm,downhole-model/bdf --target x86_64-unknown-none
+section "no_std build (x86_64-unknown-none)"   cargo build -p downhole-model -p downhole-map --lib --no-default-features --features downhole-model/libm,downhole-model/bdf --target x86_64-unknown-none
 section "native vs wasm (bit-identical, speed)" native_vs_wasm
 section "fuzz targets (libFuzzer)"             fuzz
 section "trunk build --release"                trunk build --release

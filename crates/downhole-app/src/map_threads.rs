@@ -1,6 +1,6 @@
 //! The regime map on every core, natively: a pool of threads that take cells from a shared
 //! queue, the native twin of `map_workers.rs` (Web Workers), with the same job and reply
-//! types (`downhole_map_worker`). Once per frame [`MapThreads::pump`] hands the finished
+//! types (`downhole_map`). Once per frame [`MapThreads::pump`] hands the finished
 //! cells to the [`RegimeMap`] and queues its waiting cells; a cancelled or replaced map has a
 //! new generation, so its queued cells are dropped and its late results ignored.
 
@@ -10,7 +10,7 @@ use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Condvar, Mutex, PoisonError};
 use std::thread::JoinHandle;
 
-use downhole_map_worker::{CellJob, CellReply};
+use downhole_map::{CellJob, CellReply};
 
 use crate::regime_map::RegimeMap;
 

@@ -25,26 +25,19 @@ use crate::regime_map::{CELL_TIMES_S, CellResult, MapAxes, MapSpec, RegimeMap, R
 /// Wall time the map may use per frame (s), on top of the live simulation's budget.
 pub const MAP_BUDGET_S: f64 = 0.012;
 
-/// One fixed colour per lateral state (Okabe–Ito). The SAME table as the CLI's PNG map
-/// (`crates/downhole-cli/src/map_png.rs`, `LATERAL_COLORS` and `DIVERGED_COLOR`), so the
-/// map in the app and the one in a paper read the same; change both together.
+/// The fill of a cell: the lateral state's colour of the one palette
+/// ([`downhole_map::palette`], shared with the CLI's PNG map), grey for a failed cell.
 pub fn state_color(state: Option<LateralState>) -> Color32 {
-    match state {
-        Some(LateralState::PureRotation) => Color32::from_rgb(0x56, 0xB4, 0xE9), // sky blue
-        Some(LateralState::ForwardWhirl) => Color32::from_rgb(0x00, 0x72, 0xB2), // blue
-        Some(LateralState::BackwardWhirl) => Color32::from_rgb(0xD5, 0x5E, 0x00), // vermillion
-        Some(LateralState::Tumbling) => Color32::from_rgb(0xE6, 0x9F, 0x00),     // orange
-        Some(LateralState::StickSlip) => Color32::from_rgb(0xCC, 0x79, 0xA7),    // reddish purple
-        Some(LateralState::Creeping) => Color32::from_rgb(0x00, 0x9E, 0x73),     // bluish green
-        Some(LateralState::Sliding) => Color32::from_rgb(0xF0, 0xE4, 0x42),      // yellow
-        None => Color32::from_rgb(0x99, 0x99, 0x99), // diverged / failed: grey
-    }
+    rgb(downhole_map::lateral_color(state))
 }
 
-/// Black or white, whichever reads better on `fill` (the CLI's rule).
+/// Black or white, whichever reads better on `fill` ([`downhole_map::marker_color`]).
 fn marker_color(fill: Color32) -> Color32 {
-    let luma = 299 * u32::from(fill.r()) + 587 * u32::from(fill.g()) + 114 * u32::from(fill.b());
-    if luma < 110_000 { Color32::WHITE } else { Color32::BLACK }
+    rgb(downhole_map::marker_color([fill.r(), fill.g(), fill.b()]))
+}
+
+fn rgb([r, g, b]: downhole_map::Rgb) -> Color32 {
+    Color32::from_rgb(r, g, b)
 }
 
 /// The map window's state (kept in the app).

@@ -1,6 +1,6 @@
 //! The regime map on every core the browser offers: a pool of Web Workers, each running
 //! the `downhole-map-worker` wasm module (the model only). The protocol is in the
-//! `downhole_map_worker` crate.
+//! `downhole_map` crate.
 //!
 //! Once per frame, [`MapWorkers::pump`] moves every waiting cell of the [`RegimeMap`] into
 //! the pool's queue and hands the workers' results back to the map. A worker that answers
@@ -17,7 +17,7 @@ use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::rc::Rc;
 
-use downhole_map_worker::{CellJob, CellReply, READY};
+use downhole_map::{CellJob, CellReply, READY};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::Closure;
 

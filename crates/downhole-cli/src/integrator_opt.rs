@@ -4,9 +4,6 @@ use crate::cli::IntegratorChoice;
 use crate::error::{CliError, CliResult};
 use downhole_model::Integrator;
 
-/// Default `--rtol` of the adaptive and BDF integrators.
-pub const DEFAULT_RTOL: f64 = 1e-6;
-
 /// The integrator chosen by `--integrator` (or `default` when absent) and `--rtol`.
 ///
 /// `--rtol` must be a number in [`Integrator::RTOL_RANGE`] and is only accepted with the
@@ -42,9 +39,11 @@ pub fn choose(
             None => Ok(Integrator::Rk4),
         },
         IntegratorChoice::Adaptive => {
-            Ok(Integrator::Adaptive { rtol: rtol.map_or(DEFAULT_RTOL, |r| r.0) })
+            Ok(Integrator::Adaptive { rtol: rtol.map_or(Integrator::DEFAULT_RTOL, |r| r.0) })
         }
-        IntegratorChoice::Bdf => Ok(Integrator::Bdf { rtol: rtol.map_or(DEFAULT_RTOL, |r| r.0) }),
+        IntegratorChoice::Bdf => {
+            Ok(Integrator::Bdf { rtol: rtol.map_or(Integrator::DEFAULT_RTOL, |r| r.0) })
+        }
     }
 }
 

@@ -1,5 +1,5 @@
-//! The regime map as a PNG image (`downhole sweep --png map.png`), and the one colour table
-//! of the regime states.
+//! The regime map as a PNG image (`downhole sweep --png map.png`), in the colours of the one
+//! palette of the regime states ([`downhole_map::palette`], shared with the app).
 //!
 //! Layout: one square cell per grid point, `--x` increasing to the right and `--y` increasing
 //! upward (the first CSV row is the bottom-left cell). The fill colour is the lateral state
@@ -20,25 +20,12 @@ use crate::error::{CliError, CliResult};
 use crate::grid::Axis;
 use downhole_model::{LateralState, TorsionalState};
 
-/// An sRGB colour.
-pub type Rgb = [u8; 3];
+pub use downhole_map::palette::{
+    FAILED_COLOR as DIVERGED_COLOR, LATERAL_COLORS, Rgb, lateral_color, marker_color,
+};
 
 /// The result of one cell for the image: its states, or `None` if it diverged.
 pub type CellState = Option<(LateralState, TorsionalState)>;
-
-/// One fixed colour per lateral state (Okabe–Ito palette), in [`LateralState::ALL`] order.
-pub const LATERAL_COLORS: [(LateralState, Rgb); 7] = [
-    (LateralState::PureRotation, [0x56, 0xB4, 0xE9]), // sky blue
-    (LateralState::ForwardWhirl, [0x00, 0x72, 0xB2]), // blue
-    (LateralState::BackwardWhirl, [0xD5, 0x5E, 0x00]), // vermillion
-    (LateralState::Tumbling, [0xE6, 0x9F, 0x00]),     // orange
-    (LateralState::StickSlip, [0xCC, 0x79, 0xA7]),    // reddish purple
-    (LateralState::Creeping, [0x00, 0x9E, 0x73]),     // bluish green
-    (LateralState::Sliding, [0xF0, 0xE4, 0x42]),      // yellow
-];
-
-/// The colour of a diverged cell.
-pub const DIVERGED_COLOR: Rgb = [0x99, 0x99, 0x99];
 
 /// Background of the image.
 const BACKGROUND: Rgb = [0xFF, 0xFF, 0xFF];
@@ -46,20 +33,6 @@ const BACKGROUND: Rgb = [0xFF, 0xFF, 0xFF];
 const INK: Rgb = [0x00, 0x00, 0x00];
 /// Fill of the torsional legend swatches.
 const NEUTRAL: Rgb = [0xDD, 0xDD, 0xDD];
-
-/// The fill colour of a cell.
-pub fn lateral_color(state: Option<LateralState>) -> Rgb {
-    match state {
-        Some(s) => LATERAL_COLORS.iter().find(|(l, _)| *l == s).map_or(DIVERGED_COLOR, |c| c.1),
-        None => DIVERGED_COLOR,
-    }
-}
-
-/// Black or white, whichever reads better on `fill`.
-fn marker_color(fill: Rgb) -> Rgb {
-    let luma = 299 * u32::from(fill[0]) + 587 * u32::from(fill[1]) + 114 * u32::from(fill[2]);
-    if luma < 110_000 { [0xFF; 3] } else { INK }
-}
 
 /// An RGB raster.
 #[derive(Debug, Clone)]
@@ -352,18 +325,6 @@ pub fn encode(img: &Image) -> CliResult<Vec<u8>> {
 mod tests {
     use super::*;
     use crate::grid::parse_axis;
-
-    #[test]
-    fn one_colour_per_state_all_distinct() {
-        for s in LateralState::ALL {
-            assert!(LATERAL_COLORS.iter().any(|(l, _)| *l == s), "{s} has no colour");
-        }
-        let mut colours: Vec<Rgb> = LATERAL_COLORS.iter().map(|c| c.1).collect();
-        colours.push(DIVERGED_COLOR);
-        colours.sort_unstable();
-        colours.dedup();
-        assert_eq!(colours.len(), 8);
-    }
 
     #[test]
     fn cells_are_placed_x_right_y_up() {

@@ -125,6 +125,8 @@ pub enum Integrator {
 impl Integrator {
     /// Allowed range of `rtol`.
     pub const RTOL_RANGE: (f64, f64) = (1e-10, 1e-2);
+    /// The relative tolerance used when none is given (CLI `--rtol`, the regime map's cells).
+    pub const DEFAULT_RTOL: f64 = 1e-6;
 
     /// Name for output: `rk4`, `adaptive` or `bdf`.
     pub const fn name(&self) -> &'static str {

@@ -3,7 +3,7 @@
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
-    use downhole_map_worker::{CellJob, CellReply, READY};
+    use downhole_map::{CellJob, CellReply, READY};
     use wasm_bindgen::JsCast;
     use wasm_bindgen::prelude::{Closure, JsValue};
 

@@ -1,30 +1,12 @@
-//! The regime map's worker protocol and cell computation.
-//!
-//! The app ([`downhole-app`]'s `map_workers.rs`) starts one Web Worker per core. Each worker
-//! loads this crate's binary (a small wasm module with the model only) and then answers one
-//! [`CellJob`] at a time with one [`CellReply`]:
-//!
-//! - on start the worker posts the text [`READY`];
-//! - a job is a `Float64Array`: `[generation, cell, cell_s, rtol, value_1, …, value_n]`, the
-//!   parameter values in the order of [`downhole_model::PARAM_SPECS`] (exact, no text);
-//! - a reply is text: `ok <generation> <cell> <lateral> <torsional>` (indices into
-//!   [`LateralState::ALL`] and [`TorsionalState::ALL`]) or `err <generation> <cell> <message>`.
-//!
-//! The generation lets the app drop replies for a map it has since cancelled or replaced.
-//! A cell is classified exactly like a row of `downhole sweep`: one adaptive run of `cell_s`
-//! simulated seconds, metrics over its second half.
-//!
-//! [`downhole-app`]: https://example.invalid/downhole
-
-#![cfg_attr(not(test), no_std)]
-
-extern crate alloc;
+//! The messages between the app and a map worker (see the crate docs for the format).
 
 use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 
-use downhole_model::{Integrator, LateralState, PARAM_SPECS, Params, TorsionalState, run_with};
+use downhole_model::{LateralState, PARAM_SPECS, Params, TorsionalState};
+
+use crate::cell::{CellOutcome, classify_cell};
 
 /// What a worker posts once it can take jobs.
 pub const READY: &str = "ready";
@@ -83,18 +65,6 @@ impl CellJob {
         let outcome = classify_cell(&self.params, self.cell_s, self.rtol);
         CellReply { generation: self.generation, cell: self.cell, outcome }
     }
-}
-
-/// A cell's lateral and torsional state, or the reason it has none.
-pub type CellOutcome = Result<(LateralState, TorsionalState), String>;
-
-/// Classify one cell: an adaptive run of `cell_s` simulated seconds at `rtol`, the states of
-/// its second half. Errors (bad parameters or duration, numerical failure) as text.
-pub fn classify_cell(params: &Params, cell_s: f64, rtol: f64) -> CellOutcome {
-    // No rows are wanted: only the summary.
-    run_with(params, cell_s, u64::MAX / 2, Integrator::Adaptive { rtol }, |_| {})
-        .map(|s| (s.lateral_state, s.torsional_state))
-        .map_err(|e| e.to_string())
 }
 
 /// A worker's answer to one [`CellJob`].
@@ -189,19 +159,5 @@ mod tests {
         assert_eq!(CellReply::decode(&r.encode()), Some(r));
         assert_eq!(CellReply::decode(READY), None);
         assert_eq!(CellReply::decode("ok 1 2 99 0"), None);
-    }
-
-    #[test]
-    fn a_cell_is_classified_like_the_paper_cases() {
-        // Vertical: no wall contact; horizontal default: stick-slip on the low side.
-        let vertical = Params { alpha_deg: 0.0, ..Params::default() };
-        let (lateral, _) = classify_cell(&vertical, 4.0, 1e-6).unwrap();
-        assert_eq!(lateral, LateralState::PureRotation);
-        let job =
-            CellJob { generation: 0, cell: 0, cell_s: 10.0, rtol: 1e-6, params: Params::default() };
-        let reply = job.compute();
-        assert_eq!(reply.outcome, Ok((LateralState::StickSlip, TorsionalState::BitStickSlip)));
-        let bad = CellJob { cell_s: -1.0, ..job };
-        assert!(bad.compute().outcome.is_err());
     }
 }
