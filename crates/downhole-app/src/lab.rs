@@ -1,12 +1,14 @@
-//! The running experiment behind the screen: the model's [`Simulation`], a bounded trace of
-//! recorded samples, the 5-second metrics window, the motion-phase tracker and the wall-wear
-//! histogram. No drawing here, and no physics either: everything shown comes from the model.
+//! The running experiment behind the screen: the model's [`Simulation`], its [`Recorder`]
+//! (health check, motion phase, the 5-second metrics window, wall wear) and a bounded trace
+//! of recorded samples. No drawing here, and no physics either: everything shown comes from
+//! the model.
 
 use std::collections::VecDeque;
 
+pub use downhole_model::WEAR_SECTORS;
 use downhole_model::{
-    LateralState, Metrics, MetricsWindow, MotionPhase, Params, PhaseTracker, Sample, Simulation,
-    State, TorsionalState, health_check,
+    Integrator, LateralState, Metrics, MotionPhase, Params, Recorder, Sample, Simulation, State,
+    TorsionalState, health_check,
 };
 
 /// Simulated time between two recorded samples (s).
@@ -17,8 +19,6 @@ pub const METRICS_WINDOW_S: f64 = 5.0;
 pub const TRACE_S: f64 = 40.0;
 /// Simulated time advanced by one press of "Step" (s).
 pub const STEP_S: f64 = 0.01;
-/// Number of angular sectors of the wall-wear histogram.
-pub const WEAR_SECTORS: usize = 36;
 /// Longest wall-clock frame that is made up for (s): after a stall the simulation
 /// continues instead of racing to catch up.
 pub const MAX_FRAME_S: f64 = 0.25;
@@ -46,13 +46,10 @@ pub struct Advance {
 /// The experiment.
 pub struct Lab {
     sim: Simulation,
-    window: MetricsWindow,
-    tracker: PhaseTracker,
+    recorder: Recorder,
     trace: VecDeque<Rec>,
     trace_cap: usize,
     metrics: Metrics,
-    phase: MotionPhase,
-    wear: [f64; WEAR_SECTORS],
     /// Simulated time still owed to the wall clock (s).
     debt: f64,
     /// Whether time runs.
@@ -88,22 +85,18 @@ impl Lab {
             ),
         };
         let (window_cap, trace_cap) = buffer_caps(sim.params());
-        let tracker = PhaseTracker::new(sim.model().derived.gravity_load);
         let mut lab = Self {
+            recorder: Recorder::new(sim.model(), window_cap),
             sim,
-            window: MetricsWindow::new(window_cap),
-            tracker,
             trace: VecDeque::with_capacity(trace_cap),
             trace_cap,
             metrics: Metrics::default(),
-            phase: MotionPhase::OffWall,
-            wear: [0.0; WEAR_SECTORS],
             debt: 0.0,
             paused: false,
             speed: 1.0,
             failure: None,
         };
-        lab.record();
+        let _ = lab.record(); // the initial state is at rest: healthy
         (lab, err)
     }
 
@@ -139,7 +132,7 @@ impl Lab {
 
     /// Current motion phase.
     pub fn phase(&self) -> MotionPhase {
-        self.phase
+        self.recorder.phase()
     }
 
     /// The recorded trace, oldest first.
@@ -155,12 +148,12 @@ impl Lab {
     /// Friction work done on the wall per angular sector (J); sector `i` covers whirl angles
     /// ψ from `i·360°/N − 180°` upward.
     pub fn wear(&self) -> &[f64; WEAR_SECTORS] {
-        &self.wear
+        self.recorder.wear().sectors()
     }
 
     /// Forget the wall-wear histogram.
     pub fn reset_wear(&mut self) {
-        self.wear = [0.0; WEAR_SECTORS];
+        self.recorder.clear_wear();
     }
 
     /// The numerical failure that stopped the run, if any: the model's
@@ -189,27 +182,15 @@ impl Lab {
 
     /// Capacity of the metrics window ring (samples).
     pub fn window_capacity(&self) -> usize {
-        self.window.capacity()
+        self.recorder.window().capacity()
     }
 
-    /// Check the newest state with the model's [`health_check`]; on failure stop the run
-    /// (paused, no more stepping) and keep the reason. Returns true when healthy.
-    /// `sample` is the current sample when the caller already has it.
-    fn check_health(&mut self, sample: Option<Sample>) -> bool {
-        if self.failure.is_some() {
-            return false;
-        }
-        let s = sample.unwrap_or_else(|| self.sim.sample());
-        match health_check(&s, self.sim.model().derived.clearance) {
-            Ok(()) => true,
-            Err(why) => {
-                log::warn!("numerical failure at t = {:.4} s: {why}", s.t);
-                self.failure = Some(why.to_owned());
-                self.paused = true;
-                self.debt = 0.0;
-                false
-            }
-        }
+    /// Stop the run at a numerical failure (paused, no more stepping), keeping the reason.
+    fn fail(&mut self, why: &'static str) {
+        log::warn!("numerical failure at t = {:.4} s: {why}", self.sim.time());
+        self.failure = Some(why.to_owned());
+        self.paused = true;
+        self.debt = 0.0;
     }
 
     /// Model steps between two recorded samples.
@@ -217,32 +198,23 @@ impl Lab {
         record_steps(self.sim.params())
     }
 
-    /// Record the current sample (skipped when non-finite) and return it.
-    fn record(&mut self) -> Sample {
+    /// Record the current sample with the [`Recorder`] and keep it in the trace (unless it
+    /// is non-finite). The error is the model's [`health_check`] text.
+    fn record(&mut self) -> Result<(), &'static str> {
         let s = self.sim.sample();
-        if !s.state.is_finite() {
-            return s;
-        }
-        self.phase = self.tracker.update(&s);
-        self.window.push(&s);
-        if let Some(prev) = self.trace.back() {
-            // Friction power on the wall |F_f · v_slip| over the record interval.
-            let dt = s.t - prev.s.t;
-            if dt > 0.0 && s.friction_force > 0.0 {
-                let a = (s.psi + std::f64::consts::PI) / std::f64::consts::TAU;
-                let i = ((a * WEAR_SECTORS as f64) as usize).min(WEAR_SECTORS - 1);
-                self.wear[i] += s.friction_force * s.slip_velocity.abs() * dt;
+        let result = self.recorder.record(&s, 1, true);
+        if s.state.is_finite() {
+            if self.trace.len() >= self.trace_cap {
+                self.trace.pop_front();
             }
+            self.trace.push_back(Rec { s, phase: Some(self.recorder.phase()) });
         }
-        if self.trace.len() >= self.trace_cap {
-            self.trace.pop_front();
-        }
-        self.trace.push_back(Rec { s, phase: Some(self.phase) });
-        s
+        result.map(|_| ())
     }
 
-    /// Take `n` model steps, recording every [`RECORD_INTERVAL_S`].
-    /// Stops early (not counted as a budget hit) at a numerical failure.
+    /// Take `n` model steps, recording every [`RECORD_INTERVAL_S`] and checking the health
+    /// of the state after every chunk. Stops early (not counted as a budget hit) at a
+    /// numerical failure.
     fn run_steps(&mut self, mut n: u64, deadline: Option<&dyn Fn() -> bool>) -> (u64, bool) {
         let chunk = self.record_steps();
         let mut done = 0;
@@ -250,11 +222,19 @@ impl Lab {
             // Align to the record grid so samples stay evenly spaced.
             let into = self.sim.steps() % chunk;
             let k = (chunk - into).min(n);
-            self.sim.step_n(k);
+            if let Err(e) = self.sim.step_n(k) {
+                self.fail(e.reason());
+                return (done, false);
+            }
             n -= k;
             done += k;
-            let recorded = self.sim.steps().is_multiple_of(chunk).then(|| self.record());
-            if !self.check_health(recorded) {
+            let health = if self.sim.steps().is_multiple_of(chunk) {
+                self.record()
+            } else {
+                health_check(&self.sim.sample(), self.sim.model().derived.clearance)
+            };
+            if let Err(why) = health {
+                self.fail(why);
                 return (done, false);
             }
             if let Some(over) = deadline
@@ -268,7 +248,7 @@ impl Lab {
 
     /// Recompute the window metrics (call once per frame).
     pub fn refresh_metrics(&mut self) {
-        self.metrics = self.window.metrics();
+        self.metrics = self.recorder.metrics();
     }
 
     /// Advance for one frame of `wall_dt` seconds: `speed × wall_dt` of simulated time,
@@ -323,16 +303,26 @@ impl Lab {
         Ok(())
     }
 
+    /// The integrator stepping the live simulation.
+    pub fn integrator(&self) -> Integrator {
+        self.sim.integrator()
+    }
+
+    /// Switch the live simulation to another integrator of this build (RK4 is the
+    /// reference; the error-controlled ones give the state on the same record grid from
+    /// their dense output). The state and the clock carry on.
+    pub fn set_integrator(&mut self, integrator: Integrator) -> Result<(), String> {
+        self.sim.set_integrator(integrator).map_err(str::to_owned)
+    }
+
     /// After a live change: the phase tracker's reference load, and, when the step changed,
     /// buffers re-sized so they still span [`METRICS_WINDOW_S`] and [`TRACE_S`] (the
     /// metrics window starts afresh; the trace keeps its newest samples).
     fn after_params_change(&mut self, old_dt: f64) {
-        self.tracker.set_reference_load(self.sim.model().derived.gravity_load);
+        self.recorder.set_model(self.sim.model());
         if self.params().dt != old_dt {
             let (window_cap, trace_cap) = buffer_caps(self.sim.params());
-            if window_cap != self.window.capacity() {
-                self.window = MetricsWindow::new(window_cap);
-            }
+            self.recorder.resize_window(window_cap);
             self.trace_cap = trace_cap;
             while self.trace.len() > trace_cap {
                 self.trace.pop_front();
@@ -346,12 +336,10 @@ impl Lab {
     pub fn reset(&mut self) {
         self.failure = None;
         self.sim.reset();
-        self.window.clear();
-        self.tracker.reset();
+        self.recorder.reset();
         self.trace.clear();
-        self.wear = [0.0; WEAR_SECTORS];
         self.debt = 0.0;
-        self.record();
+        let _ = self.record(); // the initial state is at rest: healthy
         self.refresh_metrics();
     }
 
@@ -595,6 +583,23 @@ mod tests {
         let vertical = hash(downhole_model::preset("vertical").unwrap().params());
         println!("golden live lab: horizontal 0x{horizontal:016x}, vertical 0x{vertical:016x}");
         assert_eq!((horizontal, vertical), (0x959a_a87e_8a6c_aa8a, 0xa1d7_3dd9_d159_9dce));
+    }
+
+    #[test]
+    fn the_live_lab_runs_any_integrator_on_the_same_record_grid() {
+        let (mut rk4, _) = Lab::new(Params::default());
+        let (mut dp, _) = Lab::new(Params::default());
+        dp.set_integrator(Integrator::Adaptive { rtol: 1e-8 }).expect("valid rtol");
+        assert!(dp.set_integrator(Integrator::Adaptive { rtol: 1.0 }).is_err());
+        assert_eq!(dp.integrator(), Integrator::Adaptive { rtol: 1e-8 });
+        rk4.advance_steps(3_000);
+        dp.advance_steps(3_000);
+        assert_eq!(rk4.trace().len(), dp.trace().len());
+        for (a, b) in rk4.trace().iter().zip(dp.trace()) {
+            assert_eq!(a.s.t, b.s.t, "samples at the same times");
+            assert!((a.s.state.y - b.s.state.y).abs() < 5e-5, "{} vs {}", a.s.state.y, b.s.state.y);
+        }
+        assert!(dp.sim().stats().rhs_evaluations < rk4.sim().stats().rhs_evaluations);
     }
 
     #[test]

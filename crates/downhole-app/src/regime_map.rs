@@ -1,7 +1,7 @@
 //! The regime map's computation: a grid over two operating parameters (inclination × rotary
 //! speed, or WOB × rotary speed) at the other parameters of the live simulation, one
-//! adaptive [`BatchRun`] per cell, advanced a slice at a time within a per-frame time budget
-//! so the UI and the live simulation stay responsive. Pure logic, tested natively; drawing is
+//! adaptive run per cell ([`downhole_map::CellRun`]), advanced a slice at a time within a
+//! per-frame time budget so the UI and the live simulation stay responsive. Pure logic, tested natively; drawing is
 //! in [`crate::map_view`].
 //!
 //! The standard map is the CLI's `downhole sweep --x alpha_deg=0:90:5 --y rpm=0:160:10` with
@@ -11,8 +11,8 @@
 pub use downhole_map::{
     Axis, CELL_TIMES_S, DEFAULT_CELL_S, MAP_RTOL, MapAxes, MapSpec, Resolution,
 };
-use downhole_map::{CellJob, CellReply};
-use downhole_model::{BatchRun, Integrator, LateralState, Params, TorsionalState};
+use downhole_map::{CellJob, CellOutcome, CellReply, CellRun};
+use downhole_model::{LateralState, Params, TorsionalState};
 
 /// Simulated time integrated per call into a cell's run before the budget is checked (s).
 pub const SLICE_S: f64 = 0.1;
@@ -67,7 +67,7 @@ pub struct RegimeMap {
     /// No pending cell before this index that is not in flight.
     next: usize,
     /// The cell computed here by [`RegimeMap::advance`].
-    current: Option<(usize, BatchRun)>,
+    current: Option<(usize, CellRun)>,
     running: bool,
     generation: u32,
     /// Wall time spent computing (s), summed over [`RegimeMap::advance`] calls.
@@ -79,6 +79,15 @@ fn new_generation() -> u32 {
     use std::sync::atomic::{AtomicU32, Ordering};
     static NEXT: AtomicU32 = AtomicU32::new(1);
     NEXT.fetch_add(1, Ordering::Relaxed)
+}
+
+impl From<CellOutcome> for CellResult {
+    fn from(outcome: CellOutcome) -> Self {
+        match outcome {
+            Ok((lateral, torsional)) => Self::Done { lateral, torsional },
+            Err(e) => Self::Failed(e),
+        }
+    }
 }
 
 impl CellResult {
@@ -250,11 +259,7 @@ impl RegimeMap {
 
     /// [`RegimeMap::finish`] with a worker's or thread's reply.
     pub fn finish_reply(&mut self, reply: CellReply) -> bool {
-        let result = match reply.outcome {
-            Ok((lateral, torsional)) => CellResult::Done { lateral, torsional },
-            Err(e) => CellResult::Failed(e),
-        };
-        self.finish(reply.generation, reply.cell as usize, result)
+        self.finish(reply.generation, reply.cell as usize, CellResult::from(reply.outcome))
     }
 
     /// Give cell `k` back unfinished (its computer went away): it is handed out again.
@@ -313,11 +318,10 @@ impl RegimeMap {
         loop {
             if self.current.is_none() {
                 let Some((k, p)) = self.next_job() else { break };
-                let rtol = MAP_RTOL;
-                match BatchRun::new(&p, self.spec.cell_s, slice, Integrator::Adaptive { rtol }) {
+                match CellRun::new(&p, self.spec.cell_s, MAP_RTOL) {
                     Ok(run) => self.current = Some((k, run)),
                     Err(e) => {
-                        self.finish(self.generation, k, CellResult::Failed(e.to_string()));
+                        self.finish(self.generation, k, CellResult::Failed(e));
                         finished += 1;
                         continue;
                     }
@@ -325,17 +329,9 @@ impl RegimeMap {
             }
             if let Some((k, run)) = self.current.as_mut() {
                 let k = *k;
-                let result = match run.advance(slice, |_row| {}) {
-                    Ok(None) => None,
-                    Ok(Some(s)) => Some(CellResult::Done {
-                        lateral: s.lateral_state,
-                        torsional: s.torsional_state,
-                    }),
-                    Err(e) => Some(CellResult::Failed(e.to_string())),
-                };
-                if let Some(r) = result {
+                if let Some(outcome) = run.advance(slice) {
                     self.current = None;
-                    self.finish(self.generation, k, r);
+                    self.finish(self.generation, k, CellResult::from(outcome));
                     finished += 1;
                 }
             }

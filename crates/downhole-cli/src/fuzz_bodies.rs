@@ -48,7 +48,9 @@ pub fn integrate_params(data: &[u8]) {
     let Ok(mut sim) = Simulation::new(p) else { return };
     let clearance = sim.model().derived.clearance;
     for _ in 0..200 {
-        sim.step_n(10);
+        if sim.step_n(10).is_err() {
+            return; // a step error names its cause, like the health check
+        }
         let s = sim.sample();
         assert!(s.normal_force >= 0.0 || s.normal_force.is_nan());
         if health_check(&s, clearance).is_err() {

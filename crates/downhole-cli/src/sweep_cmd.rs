@@ -164,9 +164,8 @@ pub fn execute(args: &SweepArgs) -> CliResult<()> {
     let results: Vec<Result<RunSummary, RunError>> = pool.install(|| {
         mine.par_iter()
             .map(|c| {
-                // No rows are needed: an output interval past the end of the run.
-                let r =
-                    downhole_model::run_with(&c.params, duration, u64::MAX / 2, integrator, |_| {});
+                // A cell is a run without rows, as a regime-map cell.
+                let r = downhole_model::run_summary(&c.params, duration, integrator);
                 pb.inc(1);
                 r
             })

@@ -32,7 +32,7 @@ pub mod grid;
 pub mod palette;
 pub mod protocol;
 
-pub use cell::{CellOutcome, classify_cell};
+pub use cell::{CellOutcome, CellRun, classify_cell};
 pub use grid::{Axis, CELL_TIMES_S, DEFAULT_CELL_S, MAP_RTOL, MapAxes, MapSpec, Resolution};
 pub use palette::{FAILED_COLOR, LATERAL_COLORS, Rgb, lateral_color, marker_color};
 pub use protocol::{CellJob, CellReply, READY};

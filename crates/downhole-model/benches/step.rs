@@ -10,12 +10,12 @@ use std::hint::black_box;
 
 fn one_step(c: &mut Criterion) {
     let mut sim = Simulation::new(Params::default()).unwrap();
-    sim.step_n(100_000); // into the stick-slip cycle, on the wall
+    sim.step_n(100_000).unwrap(); // into the stick-slip cycle, on the wall
     let mut g = c.benchmark_group("rk4");
     g.throughput(Throughput::Elements(1));
     g.bench_function("one_step_default", |b| {
         b.iter(|| {
-            sim.step();
+            sim.step().unwrap();
             black_box(sim.state());
         })
     });
@@ -29,7 +29,7 @@ fn ten_seconds(c: &mut Criterion) {
     g.bench_function("ten_seconds_default", |b| {
         b.iter(|| {
             let mut sim = Simulation::new(black_box(Params::default())).unwrap();
-            sim.step_n(100_000);
+            sim.step_n(100_000).unwrap();
             black_box(*sim.state())
         })
     });

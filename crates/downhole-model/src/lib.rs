@@ -3,9 +3,10 @@
 //! The dynamics of a bottom-hole-assembly (BHA) span rotating in a deviated borehole: a
 //! four-degree-of-freedom Lagrangian rotor–stator model with penalty wall contact, Stribeck
 //! wall friction, velocity-weakening bit torque, fluid added mass and damping and a PI top
-//! drive, integrated with fixed-step fourth-order Runge–Kutta (the reference; [`rk4_step`]),
+//! drive, integrated with fixed-step fourth-order Runge–Kutta (the reference; [`Rk4`]),
 //! adaptive Dormand–Prince 5(4) ([`Dopri5`], used by sweeps and maps) or variable-order BDF
-//! with Newton iterations (`Bdf`, feature `bdf`, for the stiff stick-slip regime). The reference is the
+//! with Newton iterations (`Bdf`, feature `bdf`, for the stiff stick-slip regime), all
+//! behind one [`Stepper`] trait. The reference is the
 //! project's `MODEL.md`; `docs/MODEL-NOTES.md` records where this code refines it.
 //!
 //! ## Conventions
@@ -34,7 +35,7 @@
 //! let mut sim = Simulation::new(Params::default()).unwrap();
 //! let mut window = MetricsWindow::new(10_000);
 //! for _ in 0..1000 {
-//!     sim.step_n(10);          // 1 ms of simulated time
+//!     sim.step_n(10).unwrap(); // 1 ms of simulated time (RK4 never fails)
 //!     window.push(&sim.sample());
 //! }
 //! sim.set_param("rpm", 120.0).unwrap(); // live change, the state carries on
@@ -57,43 +58,41 @@
 
 extern crate alloc;
 
-mod adaptive;
 mod batch;
-#[cfg(feature = "bdf")]
-mod bdf;
 mod bit;
 mod contact;
 mod derived;
 mod dynamics;
+mod error;
 mod fluid;
-mod integrator;
+mod integrate;
 mod math;
 mod metrics;
 mod params;
 mod phase;
 mod presets;
+mod record;
 mod simulation;
-mod stability;
 mod state;
-mod step_control;
+mod step_limit;
 mod sweep;
 mod top_drive;
 
-pub use adaptive::{AdaptiveStats, Dopri5};
-#[cfg(feature = "bdf")]
-pub use batch::BDF_MAX_STEP_S;
 pub use batch::{
-    ADAPTIVE_MAX_STEP_S, BatchRun, Integrator, MAX_WINDOW_SAMPLES, METRICS_INTERVAL_S, RunError,
-    RunSummary, adaptive_atol, health_check, run, run_with,
+    BatchRun, MAX_WINDOW_SAMPLES, METRICS_INTERVAL_S, RunSummary, run, run_summary, run_with,
 };
-#[cfg(feature = "bdf")]
-pub use bdf::{Bdf, BdfStats};
 pub use bit::BitLaw;
 pub use contact::{WallContact, WallLaw};
 pub use derived::{Derived, G};
 pub use dynamics::{Model, Sample, TRACE_COLUMNS};
+pub use error::RunError;
 pub use fluid::FluidLaw;
-pub use integrator::rk4_step;
+pub use integrate::{
+    ADAPTIVE_MAX_STEP_S, AnyStepper, Dopri5, Integrator, Rk4, StepError, StepStats, Stepper,
+    adaptive_atol,
+};
+#[cfg(feature = "bdf")]
+pub use integrate::{BDF_MAX_STEP_S, Bdf};
 pub use metrics::{
     BIT_STICK_THRESHOLD, LateralState, Metrics, MetricsWindow, ROLL_SLIP_THRESHOLD, TorsionalState,
 };
@@ -105,9 +104,10 @@ pub use phase::{
     SLIP_BACK_MIN_SPEED,
 };
 pub use presets::{PRESETS, Preset, preset};
+pub use record::{Recorder, WEAR_SECTORS, WallWear, health_check};
 pub use simulation::Simulation;
-pub use stability::{MAX_RATE_TIMES_DT, StepLimit, step_limit};
 pub use state::{STATE_LEN, State};
+pub use step_limit::{MAX_RATE_TIMES_DT, StepLimit, step_limit};
 pub use sweep::{inclusive_count, inclusive_values};
 pub use top_drive::TopDrive;
 

@@ -393,7 +393,7 @@ impl Params {
         let mut next = *self;
         (s.set)(&mut next, value);
         next.check_relations(Some(s.name))?;
-        let limit = crate::stability::step_limit(&next);
+        let limit = crate::step_limit::step_limit(&next);
         if next.dt > limit.dt_max {
             return Err(ParamError::StepTooLarge {
                 dt: next.dt,
@@ -454,7 +454,7 @@ impl Params {
             s.check(s.get(self))?;
         }
         self.check_relations(None)?;
-        let limit = crate::stability::step_limit(self);
+        let limit = crate::step_limit::step_limit(self);
         if self.dt > limit.dt_max {
             return Err(ParamError::StepTooLarge {
                 dt: self.dt,

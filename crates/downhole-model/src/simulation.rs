@@ -1,8 +1,14 @@
-//! A running simulation: model + state + time, stepped with fixed-step RK4, with live
-//! parameter changes that keep the state.
+//! A running simulation: model + integrator + state + time, advanced on the time grid of
+//! `dt`, with live parameter changes that keep the state.
+//!
+//! The state is always known at multiples of `dt` (since the last change of `dt`): RK4 steps
+//! there exactly; an error-controlled integrator steps at its own pace and the state on the
+//! grid is read from its dense output. So a run gives rows at the same times whatever the
+//! integrator, and the live app can use any of them.
 
 use crate::dynamics::{Model, Sample};
-use crate::integrator::rk4_step;
+use crate::error::RunError;
+use crate::integrate::{AnyStepper, Integrator, StepError, StepStats, Stepper};
 use crate::params::{ParamError, Params};
 use crate::state::State;
 
@@ -10,6 +16,9 @@ use crate::state::State;
 #[derive(Clone, Debug)]
 pub struct Simulation {
     model: Model,
+    integrator: Integrator,
+    stepper: AnyStepper,
+    /// The state at [`Simulation::time`].
     state: State,
     steps: u64,
     /// Time at the last change of `dt`; time = t_offset + steps_since_dt · dt, so the clock
@@ -19,15 +28,38 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Start from the default initial state (centred, at rest) after validating `params`.
+    /// Start from the default initial state (centred, at rest) with fixed-step RK4 after
+    /// validating `params`.
     pub fn new(params: Params) -> Result<Self, ParamError> {
         Self::with_state(params, State::default())
     }
 
-    /// Start from a given initial state after validating `params`.
+    /// Start from a given initial state with fixed-step RK4 after validating `params`.
     pub fn with_state(params: Params, state: State) -> Result<Self, ParamError> {
         params.validate()?;
-        Ok(Self { model: Model::new(&params), state, steps: 0, t_offset: 0.0, steps_since_dt: 0 })
+        Ok(Self::start(Model::new(&params), Integrator::Rk4, state))
+    }
+
+    /// Start from `state` with `integrator` after validating both.
+    pub fn with_integrator(
+        params: Params,
+        integrator: Integrator,
+        state: State,
+    ) -> Result<Self, RunError> {
+        integrator.check().map_err(RunError::BadOptions)?;
+        params.validate()?;
+        Ok(Self::start(Model::new(&params), integrator, state))
+    }
+
+    fn start(model: Model, integrator: Integrator, state: State) -> Self {
+        let stepper = AnyStepper::start(integrator, &model, 0.0, state);
+        Self { model, integrator, stepper, state, steps: 0, t_offset: 0.0, steps_since_dt: 0 }
+    }
+
+    /// A fresh stepper at the current time and state (after a change of the state, the
+    /// parameters or the integrator: the old one's history belongs to another system).
+    fn restart_stepper(&mut self) {
+        self.stepper = AnyStepper::start(self.integrator, &self.model, self.time(), self.state);
     }
 
     /// The model in use.
@@ -40,6 +72,20 @@ impl Simulation {
         &self.model.params
     }
 
+    /// The integrator in use.
+    pub fn integrator(&self) -> Integrator {
+        self.integrator
+    }
+
+    /// Switch integrator live (checked first; on error nothing changes). The state and the
+    /// time carry on.
+    pub fn set_integrator(&mut self, integrator: Integrator) -> Result<(), &'static str> {
+        integrator.check()?;
+        self.integrator = integrator;
+        self.restart_stepper();
+        Ok(())
+    }
+
     /// The current state.
     pub fn state(&self) -> &State {
         &self.state
@@ -48,6 +94,7 @@ impl Simulation {
     /// Replace the current state (the time carries on).
     pub fn set_state(&mut self, state: State) {
         self.state = state;
+        self.restart_stepper();
     }
 
     /// Simulated time (s): steps × dt, accumulated across live `dt` changes.
@@ -55,32 +102,42 @@ impl Simulation {
         self.t_offset + self.steps_since_dt as f64 * self.model.params.dt
     }
 
-    /// Number of steps taken since start.
+    /// Number of steps of `dt` taken since start.
     pub fn steps(&self) -> u64 {
         self.steps
     }
 
-    /// Advance one fixed RK4 step of `dt`.
-    #[inline]
-    pub fn step(&mut self) {
-        let m = &self.model;
-        self.state = rk4_step(&|s: &State| m.rhs(s), &self.state, m.params.dt);
-        self.steps += 1;
-        self.steps_since_dt += 1;
+    /// The integrator's counters since its last (re)start.
+    pub fn stats(&self) -> StepStats {
+        self.stepper.stats()
     }
 
-    /// Advance `n` steps.
-    pub fn step_n(&mut self, n: u64) {
+    /// Advance one step of `dt`.
+    #[inline]
+    pub fn step(&mut self) -> Result<(), StepError> {
+        self.step_n(1)
+    }
+
+    /// Advance `n` steps of `dt`. On error the state and time stay where they were.
+    pub fn step_n(&mut self, n: u64) -> Result<(), StepError> {
         let m = self.model;
-        let h = m.params.dt;
         let f = |s: &State| m.rhs(s);
-        let mut s = self.state;
-        for _ in 0..n {
-            s = rk4_step(&f, &s, h);
+        match &mut self.stepper {
+            AnyStepper::Rk4(rk) => {
+                rk.step_n(&f, n);
+                self.state = rk.state();
+            }
+            dense => {
+                let t = self.t_offset + (self.steps_since_dt + n) as f64 * m.params.dt;
+                while dense.time() < t {
+                    dense.step(&f)?;
+                }
+                self.state = dense.state_at(t);
+            }
         }
-        self.state = s;
         self.steps += n;
         self.steps_since_dt += n;
+        Ok(())
     }
 
     /// Observables at the current state.
@@ -111,13 +168,15 @@ impl Simulation {
             self.steps_since_dt = 0;
         }
         self.model = Model::new(&p);
+        self.restart_stepper();
     }
 
-    /// Back to the initial state at t = 0, keeping the parameters.
+    /// Back to the initial state at t = 0, keeping the parameters and the integrator.
     pub fn reset(&mut self) {
         self.state = State::default();
         self.steps = 0;
         self.steps_since_dt = 0;
         self.t_offset = 0.0;
+        self.restart_stepper();
     }
 }

@@ -11,9 +11,9 @@ fn same_inputs_same_bits() {
     let mut a = Simulation::new(p).unwrap();
     let mut b = Simulation::new(p).unwrap();
     for _ in 0..20_000 {
-        a.step();
+        a.step().unwrap();
     }
-    b.step_n(20_000);
+    b.step_n(20_000).unwrap();
     let (sa, sb) = (a.state().to_array(), b.state().to_array());
     for (x, y) in sa.iter().zip(sb.iter()) {
         assert_eq!(x.to_bits(), y.to_bits());

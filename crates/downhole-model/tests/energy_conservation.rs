@@ -18,7 +18,7 @@ fn drift(alpha: f64, dt: f64) -> (f64, usize) {
     let mut worst: f64 = 0.0;
     let mut contact_samples = 0;
     for _ in 0..5_000 {
-        sim.step_n(steps_per_sample);
+        sim.step_n(steps_per_sample).unwrap();
         worst = worst.max((m.energy(sim.state()) - e0).abs());
         if sim.sample().normal_force > 0.0 {
             contact_samples += 1;
@@ -51,7 +51,7 @@ fn dissipation_removes_energy() {
     let start = State { x: 0.01, vy: 0.3, phi_dot: 8.0, theta_dot: 8.0, ..State::default() };
     let mut sim = Simulation::with_state(p, start).unwrap();
     let e0 = sim.model().energy(sim.state());
-    sim.step_n(20_000);
+    sim.step_n(20_000).unwrap();
     let e1 = sim.model().energy(sim.state());
     assert!(e1 < e0 - 100.0, "{e0} -> {e1}");
 }

@@ -11,7 +11,7 @@ fn phase_counts(params: downhole_model::Params, seconds: f64) -> [u64; 5] {
     let mut tracker = PhaseTracker::new(sim.model().derived.gravity_load);
     let mut counts = [0u64; 5];
     for _ in 0..(seconds * 1000.0) as u64 {
-        sim.step_n(10);
+        sim.step_n(10).unwrap();
         counts[tracker.update(&sim.sample()).index()] += 1;
     }
     counts

@@ -84,7 +84,7 @@ proptest! {
         let clearance = sim.model().derived.clearance;
         let mut window = MetricsWindow::new(1000);
         for _ in 0..1000 {
-            sim.step_n(5);
+            sim.step_n(5).unwrap();
             let s = sim.sample();
             prop_assert!(s.state.is_finite(), "non-finite state {:?}", s.state);
             prop_assert!(s.normal_force >= 0.0);
@@ -115,9 +115,9 @@ proptest! {
         let clearance = Simulation::new(p).unwrap().model().derived.clearance;
         let mut worst: f64 = 0.0;
         let mut sim = Simulation::new(p).unwrap();
-        sim.step_n(20_000);
+        sim.step_n(20_000).unwrap();
         for _ in 0..2_000 {
-            sim.step_n(10);
+            sim.step_n(10).unwrap();
             worst = worst.max(sim.sample().penetration);
         }
         prop_assert!(worst < 0.08 * clearance, "penetration {} mm", worst * 1e3);

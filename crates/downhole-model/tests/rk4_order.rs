@@ -3,16 +3,16 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 mod common;
-use downhole_model::{Model, State, rk4_step};
+use downhole_model::{Model, Rk4, State, Stepper};
 
 fn integrate(model: &Model, start: State, t_end: f64, h: f64) -> State {
     let n = (t_end / h).round() as u64;
     let f = |s: &State| model.rhs(s);
-    let mut s = start;
+    let mut rk = Rk4::new(0.0, start, h);
     for _ in 0..n {
-        s = rk4_step(&f, &s, h);
+        rk.step(&f).unwrap();
     }
-    s
+    rk.state()
 }
 
 fn distance(a: &State, b: &State) -> f64 {

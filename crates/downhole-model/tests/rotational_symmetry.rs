@@ -27,7 +27,7 @@ fn rotated_initial_state_gives_rotated_trajectory() {
     let mut contacts = 0;
     let mut trajectory = Vec::new();
     for _ in 0..500 {
-        reference.step_n(10);
+        reference.step_n(10).unwrap();
         contacts += usize::from(reference.sample().normal_force > 0.0);
         trajectory.push(*reference.state());
     }
@@ -35,7 +35,7 @@ fn rotated_initial_state_gives_rotated_trajectory() {
     for angle in [0.7_f64, 2.0, -2.9] {
         let mut rotated = Simulation::with_state(p, rotate(&start, angle)).unwrap();
         for (i, expected) in trajectory.iter().enumerate() {
-            rotated.step_n(10);
+            rotated.step_n(10).unwrap();
             let want = rotate(expected, angle);
             let got = rotated.state();
             let err = (got.x - want.x).abs().max((got.y - want.y).abs());
@@ -53,8 +53,8 @@ fn gravity_breaks_the_symmetry() {
     let start = State { x: 0.015, vx: 0.4, phi_dot: 6.0, theta_dot: 6.0, ..State::default() };
     let mut a = Simulation::with_state(p, start).unwrap();
     let mut b = Simulation::with_state(p, rotate(&start, 2.0)).unwrap();
-    a.step_n(5000);
-    b.step_n(5000);
+    a.step_n(5000).unwrap();
+    b.step_n(5000).unwrap();
     let want = rotate(a.state(), 2.0);
     assert!((b.state().x - want.x).abs() + (b.state().y - want.y).abs() > 1e-3);
 }

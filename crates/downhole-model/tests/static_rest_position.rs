@@ -9,7 +9,7 @@ use downhole_model::Simulation;
 fn span_settles_at_the_analytic_rest_position() {
     let p = common::params(&[("alpha_deg", 90.0), ("rpm", 0.0), ("ecc", 0.0)]);
     let mut sim = Simulation::new(p).unwrap();
-    sim.step_n(200_000); // 20 s: the contact and lateral modes are damped out
+    sim.step_n(200_000).unwrap(); // 20 s: the contact and lateral modes are damped out
     let d = sim.model().derived;
     let y_rest = -(d.buoyed_weight + p.k_wall * d.clearance) / (d.k_eff + p.k_wall);
     let s = sim.state();

@@ -45,7 +45,7 @@ pub fn upward_crossings(sim: &mut Simulation, steps: u64, f: impl Fn(&State) -> 
     let mut out = Vec::new();
     let mut prev = f(sim.state());
     for i in 0..steps {
-        sim.step();
+        sim.step().unwrap();
         let cur = f(sim.state());
         if prev < 0.0 && cur >= 0.0 {
             let frac = prev / (prev - cur);

@@ -1,4 +1,5 @@
-//! Step-size check from the parameters, before anything is integrated: the fastest rates of
+//! The largest stable step `dt` of the parameters, checked before anything is integrated (not
+//! the linear stability of steady drilling): the fastest rates of
 //! the linearised model against the stability limit of classical RK4 (|λ h| < 2.78 on the
 //! negative real axis, 2.83 on the imaginary axis).
 //!

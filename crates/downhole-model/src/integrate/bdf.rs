@@ -16,10 +16,10 @@
 // Dense 9×9 linear algebra reads best with index loops.
 #![allow(clippy::needless_range_loop)]
 
-use crate::adaptive::AdaptiveStats;
+use super::step_control::{FirstStepGuess, first_step_guess, rms};
+use super::{StepError, StepStats, Stepper};
 use crate::math::{powf, sqrt};
 use crate::state::{STATE_LEN, State};
-use crate::step_control::{FirstStepGuess, first_step_guess, rms};
 
 const N: usize = STATE_LEN;
 const MAX_ORDER: usize = 5;
@@ -64,19 +64,6 @@ const ERROR_CONST: [f64; MAX_ORDER + 2] = {
 type Vector = [f64; N];
 type Matrix = [[f64; N]; N];
 
-/// Counters of a BDF integration beyond those of [`AdaptiveStats`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-pub struct BdfStats {
-    /// Steps, rejections and right-hand-side evaluations (including those of the
-    /// finite-difference Jacobians).
-    pub steps: AdaptiveStats,
-    /// Finite-difference Jacobians formed.
-    pub jacobians: u64,
-    /// LU factorisations of the Newton matrix.
-    pub factorizations: u64,
-}
-
 /// BDF stepper for `ṡ = f(s)` with per-component tolerances `atol_i + rtol · |s_i|` in an RMS
 /// norm.
 #[derive(Clone, Debug)]
@@ -94,7 +81,7 @@ pub struct Bdf {
     jac: Matrix,
     /// LU factors of `I − c J` with their pivots, and the `c` they were made for.
     lu: Option<(Matrix, [usize; N], f64)>,
-    stats: BdfStats,
+    stats: StepStats,
 }
 
 impl Bdf {
@@ -126,31 +113,57 @@ impl Bdf {
             newton_tol: (10.0 * f64::EPSILON / rtol).max(sqrt(rtol).min(0.03)),
             jac: [[0.0; N]; N],
             lu: None,
-            stats: BdfStats::default(),
+            stats: StepStats::default(),
         };
-        s.stats.steps.rhs_evaluations = 3; // f0 and the two of the initial-step estimate
+        s.stats.rhs_evaluations = 3; // f0 and the two of the initial-step estimate
         s.jac = s.jacobian(f, &y, &f0);
         s
     }
 
-    /// Current time.
-    pub fn t(&self) -> f64 {
+    fn scale(&self, y: &Vector) -> Vector {
+        let mut s = self.atol;
+        for (si, yi) in s.iter_mut().zip(y) {
+            *si += self.rtol * yi.abs();
+        }
+        s
+    }
+
+    /// Forward-difference Jacobian at `y` (with `fy = f(y)`), steps scaled by each
+    /// component's size or, near zero, by its tolerance scale `atol / rtol`.
+    fn jacobian<F: Fn(&State) -> State>(&mut self, f: &F, y: &Vector, fy: &Vector) -> Matrix {
+        let mut jac = [[0.0; N]; N];
+        for j in 0..N {
+            let size = y[j].abs().max(self.atol[j] / self.rtol);
+            let delta = sqrt(f64::EPSILON) * size * if y[j] < 0.0 { -1.0 } else { 1.0 };
+            let mut yp = *y;
+            yp[j] += delta;
+            let delta = yp[j] - y[j];
+            let fp = f(&State::from_array(yp)).to_array();
+            for i in 0..N {
+                jac[i][j] = (fp[i] - fy[i]) / delta;
+            }
+        }
+        self.stats.rhs_evaluations += N as u64;
+        self.stats.jacobians += 1;
+        jac
+    }
+}
+
+impl Stepper for Bdf {
+    fn time(&self) -> f64 {
         self.t
     }
 
-    /// Current state.
-    pub fn state(&self) -> State {
+    fn state(&self) -> State {
         State::from_array(self.d[0])
     }
 
-    /// Counters so far.
-    pub fn stats(&self) -> BdfStats {
+    fn stats(&self) -> StepStats {
         self.stats
     }
 
-    /// Take one accepted step (rejecting and retrying as needed). Fails if the step size
-    /// underflows or the state stops being finite.
-    pub fn step<F: Fn(&State) -> State>(&mut self, f: &F) -> Result<(), &'static str> {
+    /// Fails if the step size underflows or the state stops being finite.
+    fn step<F: Fn(&State) -> State>(&mut self, f: &F) -> Result<(), StepError> {
         let t = self.t;
         let min_step = 10.0 * f64::EPSILON * t.abs().max(1e-3);
         let mut h_abs = self.h_abs;
@@ -163,8 +176,7 @@ impl Bdf {
         let mut jac_is_current = false;
         let (y_new, d_corr, n_iter, scale, error_norm) = loop {
             if h_abs.is_nan() || h_abs < min_step {
-                return Err("the BDF step size underflowed: Newton's method did not converge \
-                            (check k_wall, v_reg, w_reg)");
+                return Err(StepError::NewtonUnderflow);
             }
             let c = h_abs / ALPHA[order];
             let mut predict = [0.0; N];
@@ -186,7 +198,7 @@ impl Bdf {
                         f,
                         &NewtonSystem { predict: &predict, c, psi: &psi, lu, piv, scale: &scale },
                         self.newton_tol,
-                        &mut self.stats.steps.rhs_evaluations,
+                        &mut self.stats.rhs_evaluations,
                     ),
                     None => None,
                 };
@@ -194,12 +206,12 @@ impl Bdf {
                     break result;
                 }
                 self.jac = self.jacobian(f, &predict, &f(&State::from_array(predict)).to_array());
-                self.stats.steps.rhs_evaluations += 1;
+                self.stats.rhs_evaluations += 1;
                 self.lu = None;
                 jac_is_current = true;
             };
             let Some((y_new, d_corr, n_iter)) = result else {
-                self.stats.steps.rejected += 1;
+                self.stats.rejected += 1;
                 h_abs *= 0.5;
                 change_d(&mut self.d, order, 0.5);
                 self.n_equal_steps = 0;
@@ -210,7 +222,7 @@ impl Bdf {
             if error_norm.is_finite() && error_norm <= 1.0 {
                 break (y_new, d_corr, n_iter, scale, error_norm);
             }
-            self.stats.steps.rejected += 1;
+            self.stats.rejected += 1;
             let safety = newton_safety(n_iter);
             let factor = if error_norm.is_finite() {
                 (safety * powf(error_norm, -1.0 / (order + 1) as f64)).max(MIN_FACTOR)
@@ -222,10 +234,10 @@ impl Bdf {
             self.n_equal_steps = 0;
         };
         if !y_new.iter().all(|v| v.is_finite()) {
-            return Err("the state became non-finite in a BDF step");
+            return Err(StepError::NonFinite);
         }
 
-        self.stats.steps.accepted += 1;
+        self.stats.accepted += 1;
         self.n_equal_steps += 1;
         self.t = t + h_abs;
         self.h_abs = h_abs;
@@ -283,7 +295,7 @@ impl Bdf {
 
     /// Dense output between the previous step and the current one (the interpolating
     /// polynomial of the backward differences).
-    pub fn interpolate(&self, t: f64) -> State {
+    fn state_at(&self, t: f64) -> State {
         let h = self.h_abs;
         let mut y = self.d[0];
         let mut p = 1.0;
@@ -293,34 +305,6 @@ impl Bdf {
             add_assign(&mut y, p, &self.d[i + 1]);
         }
         State::from_array(y)
-    }
-
-    fn scale(&self, y: &Vector) -> Vector {
-        let mut s = self.atol;
-        for (si, yi) in s.iter_mut().zip(y) {
-            *si += self.rtol * yi.abs();
-        }
-        s
-    }
-
-    /// Forward-difference Jacobian at `y` (with `fy = f(y)`), steps scaled by each
-    /// component's size or, near zero, by its tolerance scale `atol / rtol`.
-    fn jacobian<F: Fn(&State) -> State>(&mut self, f: &F, y: &Vector, fy: &Vector) -> Matrix {
-        let mut jac = [[0.0; N]; N];
-        for j in 0..N {
-            let size = y[j].abs().max(self.atol[j] / self.rtol);
-            let delta = sqrt(f64::EPSILON) * size * if y[j] < 0.0 { -1.0 } else { 1.0 };
-            let mut yp = *y;
-            yp[j] += delta;
-            let delta = yp[j] - y[j];
-            let fp = f(&State::from_array(yp)).to_array();
-            for i in 0..N {
-                jac[i][j] = (fp[i] - fy[i]) / delta;
-            }
-        }
-        self.stats.steps.rhs_evaluations += N as u64;
-        self.stats.jacobians += 1;
-        jac
     }
 }
 
@@ -618,16 +602,16 @@ mod tests {
         let mut b = Bdf::new(&f, 0.0, y0, 1e-7, [1e-9; N], 1.0);
         let mut worst: f64 = 0.0;
         let mut next = 0.5;
-        while b.t() < 10.0 {
+        while b.time() < 10.0 {
             b.step(&f).unwrap();
-            while next <= b.t() {
-                let s = b.interpolate(next);
+            while next <= b.time() {
+                let s = b.state_at(next);
                 let (_, cos_t) = crate::math::sin_cos(next);
                 worst = worst.max((s.x - cos_t).abs()).max((s.vx - crate::math::exp(-next)).abs());
                 next += 0.5;
             }
         }
         assert!(worst < 1e-5, "error {worst}");
-        assert!(b.stats().steps.accepted < 1000, "{:?}", b.stats());
+        assert!(b.stats().accepted < 1000, "{:?}", b.stats());
     }
 }

@@ -1,4 +1,4 @@
-//! What the two error-controlled steppers share (Dormand–Prince in `adaptive.rs`, BDF in
+//! What the two error-controlled steppers share (Dormand–Prince in `dopri5.rs`, BDF in
 //! `bdf.rs`): the scaled RMS norm of their error tests and the first guess of the starting
 //! step (Hairer, Nørsett & Wanner, *Solving ODEs I*, section II.4).
 

@@ -1,13 +1,14 @@
 //! Adaptive Dormand–Prince 5(4) integrator with FSAL, a PI step-size controller and a
-//! fourth-order dense output: the fast option for sweeps and maps. The fixed-step RK4 in
-//! [`crate::rk4_step`] stays the reference.
+//! fourth-order dense output: the fast option for sweeps and maps. The fixed-step
+//! [`super::Rk4`] stays the reference.
 //!
 //! Coefficients: Dormand & Prince (1980); error weights and the continuous extension as in
 //! Hairer, Nørsett & Wanner, *Solving ODEs I*, and scipy's `RK45`.
 
+use super::step_control::{first_step_guess, rms};
+use super::{StepError, StepStats, Stepper};
 use crate::math::powf;
 use crate::state::{STATE_LEN, State};
-use crate::step_control::{first_step_guess, rms};
 
 /// Stage nodes (the model is autonomous, so they only enter the tableau check).
 #[cfg(test)]
@@ -65,18 +66,6 @@ const MAX_FACTOR: f64 = 5.0;
 const ALPHA: f64 = 0.17;
 const BETA: f64 = 0.04;
 
-/// Step counters of an adaptive integration.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-pub struct AdaptiveStats {
-    /// Accepted steps.
-    pub accepted: u64,
-    /// Rejected step attempts.
-    pub rejected: u64,
-    /// Right-hand-side evaluations.
-    pub rhs_evaluations: u64,
-}
-
 /// Dormand–Prince 5(4) stepper for `ṡ = f(s)` with per-component tolerances
 /// `atol_i + rtol · |s_i|` in an RMS norm.
 #[derive(Clone, Debug)]
@@ -95,7 +84,7 @@ pub struct Dopri5 {
     seg_h: f64,
     seg_y0: State,
     seg_k: [State; 7],
-    stats: AdaptiveStats,
+    stats: StepStats,
 }
 
 impl Dopri5 {
@@ -123,35 +112,40 @@ impl Dopri5 {
             seg_h: 0.0,
             seg_y0: y0,
             seg_k: [f0; 7],
-            stats: AdaptiveStats { rhs_evaluations: 1, ..AdaptiveStats::default() },
+            stats: StepStats { rhs_evaluations: 1, ..StepStats::default() },
         }
     }
 
-    /// Current time.
-    pub fn t(&self) -> f64 {
+    fn error_norm(&self, err: &State, y0: &State, y1: &State) -> f64 {
+        let (a, b) = (y0.to_array(), y1.to_array());
+        let scale: [f64; STATE_LEN] =
+            core::array::from_fn(|i| self.atol[i] + self.rtol * a[i].abs().max(b[i].abs()));
+        rms(&err.to_array(), &scale)
+    }
+}
+
+impl Stepper for Dopri5 {
+    fn time(&self) -> f64 {
         self.t
     }
 
-    /// Current state.
-    pub fn state(&self) -> &State {
-        &self.y
+    fn state(&self) -> State {
+        self.y
     }
 
-    /// Counters so far.
-    pub fn stats(&self) -> AdaptiveStats {
+    fn stats(&self) -> StepStats {
         self.stats
     }
 
-    /// Take one accepted step (rejecting and retrying as needed). Fails if the step size
-    /// underflows or the state stops being finite.
-    pub fn step<F: Fn(&State) -> State>(&mut self, f: &F) -> Result<(), &'static str> {
+    /// Fails if the step size underflows (the state stays finite: a non-finite trial step
+    /// is rejected).
+    fn step<F: Fn(&State) -> State>(&mut self, f: &F) -> Result<(), StepError> {
         let y0 = self.y;
         let mut h = self.h;
         let mut rejected_once = false;
         loop {
             if h.is_nan() || h <= 1e-14 * (1.0 + self.t.abs()) {
-                return Err("the adaptive step size underflowed: the problem is too stiff for \
-                            the tolerance (check k_wall, v_reg, w_reg)");
+                return Err(StepError::ErrorControlUnderflow);
             }
             let mut k = [self.f; 7];
             for i in 1..6 {
@@ -214,7 +208,7 @@ impl Dopri5 {
     }
 
     /// Dense output inside the last accepted step, `t` in `[t − h, t]` (4th order).
-    pub fn interpolate(&self, t: f64) -> State {
+    fn state_at(&self, t: f64) -> State {
         if self.seg_h == 0.0 || t >= self.t {
             return self.y;
         }
@@ -228,13 +222,6 @@ impl Dopri5 {
             }
         }
         self.seg_y0 + self.seg_h * incr
-    }
-
-    fn error_norm(&self, err: &State, y0: &State, y1: &State) -> f64 {
-        let (a, b) = (y0.to_array(), y1.to_array());
-        let scale: [f64; STATE_LEN] =
-            core::array::from_fn(|i| self.atol[i] + self.rtol * a[i].abs().max(b[i].abs()));
-        rms(&err.to_array(), &scale)
     }
 }
 
@@ -272,10 +259,10 @@ mod tests {
         let mut d = Dopri5::new(&f, 0.0, y0, 1e-8, [1e-10; STATE_LEN], 1.0);
         let mut worst: f64 = 0.0;
         let mut next = 0.05;
-        while d.t() < 10.0 {
-            d.step(&f).unwrap();
-            while next <= d.t() {
-                worst = worst.max((d.interpolate(next).x - libm_cos(next)).abs());
+        while d.time() < 10.0 {
+            d.step(&f).unwrap_or_else(|e| panic!("{e}"));
+            while next <= d.time() {
+                worst = worst.max((d.state_at(next).x - libm_cos(next)).abs());
                 next += 0.05;
             }
         }
