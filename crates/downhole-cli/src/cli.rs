@@ -105,16 +105,40 @@ pub struct RunArgs {
 #[command(after_help = PRECEDENCE)]
 pub struct SweepArgs {
     /// First axis: NAME=START:END:STEP, inclusive of both ends (inner loop of the rows).
-    #[arg(long, value_name = "NAME=START:END:STEP", allow_hyphen_values = true)]
-    pub x: String,
+    #[arg(
+        long,
+        value_name = "NAME=START:END:STEP",
+        allow_hyphen_values = true,
+        required_unless_present = "map",
+        conflicts_with = "map"
+    )]
+    pub x: Option<String>,
     /// Second axis: NAME=START:END:STEP, inclusive of both ends (outer loop of the rows).
-    #[arg(long, value_name = "NAME=START:END:STEP", allow_hyphen_values = true)]
-    pub y: String,
+    #[arg(
+        long,
+        value_name = "NAME=START:END:STEP",
+        allow_hyphen_values = true,
+        required_unless_present = "map",
+        conflicts_with = "map"
+    )]
+    pub y: Option<String>,
+    /// Instead of --x and --y: the grid of one of the app's regime maps, alpha_rpm
+    /// (inclination x rotary speed) or wob_rpm (WOB x rotary speed).
+    #[arg(long, value_name = "NAME")]
+    pub map: Option<String>,
+    /// Resolution of --map: coarse, standard (the app's default) or fine.
+    #[arg(long, value_name = "NAME")]
+    pub resolution: Option<String>,
     /// Preset, scenario file and --set values (the axes override them).
     #[command(flatten)]
     pub sources: ParamSources,
     /// Simulated duration of each cell (s); metrics are over its second half.
-    #[arg(long, value_name = "S", default_value_t = 20.0, allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = downhole_map::DEFAULT_CELL_S,
+        allow_hyphen_values = true
+    )]
     pub duration: f64,
     /// Worker threads (default: one per core).
     #[arg(long, value_name = "N", allow_hyphen_values = true)]

@@ -82,6 +82,20 @@ pub fn parse_axis(flag: &str, text: &str) -> CliResult<Axis> {
     Ok(Axis { spec, values })
 }
 
+/// The two axes of one of the app's regime maps ([`downhole_map::MapSpec`]): `--map NAME`
+/// (`alpha_rpm`, `wob_rpm`) at `--resolution` (`coarse`, `standard`, `fine`; default
+/// standard). The error names the flag, the value and what is allowed.
+pub fn map_axes(map: &str, resolution: Option<&str>) -> CliResult<(Axis, Axis)> {
+    let spec = downhole_map::MapSpec::from_names(resolution, None, Some(map))
+        .map_err(|e| CliError::Input(format!("--map/--resolution: {e}")))?;
+    let (x, y) = spec.grid();
+    let axis = |a: downhole_map::Axis| -> CliResult<Axis> {
+        let spec = lookup(a.name, "--map")?;
+        Ok(Axis { spec, values: a.values })
+    };
+    Ok((axis(x)?, axis(y)?))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,7 +11,7 @@
 
 use crate::cli::{IntegratorChoice, SweepArgs};
 use crate::error::{CliError, CliResult};
-use crate::grid::{Axis, parse_axis};
+use crate::grid::{Axis, map_axes, parse_axis};
 use crate::integrator_opt::choose;
 use crate::map_png::{self, CellState};
 use crate::output::{AtomicCsv, AtomicFile, check_dest, check_dest_of};
@@ -112,8 +112,18 @@ fn progress(n: usize) -> ProgressBar {
 
 /// Execute `downhole sweep`.
 pub fn execute(args: &SweepArgs) -> CliResult<()> {
-    let x = parse_axis("--x", &args.x)?;
-    let y = parse_axis("--y", &args.y)?;
+    let (x, y) = match (&args.map, &args.x, &args.y) {
+        (Some(map), _, _) => map_axes(map, args.resolution.as_deref())?,
+        (None, _, _) if args.resolution.is_some() => {
+            return Err(CliError::Input(
+                "--resolution is only used with --map (the grid of --x and --y has its own steps)"
+                    .into(),
+            ));
+        }
+        (None, Some(x), Some(y)) => (parse_axis("--x", x)?, parse_axis("--y", y)?),
+        // clap requires both axes when --map is absent.
+        _ => return Err(CliError::Input("give --x and --y, or --map".into())),
+    };
     if x.spec.name == y.spec.name {
         return Err(CliError::Input(format!(
             "--x and --y both sweep parameter '{}'; choose two different parameters",

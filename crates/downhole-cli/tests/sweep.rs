@@ -97,3 +97,29 @@ fn diverged_cells_are_marked() {
     assert_eq!(rows[1][9], "diverged");
     assert_eq!(rows[1][10], "diverged");
 }
+
+#[test]
+fn the_apps_map_grids_by_name() {
+    // `--map` gives the app's regime-map grid: the same cells as its map window.
+    let dir = tempfile::tempdir().unwrap();
+    let args = ["sweep", "--map", "wob_rpm", "--resolution", "coarse", "--duration", "0.2"];
+    let o =
+        downhole(dir.path(), &[&args[..], &["--set", "alpha_deg=0", "--out", "m.csv"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (header, rows) = read_csv(&dir.path().join("m.csv"));
+    assert_eq!((header[0].as_str(), header[1].as_str()), ("wob_kn", "rpm"));
+    assert_eq!(rows.len(), 6 * 9, "coarse WOB x rpm: 0..200 kN by 40, 0..160 rpm by 20");
+    assert_eq!((rows[5][0].as_str(), rows[5][1].as_str()), ("200", "0"));
+    assert_eq!((rows[53][0].as_str(), rows[53][1].as_str()), ("200", "160"));
+    for (bad, want) in [
+        (&["--map", "depth_rpm"][..], "'depth_rpm' is not one of alpha_rpm, wob_rpm"),
+        (&["--map", "alpha_rpm", "--resolution", "huge"][..], "'huge' is not one of coarse"),
+        (&["--map", "alpha_rpm", "--x", "rpm=0:1:1"][..], "cannot be used with"),
+        (&["--resolution", "fine", "--x", "rpm=0:1:1", "--y", "wob_kn=0:1:1"][..], "--map"),
+    ] {
+        let o = downhole(dir.path(), &[&["sweep"][..], bad, &["--out", "bad.csv"]].concat());
+        assert_eq!(o.status.code(), Some(2), "{bad:?}");
+        assert!(stderr(&o).contains(want), "{bad:?}: {}", stderr(&o));
+    }
+    assert!(!dir.path().join("bad.csv").exists());
+}

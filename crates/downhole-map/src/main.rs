@@ -1,5 +1,6 @@
-//! The regime map's Web Worker (wasm32): posts [`READY`], then answers every
-//! [`CellJob`] message with its [`CellReply`] text. See the library for the protocol.
+//! The regime map's Web Worker (wasm32): posts [`downhole_map::READY`], then answers every
+//! [`downhole_map::CellJob`] message with its [`downhole_map::CellReply`] text. See the library for
+//! the protocol.
 
 #[cfg(target_arch = "wasm32")]
 fn main() {

@@ -50,7 +50,7 @@
 //!   native and WebAssembly trajectories are bit-identical. Without it (and with `std`) the
 //!   platform's float functions are used.
 //! - `serde`: serialisation of parameters and metrics.
-//! - `bdf` (default): the stiff BDF integrator, [`Integrator::Bdf`] (`Bdf`).
+//! - `bdf` (default): the stiff BDF integrator, `Integrator::Bdf` (`Bdf`).
 //!
 //! The crate is `no_std` (with `alloc`) without `std`; stepping never allocates.
 
