@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Command 2: every check and test of the project, failing fast with a clear message.
 #   install-deps, cargo fmt, clippy (host and wasm32), cargo test (unit, integration, property,
-#   kittest snapshots), the no_std build for x86_64-unknown-none, native vs wasm, the cargo-fuzz
+#   kittest snapshots), cargo doc with warnings as errors (broken intra-doc links fail), the no_std build for x86_64-unknown-none, native vs wasm, the cargo-fuzz
 #   targets, trunk build --release, and the headless-Chromium end-to-end tests in tests/e2e.
 # Prints a header and the elapsed seconds for every section and a summary at the end.
 # Usage: bash scripts/check.sh
@@ -95,6 +95,7 @@ section "cargo fmt --check"                    cargo fmt --all --check
 section "clippy (host, all targets)"           cargo clippy --workspace --all-targets -- -D warnings
 section "clippy (app, map worker, wasm bench; wasm32)" cargo clippy -p downhole-app -p downhole-map -p downhole-wasm-bench --target wasm32-unknown-unknown -- -D warnings
 section "cargo test (workspace)"               cargo test --workspace
+section "cargo doc (warnings are errors)"       env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
 section "no_std build (x86_64-unknown-none)"   cargo build -p downhole-model -p downhole-map --lib --no-default-features --features downhole-model/libm,downhole-model/bdf --target x86_64-unknown-none
 section "native vs wasm (bit-identical, speed)" native_vs_wasm
 section "fuzz targets (libFuzzer)"             fuzz

@@ -100,27 +100,19 @@ pub struct RunArgs {
     pub rtol: Option<String>,
 }
 
+/// The value name of a sweep axis.
+const AXIS: &str = "NAME=START:END:STEP";
+
 /// Arguments of `downhole sweep`.
 #[derive(Debug, Args)]
 #[command(after_help = PRECEDENCE)]
+#[command(group(clap::ArgGroup::new("axes").args(["x", "y"]).multiple(true).conflicts_with("map")))]
 pub struct SweepArgs {
     /// First axis: NAME=START:END:STEP, inclusive of both ends (inner loop of the rows).
-    #[arg(
-        long,
-        value_name = "NAME=START:END:STEP",
-        allow_hyphen_values = true,
-        required_unless_present = "map",
-        conflicts_with = "map"
-    )]
+    #[arg(long, value_name = AXIS, allow_hyphen_values = true, required_unless_present = "map")]
     pub x: Option<String>,
     /// Second axis: NAME=START:END:STEP, inclusive of both ends (outer loop of the rows).
-    #[arg(
-        long,
-        value_name = "NAME=START:END:STEP",
-        allow_hyphen_values = true,
-        required_unless_present = "map",
-        conflicts_with = "map"
-    )]
+    #[arg(long, value_name = AXIS, allow_hyphen_values = true, required_unless_present = "map")]
     pub y: Option<String>,
     /// Instead of --x and --y: the grid of one of the app's regime maps, alpha_rpm
     /// (inclination x rotary speed) or wob_rpm (WOB x rotary speed).

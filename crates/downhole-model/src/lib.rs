@@ -88,8 +88,8 @@ pub use dynamics::{Model, Sample, TRACE_COLUMNS};
 pub use error::RunError;
 pub use fluid::FluidLaw;
 pub use integrate::{
-    ADAPTIVE_MAX_STEP_S, AnyStepper, Dopri5, Integrator, Rk4, StepError, StepStats, Stepper,
-    adaptive_atol,
+    ADAPTIVE_MAX_STEP_S, AnyStepper, Dopri5, ErrorControl, Integrator, Rk4, StepError, StepStats,
+    Stepper, adaptive_atol,
 };
 #[cfg(feature = "bdf")]
 pub use integrate::{BDF_MAX_STEP_S, Bdf};

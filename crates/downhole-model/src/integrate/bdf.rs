@@ -16,7 +16,7 @@
 // Dense 9×9 linear algebra reads best with index loops.
 #![allow(clippy::needless_range_loop)]
 
-use super::step_control::{FirstStepGuess, first_step_guess, rms};
+use super::step_control::{ErrorControl, FirstStepGuess, first_step_guess, rms};
 use super::{StepError, StepStats, Stepper};
 use crate::math::{powf, sqrt};
 use crate::state::{STATE_LEN, State};
@@ -64,8 +64,7 @@ const ERROR_CONST: [f64; MAX_ORDER + 2] = {
 type Vector = [f64; N];
 type Matrix = [[f64; N]; N];
 
-/// BDF stepper for `ṡ = f(s)` with per-component tolerances `atol_i + rtol · |s_i|` in an RMS
-/// norm.
+/// BDF stepper for `ṡ = f(s)` under an [`ErrorControl`].
 #[derive(Clone, Debug)]
 pub struct Bdf {
     rtol: f64,
@@ -85,16 +84,9 @@ pub struct Bdf {
 }
 
 impl Bdf {
-    /// Start at `(t0, y0)`. `atol` is the absolute tolerance of each state component,
-    /// `h_max` the largest step allowed (s).
-    pub fn new<F: Fn(&State) -> State>(
-        f: &F,
-        t0: f64,
-        y0: State,
-        rtol: f64,
-        atol: [f64; STATE_LEN],
-        h_max: f64,
-    ) -> Self {
+    /// Start at `(t0, y0)` under the error control `ec`.
+    pub fn new<F: Fn(&State) -> State>(f: &F, t0: f64, y0: State, ec: &ErrorControl) -> Self {
+        let ErrorControl { rtol, atol, h_max } = *ec;
         let y = y0.to_array();
         let f0 = f(&y0).to_array();
         let h_abs = initial_step(f, &y, &f0, rtol, &atol).min(h_max);
@@ -599,7 +591,8 @@ mod tests {
             }
         };
         let y0 = State { x: 2.0, vx: 1.0, ..State::default() };
-        let mut b = Bdf::new(&f, 0.0, y0, 1e-7, [1e-9; N], 1.0);
+        let mut b =
+            Bdf::new(&f, 0.0, y0, &ErrorControl { rtol: 1e-7, atol: [1e-9; N], h_max: 1.0 });
         let mut worst: f64 = 0.0;
         let mut next = 0.5;
         while b.time() < 10.0 {

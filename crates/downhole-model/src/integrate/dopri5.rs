@@ -5,7 +5,7 @@
 //! Coefficients: Dormand & Prince (1980); error weights and the continuous extension as in
 //! Hairer, Nørsett & Wanner, *Solving ODEs I*, and scipy's `RK45`.
 
-use super::step_control::{first_step_guess, rms};
+use super::step_control::{ErrorControl, first_step_guess, rms};
 use super::{StepError, StepStats, Stepper};
 use crate::math::powf;
 use crate::state::{STATE_LEN, State};
@@ -66,8 +66,7 @@ const MAX_FACTOR: f64 = 5.0;
 const ALPHA: f64 = 0.17;
 const BETA: f64 = 0.04;
 
-/// Dormand–Prince 5(4) stepper for `ṡ = f(s)` with per-component tolerances
-/// `atol_i + rtol · |s_i|` in an RMS norm.
+/// Dormand–Prince 5(4) stepper for `ṡ = f(s)` under an [`ErrorControl`].
 #[derive(Clone, Debug)]
 pub struct Dopri5 {
     rtol: f64,
@@ -88,16 +87,9 @@ pub struct Dopri5 {
 }
 
 impl Dopri5 {
-    /// Start at `(t0, y0)`. `atol` is the absolute tolerance of each state component,
-    /// `h_max` the largest step allowed (s).
-    pub fn new<F: Fn(&State) -> State>(
-        f: &F,
-        t0: f64,
-        y0: State,
-        rtol: f64,
-        atol: [f64; STATE_LEN],
-        h_max: f64,
-    ) -> Self {
+    /// Start at `(t0, y0)` under the error control `ec`.
+    pub fn new<F: Fn(&State) -> State>(f: &F, t0: f64, y0: State, ec: &ErrorControl) -> Self {
+        let ErrorControl { rtol, atol, h_max } = *ec;
         let f0 = f(&y0);
         Self {
             rtol,
@@ -256,7 +248,12 @@ mod tests {
         // x'' = −x as (x, vx); exact x = cos t.
         let f = |s: &State| State { x: s.vx, vx: -s.x, ..State::default() };
         let y0 = State { x: 1.0, ..State::default() };
-        let mut d = Dopri5::new(&f, 0.0, y0, 1e-8, [1e-10; STATE_LEN], 1.0);
+        let mut d = Dopri5::new(
+            &f,
+            0.0,
+            y0,
+            &ErrorControl { rtol: 1e-8, atol: [1e-10; STATE_LEN], h_max: 1.0 },
+        );
         let mut worst: f64 = 0.0;
         let mut next = 0.05;
         while d.time() < 10.0 {

@@ -22,6 +22,7 @@ use core::fmt;
 pub use bdf::Bdf;
 pub use dopri5::Dopri5;
 pub use rk4::Rk4;
+pub use step_control::ErrorControl;
 
 use crate::dynamics::Model;
 use crate::state::{STATE_LEN, State};
@@ -205,17 +206,22 @@ impl AnyStepper {
     /// error-controlled ones with the tolerances of [`adaptive_atol`] and their step caps.
     pub fn start(integrator: Integrator, model: &Model, t0: f64, y0: State) -> Self {
         let f = |s: &State| model.rhs(s);
-        let clearance = model.derived.clearance;
+        let control = |rtol: f64, h_max: f64| ErrorControl {
+            rtol,
+            atol: adaptive_atol(rtol, model.derived.clearance),
+            h_max,
+        };
         match integrator {
             Integrator::Rk4 => Self::Rk4(Rk4::new(t0, y0, model.params.dt)),
-            Integrator::Adaptive { rtol } => {
-                let atol = adaptive_atol(rtol, clearance);
-                Self::Adaptive(Box::new(Dopri5::new(&f, t0, y0, rtol, atol, ADAPTIVE_MAX_STEP_S)))
-            }
+            Integrator::Adaptive { rtol } => Self::Adaptive(Box::new(Dopri5::new(
+                &f,
+                t0,
+                y0,
+                &control(rtol, ADAPTIVE_MAX_STEP_S),
+            ))),
             #[cfg(feature = "bdf")]
             Integrator::Bdf { rtol } => {
-                let atol = adaptive_atol(rtol, clearance);
-                Self::Bdf(Box::new(Bdf::new(&f, t0, y0, rtol, atol, BDF_MAX_STEP_S)))
+                Self::Bdf(Box::new(Bdf::new(&f, t0, y0, &control(rtol, BDF_MAX_STEP_S))))
             }
         }
     }

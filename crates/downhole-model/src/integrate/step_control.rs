@@ -5,6 +5,18 @@
 use crate::math::sqrt;
 use crate::state::STATE_LEN;
 
+/// The error control of Dormand–Prince and BDF: component `i` of a step's error must stay
+/// below `atol[i] + rtol · |y_i|` in an RMS norm, and no step may be longer than `h_max`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ErrorControl {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance of each state component.
+    pub atol: [f64; STATE_LEN],
+    /// Largest step allowed (s).
+    pub h_max: f64,
+}
+
 /// The RMS of `x[i] / scale[i]`: the norm of every error test (1 means at the tolerance).
 pub(crate) fn rms(x: &[f64; STATE_LEN], scale: &[f64; STATE_LEN]) -> f64 {
     let sum: f64 = x.iter().zip(scale).map(|(v, s)| (v / s) * (v / s)).sum();
