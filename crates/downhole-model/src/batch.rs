@@ -79,12 +79,25 @@ pub struct BatchRun {
 }
 
 impl BatchRun {
-    /// Validate everything and set up the run (nothing is integrated yet).
+    /// Validate everything and set up the run from rest, the default initial state (nothing
+    /// is integrated yet).
     pub fn new(
         params: &Params,
         duration_s: f64,
         every: u64,
         integrator: Integrator,
+    ) -> Result<Self, RunError> {
+        Self::with_start(params, duration_s, every, integrator, State::default())
+    }
+
+    /// [`BatchRun::new`] from the initial state `start` (for example
+    /// [`crate::SteadyDrilling::state`]).
+    pub fn with_start(
+        params: &Params,
+        duration_s: f64,
+        every: u64,
+        integrator: Integrator,
+        start: State,
     ) -> Result<Self, RunError> {
         if !(duration_s.is_finite() && duration_s > 0.0 && duration_s <= 1e6) {
             return Err(RunError::BadOptions("duration must be a number of seconds in (0, 1e6]"));
@@ -94,7 +107,10 @@ impl BatchRun {
                 "the output interval `every` must be at least 1 step",
             ));
         }
-        let sim = Simulation::with_integrator(*params, integrator, State::default())?;
+        if !start.is_finite() {
+            return Err(RunError::BadOptions("the initial state must be finite"));
+        }
+        let sim = Simulation::with_integrator(*params, integrator, start)?;
         let dt = params.dt;
         let steps = (round(duration_s / dt) as u64).max(1);
         let half = steps / 2;

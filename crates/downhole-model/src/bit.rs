@@ -26,6 +26,16 @@ impl BitLaw {
             * tanh_sat(w / self.w_reg)
     }
 
+    /// Slope of the friction coefficient, dμ_b/dω (s/rad): negative on the velocity-weakening
+    /// branch, which is the negative damping of the linearised chain (MODEL.md section 7).
+    pub fn coefficient_slope(&self, w: f64) -> f64 {
+        let decay = exp_neg(-self.gamma_b * w.abs());
+        let stribeck = self.mu_cb + (self.mu_sb - self.mu_cb) * decay;
+        let d_stribeck = -self.gamma_b * (self.mu_sb - self.mu_cb) * decay * w.signum();
+        let t = tanh_sat(w / self.w_reg);
+        d_stribeck * t + stribeck * (1.0 - t * t) / self.w_reg
+    }
+
     /// Torque resisting the bit's rotation, T_bit = WOB · r_b · μ_b(φ̇) (N·m).
     #[inline]
     pub fn torque(&self, phi_dot: f64) -> f64 {

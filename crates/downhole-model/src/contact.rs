@@ -51,6 +51,15 @@ impl WallLaw {
         stribeck * tanh_sat(v / self.v_reg)
     }
 
+    /// Slope of the friction coefficient, dμ/dv (s/m): negative on the Stribeck branch.
+    pub fn friction_slope(&self, v: f64) -> f64 {
+        let decay = exp_neg(-v.abs() / self.v_stribeck);
+        let stribeck = self.mu_k + (self.mu_s - self.mu_k) * decay;
+        let d_stribeck = -(self.mu_s - self.mu_k) / self.v_stribeck * decay * v.signum();
+        let t = tanh_sat(v / self.v_reg);
+        d_stribeck * t + stribeck * (1.0 - t * t) / self.v_reg
+    }
+
     /// Evaluate the contact at centre position `pos`, centre velocity `vel` and spin rate
     /// `phi_dot`.
     #[inline]

@@ -70,10 +70,12 @@ mod math;
 mod metrics;
 mod params;
 mod phase;
+mod poly;
 mod presets;
 mod record;
 mod simulation;
 mod state;
+mod steady_drilling;
 mod step_limit;
 mod sweep;
 mod top_drive;
@@ -103,13 +105,17 @@ pub use phase::{
     IMPACT_FORCE_RATIO, IMPACT_HOLD_S, IMPACT_MIN_FLIGHT_S, MotionPhase, PhaseTracker,
     SLIP_BACK_MIN_SPEED,
 };
+pub use poly::Complex;
 pub use presets::{PRESETS, Preset, preset};
 pub use record::{Recorder, WEAR_SECTORS, WallWear, health_check};
 pub use simulation::Simulation;
 pub use state::{STATE_LEN, State};
+pub use steady_drilling::{
+    CriticalSpeed, DrillingStability, Start, SteadyDrilling, critical_speed, drilling_stability,
+};
 pub use step_limit::{MAX_RATE_TIMES_DT, StepLimit, step_limit};
 pub use sweep::{inclusive_count, inclusive_values};
-pub use top_drive::TopDrive;
+pub use top_drive::{DriveTuning, PIPE_INERTIA, STICK_SLIP_FREQUENCY, TopDrive};
 
 /// Wrap an angle in degrees into (−180°, 180°].
 pub fn wrap_deg(a: f64) -> f64 {

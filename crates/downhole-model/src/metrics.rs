@@ -5,7 +5,7 @@
 //! length, and [`MetricsWindow::metrics`] summarises the samples currently held.
 
 use crate::dynamics::Sample;
-use crate::math::{floor, wrap_deg};
+use crate::math::{floor, sqrt, wrap_deg};
 use alloc::vec::Vec;
 use core::f64::consts::PI;
 use core::fmt;
@@ -21,6 +21,10 @@ struct WindowSample {
     beta_deg: f32,
     in_contact: bool,
     rolling: bool,
+    /// Position of the centre (m; f32 resolves far below a micrometre at these sizes).
+    x: f32,
+    y: f32,
+    phi: f64,
     phi_dot: f64,
     abs_wall_torque: f64,
     psi_unwrapped: f64,
@@ -35,6 +39,8 @@ pub struct MetricsWindow {
     len: usize,
     last_psi: Option<f64>,
     psi_unwrapped: f64,
+    clearance: f64,
+    set_speed: f64,
 }
 
 /// The section-5 metrics over a window.
@@ -45,8 +51,12 @@ pub struct Metrics {
     pub samples: usize,
     /// Share of samples with F_n > 0.
     pub contact_fraction: f64,
-    /// Share of contact samples with |v_slip| < 5 mm/s (0 when there is no contact).
+    /// Share of contact samples with |v_slip| < 5 mm/s (0 when there is no contact). A
+    /// collar that does not turn (bit stuck) has no slip either, so it counts here.
     pub roll_fraction: f64,
+    /// Share of contact samples rolling without slip *while the collar turns* (φ̇ at least
+    /// [`BIT_STICK_THRESHOLD`]): real rolling, not standing still with a stuck bit.
+    pub turning_roll_fraction: f64,
     /// 98th minus 2nd percentile of β over contact samples (°; 0 without contact).
     pub fan_span_deg: f64,
     /// Median of β over contact samples (°; 0 without contact).
@@ -69,6 +79,18 @@ pub struct Metrics {
     pub max_phi_dot: f64,
     /// Mean |wall friction torque| (N·m).
     pub mean_abs_wall_torque: f64,
+    /// Mean distance of the centre from its own mean position, over the radial clearance
+    /// (0: the centre stays put, even when it sags off the hole axis; about 0.5: an orbit of
+    /// half the clearance).
+    pub orbit_mean: f64,
+    /// Net spin revolutions of the collar in the window (φ change / 2π).
+    pub spin_revs: f64,
+    /// Whirl revolutions per spin revolution, `whirl_revs / |spin_revs|`: + with the spin
+    /// (1 for a synchronous forward whirl, about −R/δ for rolling backward whirl); 0 when the
+    /// collar does not turn.
+    pub whirl_ratio: f64,
+    /// The top drive's speed set point Ω when the window was summarised (rad/s).
+    pub set_speed: f64,
 }
 
 impl MetricsWindow {
@@ -82,7 +104,17 @@ impl MetricsWindow {
             len: 0,
             last_psi: None,
             psi_unwrapped: 0.0,
+            clearance: 1.0,
+            set_speed: 0.0,
         }
+    }
+
+    /// The radial clearance δ that [`Metrics::orbit_mean`] is measured in and the top drive's
+    /// set point Ω reported in [`Metrics::set_speed`] (the [`crate::Recorder`] sets both from
+    /// its model).
+    pub fn set_scales(&mut self, clearance: f64, set_speed: f64) {
+        self.clearance = clearance;
+        self.set_speed = set_speed;
     }
 
     /// Capacity in samples.
@@ -125,6 +157,9 @@ impl MetricsWindow {
             beta_deg: s.beta.to_degrees() as f32,
             in_contact,
             rolling: in_contact && s.slip_velocity.abs() < ROLL_SLIP_THRESHOLD,
+            x: s.state.x as f32,
+            y: s.state.y as f32,
+            phi: s.state.phi,
             phi_dot: s.state.phi_dot,
             abs_wall_torque: s.wall_torque.abs(),
             psi_unwrapped: self.psi_unwrapped,
@@ -150,18 +185,25 @@ impl MetricsWindow {
         let n = self.len as f64;
         let mut contact = 0usize;
         let mut rolling = 0usize;
+        let mut turning_rolling = 0usize;
         let mut stick = 0usize;
         let mut sum_w = 0.0;
         let mut min_w = f64::INFINITY;
         let mut max_w = f64::NEG_INFINITY;
         let mut sum_wall = 0.0;
+        let (mut sum_x, mut sum_y) = (0.0, 0.0);
         let mut betas: Vec<f32> = Vec::with_capacity(self.len);
         for w in self.iter() {
+            sum_x += f64::from(w.x);
+            sum_y += f64::from(w.y);
             if w.in_contact {
                 contact += 1;
                 betas.push(w.beta_deg);
                 if w.rolling {
                     rolling += 1;
+                    if w.phi_dot >= BIT_STICK_THRESHOLD {
+                        turning_rolling += 1;
+                    }
                 }
             }
             if w.phi_dot < BIT_STICK_THRESHOLD {
@@ -173,9 +215,17 @@ impl MetricsWindow {
             sum_wall += w.abs_wall_torque;
         }
         let mean_w = sum_w / n;
-        let first = self.buf[self.head].psi_unwrapped;
-        let last = self.buf[(self.head + self.len - 1) % self.capacity].psi_unwrapped;
+        let (first, last) =
+            (&self.buf[self.head], &self.buf[(self.head + self.len - 1) % self.capacity]);
         let spin_sign = if mean_w < 0.0 { -1.0 } else { 1.0 };
+        let whirl_revs = spin_sign * (last.psi_unwrapped - first.psi_unwrapped) / (2.0 * PI);
+        let spin_revs = (last.phi - first.phi) / (2.0 * PI);
+        let (mx, my) = (sum_x / n, sum_y / n);
+        let distance = |w: &WindowSample| {
+            let (dx, dy) = (f64::from(w.x) - mx, f64::from(w.y) - my);
+            sqrt(dx * dx + dy * dy)
+        };
+        let orbit = self.iter().map(distance).sum::<f64>() / n;
         let (fan_low_deg, fan_high_deg, fan_center_deg) = if betas.is_empty() {
             (0.0, 0.0, 0.0)
         } else {
@@ -188,17 +238,26 @@ impl MetricsWindow {
             samples: self.len,
             contact_fraction: contact as f64 / n,
             roll_fraction: if contact > 0 { rolling as f64 / contact as f64 } else { 0.0 },
+            turning_roll_fraction: if contact > 0 {
+                turning_rolling as f64 / contact as f64
+            } else {
+                0.0
+            },
             fan_span_deg: fan_high_deg - fan_low_deg,
             fan_center_deg,
             fan_low_deg,
             fan_high_deg,
-            whirl_revs: spin_sign * (last - first) / (2.0 * PI),
+            whirl_revs,
             bit_stick_fraction: stick as f64 / n,
             ssi: if mean_w > 1e-9 { (max_w - min_w) / (2.0 * mean_w) } else { 0.0 },
             mean_phi_dot: mean_w,
             min_phi_dot: min_w,
             max_phi_dot: max_w,
             mean_abs_wall_torque: sum_wall / n,
+            orbit_mean: orbit / self.clearance,
+            spin_revs,
+            whirl_ratio: if spin_revs.abs() > 1e-9 { whirl_revs / spin_revs.abs() } else { 0.0 },
+            set_speed: self.set_speed,
         }
     }
 }

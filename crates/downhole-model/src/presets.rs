@@ -78,6 +78,40 @@ pub static PRESETS: &[Preset] = &[
         ],
     },
     Preset {
+        id: "backward_whirl",
+        title: "Backward whirl",
+        description: "Vertical well, 250 rpm, light WOB, an unbalanced collar in a stiff (rock) \
+                      wall and light lateral damping: the collar rolls round the hole against \
+                      the rotation, about three times per turn, pressed hard into the wall. \
+                      The set of docs/MODEL-NOTES.md (wall friction 0.5 / 0.45, in the field's \
+                      range; the unbalance and damping are the least extreme that whirl).",
+        overrides: &[
+            ("alpha_deg", 0.0),
+            ("rpm", 250.0),
+            ("wob_kn", 50.0),
+            ("ecc", 0.016),
+            ("zeta_lat", 0.01),
+            ("mu_s", 0.5),
+            ("mu_k", 0.45),
+            ("k_wall", 1e8),
+            ("dt", 2e-5),
+        ],
+    },
+    Preset {
+        id: "soft_torque",
+        title: "Soft-torque top drive",
+        description: "The horizontal case with the top drive tuned as a soft-torque system \
+                      (kp = the pipe's impedance, ki cancelling the drive's inertia at the \
+                      stick-slip frequency): at the same WOB and speed the bit no longer sticks.",
+        overrides: &[
+            ("alpha_deg", 90.0),
+            ("rpm", 60.0),
+            ("wob_kn", 100.0),
+            ("kp", 297.8),
+            ("ki", 1181.6),
+        ],
+    },
+    Preset {
         id: "near_buckling",
         title: "High WOB near buckling",
         description: "WOB close to the span's Euler load: the lateral stiffness collapses and \

@@ -64,11 +64,18 @@ impl WallWear {
     }
 }
 
+/// A metrics window measuring orbits in `model`'s clearance and reporting its set point.
+fn window_for(model: &Model, capacity: usize) -> MetricsWindow {
+    let mut w = MetricsWindow::new(capacity);
+    w.set_scales(model.derived.clearance, model.derived.omega);
+    w
+}
+
 /// Observables → health check → motion phase → metrics window → wall wear, for every sample
 /// a run keeps.
 #[derive(Clone, Debug)]
 pub struct Recorder {
-    clearance: f64,
+    model: Model,
     tracker: PhaseTracker,
     window: MetricsWindow,
     phase: MotionPhase,
@@ -83,9 +90,9 @@ impl Recorder {
     /// A recorder for `model` whose metrics window holds `window_capacity` samples.
     pub fn new(model: &Model, window_capacity: usize) -> Self {
         Self {
-            clearance: model.derived.clearance,
+            model: *model,
             tracker: PhaseTracker::new(model.derived.gravity_load),
-            window: MetricsWindow::new(window_capacity),
+            window: window_for(model, window_capacity),
             phase: MotionPhase::OffWall,
             phase_counts: [0; 5],
             max_penetration: f64::NEG_INFINITY,
@@ -117,22 +124,23 @@ impl Recorder {
         }
         self.last_t = Some(s.t);
         self.max_penetration = self.max_penetration.max(s.penetration);
-        check_penetration(s, self.clearance)?;
+        check_penetration(s, self.model.derived.clearance)?;
         Ok(self.phase)
     }
 
-    /// Follow a live parameter change: the clearance of the health check and the phase
-    /// tracker's reference load.
+    /// Follow a live parameter change: the clearance of the health check and the orbit, the
+    /// phase tracker's reference load and the set point the metrics report.
     pub fn set_model(&mut self, model: &Model) {
-        self.clearance = model.derived.clearance;
+        self.model = *model;
         self.tracker.set_reference_load(model.derived.gravity_load);
+        self.window.set_scales(model.derived.clearance, model.derived.omega);
     }
 
     /// A new, empty metrics window of `capacity` samples (after a change of the sampling
     /// interval, so that it still spans the same time).
     pub fn resize_window(&mut self, capacity: usize) {
         if capacity != self.window.capacity() {
-            self.window = MetricsWindow::new(capacity);
+            self.window = window_for(&self.model, capacity);
         }
     }
 

@@ -1,0 +1,156 @@
+//! Small dense linear algebra for the linear stability of steady drilling: the characteristic
+//! polynomial of a matrix of order at most 4, the Routh–Hurwitz test and the roots.
+
+use crate::math::sqrt;
+
+/// Largest matrix order handled.
+pub(crate) const MAX_N: usize = 4;
+
+/// A complex number (re, im).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Complex {
+    /// Real part.
+    pub re: f64,
+    /// Imaginary part.
+    pub im: f64,
+}
+
+impl Complex {
+    fn add(self, o: Self) -> Self {
+        Self { re: self.re + o.re, im: self.im + o.im }
+    }
+    fn sub(self, o: Self) -> Self {
+        Self { re: self.re - o.re, im: self.im - o.im }
+    }
+    fn mul(self, o: Self) -> Self {
+        Self { re: self.re * o.re - self.im * o.im, im: self.re * o.im + self.im * o.re }
+    }
+    fn div(self, o: Self) -> Self {
+        let d = o.re * o.re + o.im * o.im;
+        Self {
+            re: (self.re * o.re + self.im * o.im) / d,
+            im: (self.im * o.re - self.re * o.im) / d,
+        }
+    }
+    /// |z|.
+    pub fn abs(self) -> f64 {
+        sqrt(self.re * self.re + self.im * self.im)
+    }
+}
+
+/// The monic characteristic polynomial `det(sI − A) = s^n + c[1] s^(n−1) + … + c[n]` of the
+/// leading `n × n` block of `a` (Faddeev–LeVerrier; `c[0] = 1`).
+pub(crate) fn characteristic(a: &[[f64; MAX_N]; MAX_N], n: usize) -> [f64; MAX_N + 1] {
+    let mut c = [0.0; MAX_N + 1];
+    c[0] = 1.0;
+    let mut m = [[0.0; MAX_N]; MAX_N]; // M_0 = 0
+    for k in 1..=n {
+        // M_k = A M_{k−1} + c_{k−1} I; c_k = −tr(A M_k) / k.
+        let mut next = [[0.0; MAX_N]; MAX_N];
+        for i in 0..n {
+            for j in 0..n {
+                let mut s = 0.0;
+                for (l, row) in m.iter().enumerate().take(n) {
+                    s += a[i][l] * row[j];
+                }
+                next[i][j] = s + if i == j { c[k - 1] } else { 0.0 };
+            }
+        }
+        let mut trace = 0.0;
+        for i in 0..n {
+            for (l, row) in next.iter().enumerate().take(n) {
+                trace += a[i][l] * row[i];
+            }
+        }
+        c[k] = -trace / k as f64;
+        m = next;
+    }
+    c
+}
+
+/// Routh–Hurwitz: every root of the monic polynomial `c` of degree `n` (2 to 4) has a
+/// negative real part.
+pub(crate) fn hurwitz_stable(c: &[f64; MAX_N + 1], n: usize) -> bool {
+    let a = |i: usize| if i <= n { c[i] } else { 0.0 };
+    if (1..=n).any(|i| a(i) <= 0.0) {
+        return false;
+    }
+    match n {
+        2 => true,
+        3 => a(1) * a(2) > a(3),
+        _ => {
+            let d2 = a(1) * a(2) - a(3);
+            d2 > 0.0 && a(3) * d2 > a(1) * a(1) * a(4)
+        }
+    }
+}
+
+/// The `n` roots of the monic polynomial `c` (Durand–Kerner).
+pub(crate) fn roots(c: &[f64; MAX_N + 1], n: usize) -> [Complex; MAX_N] {
+    let eval = |z: Complex| {
+        let mut p = Complex { re: 1.0, im: 0.0 };
+        for &ck in &c[1..=n] {
+            p = p.mul(z).add(Complex { re: ck, im: 0.0 });
+        }
+        p
+    };
+    // Start on a circle of the size of the roots (Cauchy's bound), off the real axis.
+    let bound = 1.0 + c[1..=n].iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let seed = Complex { re: 0.4, im: 0.9 };
+    let mut z = [Complex::default(); MAX_N];
+    let mut w = Complex { re: bound, im: 0.0 };
+    for zk in z.iter_mut().take(n) {
+        w = w.mul(seed);
+        *zk = w;
+    }
+    for _ in 0..2000 {
+        let mut moved: f64 = 0.0;
+        for i in 0..n {
+            let mut den = Complex { re: 1.0, im: 0.0 };
+            for j in 0..n {
+                if j != i {
+                    den = den.mul(z[i].sub(z[j]));
+                }
+            }
+            let step = eval(z[i]).div(den);
+            if step.re.is_finite() && step.im.is_finite() {
+                z[i] = z[i].sub(step);
+                moved = moved.max(step.abs() / z[i].abs().max(1e-300));
+            }
+        }
+        if moved < 1e-15 {
+            break;
+        }
+    }
+    z
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn characteristic_polynomial_roots_and_hurwitz_of_known_matrices() {
+        // Companion-like block with eigenvalues −1, −2, −3, −4: (s+1)(s+2)(s+3)(s+4).
+        let mut a = [[0.0; MAX_N]; MAX_N];
+        for (i, v) in [-1.0, -2.0, -3.0, -4.0].into_iter().enumerate() {
+            a[i][i] = v;
+        }
+        a[0][1] = 5.0; // upper triangular: same eigenvalues
+        let c = characteristic(&a, 4);
+        assert_eq!(c, [1.0, 10.0, 35.0, 50.0, 24.0]);
+        assert!(hurwitz_stable(&c, 4));
+        let mut r: Vec<f64> = roots(&c, 4).iter().map(|z| z.re).collect();
+        r.sort_by(f64::total_cmp);
+        for (got, want) in r.iter().zip([-4.0, -3.0, -2.0, -1.0]) {
+            assert!((got - want).abs() < 1e-9, "{r:?}");
+        }
+        // A lightly unstable pair: s² − 0.1 s + 4 (roots 0.05 ± 2i) times (s + 1).
+        let c3 = [1.0, 0.9, 3.9, 4.0, 0.0];
+        assert!(!hurwitz_stable(&c3, 3));
+        let max_re = roots(&c3, 3).iter().take(3).map(|z| z.re).fold(f64::MIN, f64::max);
+        assert!((max_re - 0.05).abs() < 1e-9, "{max_re}");
+        let stable3 = [1.0, 1.1, 4.1, 4.0, 0.0]; // (s² + 0.1 s + 4)(s + 1)
+        assert!(hurwitz_stable(&stable3, 3));
+    }
+}
