@@ -24,7 +24,8 @@ subset of the parameters by public name, e.g.
   rpm = 120.0
 Unknown keys, non-numeric values and out-of-range values are errors.
 
-Presets: horizontal, build60, build30, vertical, smooth, swirl_whirl, near_buckling.
+Presets: horizontal, build60, build30, vertical, smooth, swirl_whirl, backward_whirl,
+soft_torque, near_buckling.
 
 Exit status: 0 success, 1 I/O failure while writing, 2 bad input (nothing written),
 3 numerical divergence (rows computed so far are kept).";
@@ -47,6 +48,9 @@ pub enum Command {
     Sweep(SweepArgs),
     /// List every model parameter with its default, unit, range and meaning.
     Params(ParamsArgs),
+    /// Linear stability of steady drilling: the critical speed below which stick-slip grows
+    /// from any disturbance (JSON on stdout).
+    Stability(StabilityArgs),
 }
 
 /// Where a scenario's parameters come from (shared by `run` and `sweep`).
@@ -63,10 +67,9 @@ pub struct ParamSources {
     pub set: Vec<String>,
 }
 
-/// Arguments of `downhole run`.
-#[derive(Debug, Args)]
-#[command(after_help = PRECEDENCE)]
-pub struct RunArgs {
+/// The shorthands for the three operating parameters (shared by `run` and `stability`).
+#[derive(Debug, Args, Clone, Default)]
+pub struct Operation {
     /// Well inclination, shorthand for --set alpha_deg=DEG.
     #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub alpha: Option<String>,
@@ -76,9 +79,22 @@ pub struct RunArgs {
     /// Weight on bit, shorthand for --set wob_kn=KN.
     #[arg(long, value_name = "KN", allow_hyphen_values = true)]
     pub wob: Option<String>,
+}
+
+/// Arguments of `downhole run`.
+#[derive(Debug, Args)]
+#[command(after_help = PRECEDENCE)]
+pub struct RunArgs {
+    /// Inclination, rotary speed and WOB.
+    #[command(flatten)]
+    pub operation: Operation,
     /// Preset, scenario file and --set values.
     #[command(flatten)]
     pub sources: ParamSources,
+    /// Start from rest (centred, nothing turning; the default) or from steady drilling (the
+    /// equilibrium twist and speeds of the torsional chain).
+    #[arg(long, value_enum, value_name = "FROM", default_value_t = StartChoice::Rest)]
+    pub start: StartChoice,
     /// Simulated duration (s).
     #[arg(long, value_name = "S", default_value_t = 30.0, allow_hyphen_values = true)]
     pub duration: f64,
@@ -156,6 +172,27 @@ pub struct SweepArgs {
     pub rtol: Option<String>,
 }
 
+/// Value of `--start`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum StartChoice {
+    /// Centred and at rest.
+    Rest,
+    /// Steady drilling at the set point.
+    Steady,
+}
+
+/// Arguments of `downhole stability`.
+#[derive(Debug, Args)]
+#[command(after_help = PRECEDENCE)]
+pub struct StabilityArgs {
+    /// Inclination, rotary speed and WOB.
+    #[command(flatten)]
+    pub operation: Operation,
+    /// Preset, scenario file and --set values.
+    #[command(flatten)]
+    pub sources: ParamSources,
+}
+
 /// Value of `--integrator`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum IntegratorChoice {
@@ -196,7 +233,10 @@ mod tests {
     fn help_lists_every_preset() {
         let ids: Vec<&str> = downhole_model::PRESETS.iter().map(|p| p.id).collect();
         let line = format!("Presets: {}.", ids.join(", "));
-        assert!(PRECEDENCE.contains(&line), "update the preset list in the help text: {line}");
+        assert!(
+            PRECEDENCE.replace(",\n", ", ").contains(&line),
+            "update the preset list in the help text: {line}"
+        );
     }
 
     #[test]

@@ -42,6 +42,14 @@
 //!   the map window; the standard `alpha_rpm` map is 19 × 17 cells).
 //! - `downhole params [--format table|markdown|json]`: every parameter with its default, unit,
 //!   range and meaning.
+//! - `downhole stability [--wob KN] [--alpha DEG] [--rpm RPM] [--preset NAME] [--scenario FILE]
+//!   [--set name=value]...`: the linear stability of steady drilling (MODEL.md section 7) as
+//!   one JSON object: `critical_rpm` (the speed below which stick-slip grows from any
+//!   disturbance, or `null` with `critical_note`), `stable_at_set_point`,
+//!   `growth_rate_per_s`, `steady_bit_rpm`, `steady_twist_rad`, `bit_damping`, `eigenvalues`,
+//!   `drive` (`stiff`, `soft torque` or `custom`), `other_drive_critical_rpm` and `params`.
+//! - `run --start rest|steady`: start from rest (default) or from steady drilling (the
+//!   equilibrium twist and speeds; the summary's `start` says which).
 //!
 //! ## Parameter precedence
 //!
@@ -87,4 +95,5 @@ pub mod params_cmd;
 pub mod run_cmd;
 pub mod scenario;
 pub mod shard;
+pub mod stability_cmd;
 pub mod sweep_cmd;

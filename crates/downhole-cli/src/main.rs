@@ -5,7 +5,7 @@ use clap::Parser;
 use clap::error::ErrorKind;
 use downhole_cli::cli::{Cli, Command};
 use downhole_cli::error::CliResult;
-use downhole_cli::{params_cmd, run_cmd, sweep_cmd};
+use downhole_cli::{params_cmd, run_cmd, stability_cmd, sweep_cmd};
 use std::process::ExitCode;
 
 /// The first paragraph of a clap error, joined into one line.
@@ -25,6 +25,7 @@ fn dispatch(cli: &Cli) -> CliResult<()> {
         Command::Run(a) => run_cmd::execute(a),
         Command::Sweep(a) => sweep_cmd::execute(a),
         Command::Params(a) => params_cmd::execute(a),
+        Command::Stability(a) => stability_cmd::execute(a),
     }
 }
 

@@ -1,12 +1,14 @@
 //! `downhole run`: integrate one scenario, write its time series, optionally print a JSON
 //! summary.
 
-use crate::cli::{IntegratorChoice, RunArgs};
+use crate::cli::{IntegratorChoice, Operation, ParamSources, RunArgs, StartChoice};
 use crate::error::{CliError, CliResult};
 use crate::integrator_opt::choose;
 use crate::output::{AtomicCsv, check_dest};
 use crate::scenario::{assemble, finish};
-use downhole_model::{Integrator, Metrics, MotionPhase, Params, RunError, RunSummary};
+use downhole_model::{
+    BatchRun, Integrator, Metrics, MotionPhase, Params, RunError, RunSummary, Start,
+};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
 use std::time::{Duration, Instant};
@@ -72,8 +74,10 @@ pub struct SummaryJson<'a> {
     pub duration_s: f64,
     /// Integration speed: steps over the wall-clock time of the run, CSV writing excluded.
     pub steps_per_second: f64,
-    /// The integrator: `rk4` or `adaptive`.
+    /// The integrator: `rk4`, `adaptive` or `bdf`.
     pub integrator: &'static str,
+    /// Where the run started: `rest` or `steady` (steady drilling).
+    pub start: &'static str,
     /// Relative tolerance of the adaptive integrator (`null` for RK4).
     pub rtol: Option<f64>,
     /// Right-hand-side evaluations of the whole run (4 per RK4 step).
@@ -96,6 +100,7 @@ impl<'a> SummaryJson<'a> {
         summary: &'a RunSummary,
         params: &'a Params,
         integrator: Integrator,
+        start: Start,
         elapsed: Duration,
     ) -> Self {
         let secs = elapsed.as_secs_f64();
@@ -107,6 +112,7 @@ impl<'a> SummaryJson<'a> {
             duration_s: summary.duration_s,
             steps_per_second: if secs > 0.0 { summary.steps as f64 / secs } else { 0.0 },
             integrator: integrator.name(),
+            start: start.name(),
             rtol: integrator.rtol(),
             rhs_evaluations: summary.rhs_evaluations,
             accepted_steps: summary.accepted_steps,
@@ -118,38 +124,46 @@ impl<'a> SummaryJson<'a> {
     }
 }
 
-/// Assemble the parameters of `downhole run` (precedence: defaults < preset < scenario <
+/// Assemble the parameters of `downhole run` and `downhole stability` (precedence: defaults < preset < scenario <
 /// --set < shorthands) and check them.
-pub fn run_params(args: &RunArgs) -> CliResult<Params> {
+pub fn run_params(sources: &ParamSources, operation: &Operation) -> CliResult<Params> {
     let mut shorthands = Vec::new();
     for (flag, name, value) in [
-        ("--alpha", "alpha_deg", &args.alpha),
-        ("--rpm", "rpm", &args.rpm),
-        ("--wob", "wob_kn", &args.wob),
+        ("--alpha", "alpha_deg", &operation.alpha),
+        ("--rpm", "rpm", &operation.rpm),
+        ("--wob", "wob_kn", &operation.wob),
     ] {
         if let Some(v) = value {
             shorthands.push((flag, name, v.as_str()));
         }
     }
-    finish(assemble(&args.sources, &shorthands)?)
+    finish(assemble(sources, &shorthands)?)
 }
 
 /// Execute `downhole run`.
 pub fn execute(args: &RunArgs) -> CliResult<()> {
     let integrator = choose(args.integrator, args.rtol.as_deref(), IntegratorChoice::Rk4)?;
-    let params = run_params(args)?;
+    let params = run_params(&args.sources, &args.operation)?;
+    let start = match args.start {
+        StartChoice::Rest => Start::Rest,
+        StartChoice::Steady => Start::SteadyDrilling,
+    };
+    let start_state =
+        start.state(&params).map_err(|e| CliError::Input(format!("--start steady: {e}")))?;
     check_duration(args.duration, params.dt)?;
     if args.every == 0 {
         return Err(CliError::Input(
             "--every = 0 is outside the allowed range 1 or more steps".into(),
         ));
     }
+    let run = BatchRun::with_start(&params, args.duration, args.every, integrator, start_state)
+        .map_err(|e| CliError::Input(e.to_string()))?;
     check_dest(&args.out)?;
     let mut out = AtomicCsv::create(&args.out, &RUN_HEADER)?;
     let mut write_err: Option<CliError> = None;
     let mut in_callback = Duration::ZERO;
-    let start = Instant::now();
-    let result = downhole_model::run_with(&params, args.duration, args.every, integrator, |s| {
+    let clock = Instant::now();
+    let result = run.finish(|s| {
         let t0 = Instant::now();
         if write_err.is_none()
             && let Err(e) = out.write_numbers(&s.trace_row())
@@ -158,7 +172,7 @@ pub fn execute(args: &RunArgs) -> CliResult<()> {
         }
         in_callback += t0.elapsed();
     });
-    let elapsed = start.elapsed().saturating_sub(in_callback);
+    let elapsed = clock.elapsed().saturating_sub(in_callback);
     if let Some(e) = write_err {
         return Err(e);
     }
@@ -167,7 +181,7 @@ pub fn execute(args: &RunArgs) -> CliResult<()> {
             out.persist()?;
             if args.summary {
                 let json = serde_json::to_string_pretty(&SummaryJson::new(
-                    &summary, &params, integrator, elapsed,
+                    &summary, &params, integrator, start, elapsed,
                 ))
                 .map_err(|e| CliError::Io(format!("cannot format the summary: {e}")))?;
                 println!("{json}");

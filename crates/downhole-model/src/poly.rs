@@ -122,6 +122,12 @@ pub(crate) fn roots(c: &[f64; MAX_N + 1], n: usize) -> [Complex; MAX_N] {
             break;
         }
     }
+    // A real root comes out with a round-off imaginary part: make it real.
+    for zk in z.iter_mut().take(n) {
+        if zk.im.abs() <= 1e-12 * zk.abs() {
+            zk.im = 0.0;
+        }
+    }
     z
 }
 
