@@ -4,34 +4,30 @@
 //! (Trunk, WebGL2 or WebGPU). It shows what the `downhole-model` crate computes: a
 //! cross-section of the hole (looking downhole, high side up, +x to the right), a phase
 //! portrait, torque and speed traces, the window metrics and the motion state, with the
-//! operating parameters on live sliders.
+//! operating parameters on live sliders, and a regime map over two of them.
 //!
-//! Modules: [`app`] (the UI), [`lab`] (stepping, trace, metrics window), [`url_params`]
-//! (the URL query), [`shared`] (status and commands for the JS API), [`units`], [`views`],
-//! [`failsafe`] (numerical-failure banner, saved settings, test hooks), [`saved_state`]
-//! (the settings kept in browser storage), [`regime_map`] and `map_view` (the regime map;
-//! on the web its cells are computed by Web Workers, `map_workers`, natively by threads,
-//! `map_threads`).
+//! Modules, from the top down (each uses only those below it):
+//! - [`app`]: the frame loop, the top bar, the control panel, the banners, the help window,
+//!   the look; the panels return actions that the frame loop applies in one place.
+//! - [`platform`]: what differs between the desktop app and the web page (clock, files,
+//!   page address, browser storage, the map's thread or Web Worker pool, and on the web the
+//!   entry point and the whole JS API `window.downhole`).
+//! - [`map`]: the regime map: its computation, the panel's state, the window, and the
+//!   interface of the pools that compute its cells.
+//! - [`views`]: the cross-section, phase portrait and traces.
+//! - [`state`]: the URL query, the saved settings, and the status and command queue shared
+//!   with the JS API.
+//! - [`lab`] (the running experiment: stepping, trace, metrics window), [`units`],
+//!   [`colors`], [`teaching`].
 
 pub mod app;
-pub mod clock;
 pub mod colors;
-pub mod failsafe;
 pub mod lab;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod map_threads;
-pub mod map_view;
-#[cfg(target_arch = "wasm32")]
-pub mod map_workers;
+pub mod map;
 pub mod platform;
-pub mod regime_map;
-pub mod saved_state;
-pub mod shared;
+pub mod state;
 pub mod teaching;
 pub mod units;
-pub mod url_params;
 pub mod views;
-#[cfg(target_arch = "wasm32")]
-pub mod web;
 
 pub use app::{AppOptions, DownholeApp};

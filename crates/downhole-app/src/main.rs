@@ -25,5 +25,13 @@ fn main() -> eframe::Result {
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
-    downhole_app::web::start();
+    downhole_app::platform::web::start(Box::new(|cc, start| {
+        let opts = downhole_app::AppOptions {
+            query: start.query,
+            shared: Some(start.shared),
+            map_workers: start.map_workers,
+            ..Default::default()
+        };
+        Box::new(downhole_app::DownholeApp::new(&cc.egui_ctx, opts))
+    }));
 }

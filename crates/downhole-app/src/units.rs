@@ -28,6 +28,10 @@ pub const LBF_PER_N: f64 = 1.0 / 4.448_221_615_260_5;
 pub const PSI_PER_PA: f64 = 1.0 / 6_894.757_293_168;
 /// kg·m² to lb·ft² (pound-mass).
 pub const LBFT2_PER_KGM2: f64 = 1.0 / (0.453_592_37 * 0.3048 * 0.3048);
+/// Radians per second to revolutions per minute.
+pub const RPM_PER_RAD_S: f64 = 60.0 / std::f64::consts::TAU;
+/// Radians to degrees (the factor of `f64::to_degrees`).
+pub const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 
 /// A display conversion: shown = model value × factor, in `unit`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -107,6 +111,16 @@ impl Units {
         }
     }
 
+    /// Rotary speed (bit, top drive) from rad/s: rpm in both systems.
+    pub fn rotary_speed(self) -> Conv {
+        Conv { factor: RPM_PER_RAD_S, unit: "rpm" }
+    }
+
+    /// Angles (β from the low side) from radians: degrees in both systems.
+    pub fn angle(self) -> Conv {
+        Conv { factor: DEG_PER_RAD, unit: "°" }
+    }
+
     /// Decimals that show a small length (geometry line, readout) to about 0.1 mm.
     pub const fn small_length_decimals(self) -> usize {
         match self {
@@ -134,6 +148,12 @@ mod tests {
         assert!((Units::Field.param("Pa").show(210e9) - 30.457_8e6).abs() < 1e3);
         assert!((Units::Field.param("kg m2").show(1.0) - 23.730_36).abs() < 1e-4);
         assert!((Units::Field.param("N/m").show(175.126_8) - 1.0).abs() < 1e-6);
+        for u in [Units::Si, Units::Field] {
+            let rpm = u.rotary_speed();
+            assert!((rpm.show(std::f64::consts::TAU) - 60.0).abs() < 1e-12);
+            assert_eq!(rpm.unit, "rpm");
+            assert_eq!(u.angle().show(0.75).to_bits(), 0.75_f64.to_degrees().to_bits());
+        }
         // Every parameter unit of the model has a Field conversion or is unit-free.
         for s in downhole_model::PARAM_SPECS {
             let c = Units::Field.param(s.unit);

@@ -4,14 +4,15 @@
 
 use std::time::{Duration, Instant};
 
-use downhole_app::map_view::MapPanel;
-use downhole_app::regime_map::{CellResult, MapSpec, Resolution};
+use downhole_app::map::MapPanel;
+use downhole_app::map::model::{CellResult, MapSpec, Resolution};
+use downhole_app::platform;
 use downhole_model::Params;
 
 /// A panel computing the coarse map of 4 s cells with `threads` threads (0: on the UI
 /// thread), started around `live`.
 fn started(threads: usize, live: &Params) -> MapPanel {
-    let mut panel = MapPanel::with_workers(threads);
+    let mut panel = MapPanel::new(threads, platform::start_cell_pool, platform::now_s);
     panel.spec = MapSpec { resolution: Resolution::Coarse, cell_s: 4.0, ..MapSpec::default() };
     panel.start(live);
     panel

@@ -3,7 +3,7 @@
 //! click a cell and check that the live simulation took that cell's parameters. Writes a
 //! picture of the window to `$CARGO_TARGET_TMPDIR/map_window.png` for a look (not compared).
 
-use downhole_app::regime_map::{MapSpec, RegimeMap, Resolution};
+use downhole_app::map::model::{MapSpec, RegimeMap, Resolution};
 use downhole_app::{AppOptions, DownholeApp};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -104,7 +104,7 @@ fn cancel_stops_the_map_and_changing_the_axes_restarts_it() {
     h.get_by_label("Start").click();
     h.run_steps(5);
     assert!(h.state().map.progress().is_some_and(|q| q > p), "Start resumes");
-    h.state_mut().map.spec.axes = downhole_app::regime_map::MapAxes::WobRpm;
+    h.state_mut().map.spec.axes = downhole_app::map::model::MapAxes::WobRpm;
     h.run_steps(1);
     let m = h.state().map.map.as_ref().expect("map");
     assert_eq!(m.x_axis().name, "wob_kn", "new axes");

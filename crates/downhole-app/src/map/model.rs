@@ -2,7 +2,7 @@
 //! speed, or WOB × rotary speed) at the other parameters of the live simulation, one
 //! adaptive [`BatchRun`] per cell, advanced a slice at a time within a per-frame time budget
 //! so the UI and the live simulation stay responsive. Pure logic, tested natively; drawing is
-//! in [`crate::map_view`].
+//! in [`crate::map::window`].
 //!
 //! The standard map is the CLI's `downhole sweep --x alpha_deg=0:90:5 --y rpm=0:160:10` with
 //! 20 s cells: 19 × 17 cells. Cells are classified like the CLI's sweep (second-half
@@ -51,10 +51,10 @@ pub struct Cell {
 /// A regime map being computed: the cells, the run in progress and the scheduler state.
 ///
 /// Cells are handed out as jobs ([`RegimeMap::next_job`]) and their results come back by
-/// [`RegimeMap::finish`], so they can be computed elsewhere (Web Workers on the web, see
-/// `map_workers.rs`); [`RegimeMap::advance`] computes them here instead, within a time
-/// budget. Every map, and every cancel, has a new [`RegimeMap::generation`]: results sent for
-/// an older one are dropped.
+/// [`RegimeMap::finish`], so they can be computed elsewhere (a [`crate::map::CellPool`]: Web
+/// Workers on the web, threads natively); [`RegimeMap::advance`] computes them here
+/// instead, within a time budget. Every map, and every cancel, has a new
+/// [`RegimeMap::generation`]: results sent for an older one are dropped.
 #[derive(Clone, Debug)]
 pub struct RegimeMap {
     spec: MapSpec,
@@ -351,7 +351,13 @@ impl RegimeMap {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::clock::now_s;
+
+    /// Seconds since the first call (the tests run natively; the app's clock is the
+    /// platform's).
+    fn now_s() -> f64 {
+        static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
+        START.get_or_init(std::time::Instant::now).elapsed().as_secs_f64()
+    }
 
     /// The coarse grid (10 × 9 cells) of 1 s cells: 10 slices per cell.
     fn coarse_1s() -> MapSpec {

@@ -1,5 +1,7 @@
-//! The URL query: parsed in this one place, into a parameter set plus the notices to show
-//! for anything that could not be used. Pure functions, tested natively.
+//! The URL query, read and written in this one place: the parameter set it asks for (plus
+//! the notices to show for anything that could not be used), the query that restores a
+//! parameter set, the `test_hooks` key and whether a query sets anything at all. Pure
+//! functions, tested natively.
 
 use downhole_model::{PARAM_SPECS, Params, preset, spec};
 
@@ -156,9 +158,48 @@ pub fn to_query(params: &Params) -> String {
     parts.join("&")
 }
 
+/// Take the `test_hooks` key out of a URL query: `(query without it, whether it was
+/// `test_hooks=1`)`. The rest of the query is kept as written.
+pub fn split_test_hooks(query: &str) -> (String, bool) {
+    let q = query.strip_prefix('?').unwrap_or(query);
+    let mut on = false;
+    let rest: Vec<&str> = q
+        .split('&')
+        .filter(|part| {
+            let (k, v) = part.split_once('=').unwrap_or((part, ""));
+            if k.trim() == "test_hooks" {
+                on = v.trim() == "1";
+                false
+            } else {
+                true
+            }
+        })
+        .collect();
+    (rest.join("&"), on)
+}
+
+/// Whether a URL query sets anything (then it wins over saved settings).
+pub fn has_params(query: &str) -> bool {
+    query.strip_prefix('?').unwrap_or(query).split('&').any(|p| !p.trim().is_empty())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn test_hooks_key_is_taken_out_of_the_query() {
+        assert_eq!(split_test_hooks("?test_hooks=1"), (String::new(), true));
+        assert_eq!(
+            split_test_hooks("?rpm=80&test_hooks=1&wob_kn=9"),
+            ("rpm=80&wob_kn=9".into(), true)
+        );
+        assert_eq!(split_test_hooks("?test_hooks=0&rpm=1"), ("rpm=1".into(), false));
+        assert_eq!(split_test_hooks("?rpm=1"), ("rpm=1".into(), false));
+        assert!(!has_params(""));
+        assert!(!has_params("?&&"));
+        assert!(has_params("rpm=1"));
+    }
 
     #[test]
     fn empty_query_gives_defaults_without_notices() {

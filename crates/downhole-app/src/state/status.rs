@@ -1,24 +1,8 @@
-//! State shared between the app and the outside world (the `window.downhole` JS API on the
-//! web): a status snapshot written every frame and a queue of commands the app drains at the
-//! start of every frame. Plain Rust, so it is tested natively.
-
-use std::cell::RefCell;
-use std::rc::Rc;
+//! What the app reports to the outside world (the `window.downhole` JS API on the web),
+//! written every frame: the live run's [`Status`] and the regime map's [`MapStatus`], each
+//! with the JSON text the API returns. Plain Rust, tested natively.
 
 use downhole_model::Params;
-
-/// A request from outside the app.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Command {
-    /// Set a parameter (already validated against [`Status::params`]).
-    Set(String, f64),
-    /// Stop the clock.
-    Pause,
-    /// Start the clock.
-    Play,
-    /// Back to t = 0.
-    Reset,
-}
 
 /// What the app reports every frame.
 #[derive(Clone, Debug, Default)]
@@ -103,71 +87,61 @@ impl Status {
     }
 }
 
-/// Status plus command queue.
-#[derive(Debug, Default)]
-pub struct Shared {
-    /// Latest status.
-    pub status: Status,
-    /// Commands not yet applied.
-    pub commands: Vec<Command>,
-    /// Notices from before the app started (e.g. unreadable saved settings), moved into the
-    /// app's notices on its first frame.
-    pub startup_notices: Vec<String>,
-    /// Display preferences restored from saved settings, applied on the first frame.
-    pub restore_prefs: Option<crate::saved_state::Prefs>,
-    /// What was last written to browser storage (to write only on change).
-    pub last_saved: Option<crate::saved_state::Saved>,
-    /// Test hook: panic inside the app on the next frame (`window.downhole.test_panic()`,
-    /// only installed with `?test_hooks=1`).
-    pub test_panic: bool,
-    /// The app's context, to wake it up when a command arrives while it is idle (paused, or
-    /// stopped by a numerical failure, it does not repaint by itself).
-    pub repaint: Option<egui::Context>,
+/// The regime map as `window.downhole.map_status()` reports it, once a map exists.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MapStatus {
+    /// Share of the map computed, 0 to 1.
+    pub progress: f64,
+    /// Cells in the map.
+    pub cells: usize,
+    /// Cells with a result.
+    pub done: usize,
+    /// Wall time from Start to the last cell (or to now while running), s.
+    pub elapsed_s: f64,
+    /// Wall time spent computing cells on the UI thread, s.
+    pub compute_s: f64,
+    /// Whether cells are being computed.
+    pub running: bool,
+    /// Web Workers (or threads) computing cells.
+    pub workers: usize,
+    /// The x axis's parameter name.
+    pub x: &'static str,
+    /// The y axis's parameter name.
+    pub y: &'static str,
+    /// Cells per row (the x axis's length).
+    pub columns: usize,
+    /// Every cell's label (lateral state, `pending` or `failed`), row by row from the bottom.
+    pub lateral: Vec<&'static str>,
 }
 
-/// Handle shared by the app and the JS closures.
-pub type SharedHandle = Rc<RefCell<Shared>>;
-
-impl Shared {
-    /// Validate and queue a parameter change; the status reflects it at once.
-    /// Returns the model's error text when the value is rejected.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
-        let mut p = self.status.params;
-        p.set(name, value).map_err(|e| e.to_string())?;
-        self.status.params = p;
-        self.push(Command::Set(name.to_owned(), value));
-        Ok(())
+/// The JSON text of `map_status()`: `{"progress":…,"cells":…,"done":…,"elapsed_s":…,
+/// "compute_s":…,"running":…,"workers":…,"x":…,"y":…,"columns":…,"lateral":[…]}`, or
+/// `{"progress":null}` without a map.
+pub fn map_status_json(map: Option<&MapStatus>) -> String {
+    let Some(m) = map else { return "{\"progress\":null}".to_owned() };
+    // One string, not one allocation per cell.
+    let mut lateral = String::with_capacity(m.lateral.len() * 12);
+    for (i, label) in m.lateral.iter().enumerate() {
+        lateral.push_str(if i == 0 { "\"" } else { ",\"" });
+        lateral.push_str(label);
+        lateral.push('"');
     }
-
-    /// Queue a command and wake the app up.
-    fn push(&mut self, c: Command) {
-        self.commands.push(c);
-        self.wake();
-    }
-
-    /// Ask the app for a frame (it idles while paused).
-    pub fn wake(&self) {
-        if let Some(ctx) = &self.repaint {
-            ctx.request_repaint();
-        }
-    }
-
-    /// Queue a pause.
-    pub fn pause(&mut self) {
-        self.status.paused = true;
-        self.push(Command::Pause);
-    }
-
-    /// Queue a play.
-    pub fn play(&mut self) {
-        self.status.paused = false;
-        self.push(Command::Play);
-    }
-
-    /// Queue a reset.
-    pub fn reset(&mut self) {
-        self.push(Command::Reset);
-    }
+    format!(
+        "{{\"progress\":{},\"cells\":{},\"done\":{},\"elapsed_s\":{},\
+         \"compute_s\":{},\"running\":{},\"workers\":{},\"x\":\"{}\",\
+         \"y\":\"{}\",\"columns\":{},\"lateral\":[{}]}}",
+        m.progress,
+        m.cells,
+        m.done,
+        m.elapsed_s,
+        m.compute_s,
+        m.running,
+        m.workers,
+        m.x,
+        m.y,
+        m.columns,
+        lateral
+    )
 }
 
 #[cfg(test)]
@@ -199,13 +173,26 @@ mod tests {
     }
 
     #[test]
-    fn set_validates_before_queueing() {
-        let mut sh = Shared::default();
-        assert!(sh.set("rpm", 150.0).is_ok());
-        assert_eq!(sh.status.params.rpm, 150.0);
-        let e = sh.set("rpm", -1.0).unwrap_err();
-        assert!(e.contains("'rpm'"), "{e}");
-        assert!(sh.set("nope", 1.0).is_err());
-        assert_eq!(sh.commands, vec![Command::Set("rpm".into(), 150.0)]);
+    fn map_status_json_has_the_contract_fields() {
+        assert_eq!(map_status_json(None), "{\"progress\":null}");
+        let m = MapStatus {
+            progress: 0.5,
+            cells: 4,
+            done: 2,
+            elapsed_s: 1.25,
+            compute_s: 0.0,
+            running: true,
+            workers: 2,
+            x: "alpha_deg",
+            y: "rpm",
+            columns: 2,
+            lateral: vec!["pure rotation", "failed", "pending", "pending"],
+        };
+        assert_eq!(
+            map_status_json(Some(&m)),
+            "{\"progress\":0.5,\"cells\":4,\"done\":2,\"elapsed_s\":1.25,\"compute_s\":0,\
+             \"running\":true,\"workers\":2,\"x\":\"alpha_deg\",\"y\":\"rpm\",\"columns\":2,\
+             \"lateral\":[\"pure rotation\",\"failed\",\"pending\",\"pending\"]}"
+        );
     }
 }

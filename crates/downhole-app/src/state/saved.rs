@@ -1,6 +1,7 @@
 //! Settings saved in the browser (`localStorage["downhole.v1"]`): every parameter plus the
-//! display preferences, as one JSON object. Pure functions, tested natively; the web glue is
-//! in [`crate::failsafe`] and [`crate::web`].
+//! display preferences, as one JSON object. Pure functions, tested natively; the browser
+//! storage itself is in `crate::platform` (web), and the app writes the settings back when
+//! they change.
 //!
 //! Format (version 1):
 //! `{"version":1,"params":{"alpha_deg":90,...},"prefs":{"units":"SI","dark":true,"projector":false}}`
@@ -140,7 +141,7 @@ pub fn notice(reason: &str) -> String {
 }
 
 /// Shorten stored text quoted in a notice (the same rule as for URL text).
-use crate::url_params::clip;
+use crate::state::url::clip;
 
 /// Strict JSON reading on `serde_json`: objects as their members in document order with
 /// duplicates kept (so a repeated parameter is reported, not silently overwritten), each

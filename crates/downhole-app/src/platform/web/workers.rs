@@ -2,7 +2,7 @@
 //! the `downhole-map-worker` wasm module (the model only). The protocol is in the
 //! `downhole_map` crate.
 //!
-//! Once per frame, [`MapWorkers::pump`] moves every waiting cell of the [`RegimeMap`] into
+//! Once per frame, [`CellPool::pump`] moves every waiting cell of the [`RegimeMap`] into
 //! the pool's queue and hands the workers' results back to the map. A worker that answers
 //! takes its next cell from the queue at once, in its message callback, so the workers never
 //! wait for a frame (frames can be slow: 1.5–5 fps in software-rendered headless Chromium).
@@ -11,7 +11,7 @@
 //!
 //! The pool is started with the first map. A worker that fails (its script or wasm does not
 //! load, or it crashes) is dropped and its cell handed out again. With no worker left the
-//! map falls back to the per-frame budget on the UI thread (`map_view.rs`).
+//! map falls back to the per-frame budget on the UI thread ([`crate::map::MapPanel`]).
 
 use std::cell::RefCell;
 use std::collections::VecDeque;
@@ -21,8 +21,8 @@ use downhole_map::{CellJob, CellReply, READY};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::Closure;
 
-use crate::clock::now_s;
-use crate::regime_map::{CellResult, RegimeMap};
+use crate::map::{CellPool, CellResult, RegimeMap};
+use crate::platform::web::clock::now_s;
 
 /// The worker's loader script, written by Trunk next to index.html (`data-loader-shim`).
 const WORKER_SCRIPT: &str = "./downhole-map-worker_loader.js";
@@ -130,15 +130,22 @@ impl MapWorkers {
         let started = !shared.borrow().slots.is_empty();
         started.then_some(Self { shared, started_at: now_s(), _callbacks: callbacks })
     }
+}
 
+/// Start a pool of `n` map workers ([`crate::map::pool::StartPool`]).
+pub fn start_cell_pool(n: usize) -> Option<Box<dyn CellPool>> {
+    MapWorkers::spawn(n).map(|p| Box::new(p) as Box<dyn CellPool>)
+}
+
+impl CellPool for MapWorkers {
     /// Workers still usable (started, not failed).
-    pub fn alive(&self) -> usize {
+    fn alive(&self) -> usize {
         self.shared.borrow().slots.iter().filter(|s| s.alive).count()
     }
 
     /// Hand the workers' results to the map, queue the map's waiting cells, and start every
     /// idle worker. Call once per frame.
-    pub fn pump(&mut self, map: &mut RegimeMap) {
+    fn pump(&mut self, map: &mut RegimeMap) {
         let mut sh = self.shared.borrow_mut();
         if sh.generation != map.generation() {
             // Cancelled or replaced: the queued cells belong to a map that is gone.

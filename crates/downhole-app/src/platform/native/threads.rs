@@ -1,8 +1,9 @@
 //! The regime map on every core, natively: a pool of threads that take cells from a shared
-//! queue, the native twin of `map_workers.rs` (Web Workers), with the same job and reply
-//! types (`downhole_map`). Once per frame [`MapThreads::pump`] hands the finished
-//! cells to the [`RegimeMap`] and queues its waiting cells; a cancelled or replaced map has a
-//! new generation, so its queued cells are dropped and its late results ignored.
+//! queue, the native twin of the web's Web Worker pool (`platform/web/workers.rs`), with the
+//! same job and reply types (`downhole_map`) and the same [`CellPool`] interface. Once per
+//! frame [`CellPool::pump`] hands the finished cells to the [`RegimeMap`] and queues its
+//! waiting cells; a cancelled or replaced map has a new generation, so its queued cells are
+//! dropped and its late results ignored.
 
 use std::collections::VecDeque;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -12,7 +13,7 @@ use std::thread::JoinHandle;
 
 use downhole_map::{CellJob, CellReply};
 
-use crate::regime_map::RegimeMap;
+use crate::map::{CellPool, RegimeMap};
 
 /// The queue the threads take cells from.
 #[derive(Default)]
@@ -53,14 +54,21 @@ impl MapThreads {
         }
         (!threads.is_empty()).then_some(Self { queue, replies, generation: 0, threads })
     }
+}
 
+/// Start a pool of `n` map threads ([`crate::map::pool::StartPool`]).
+pub fn start_cell_pool(n: usize) -> Option<Box<dyn CellPool>> {
+    MapThreads::spawn(n).map(|p| Box::new(p) as Box<dyn CellPool>)
+}
+
+impl CellPool for MapThreads {
     /// Threads computing cells.
-    pub fn alive(&self) -> usize {
+    fn alive(&self) -> usize {
         self.threads.len()
     }
 
     /// Hand finished cells to the map and queue its waiting cells. Call once per frame.
-    pub fn pump(&mut self, map: &mut RegimeMap) {
+    fn pump(&mut self, map: &mut RegimeMap) {
         let mut jobs = self.queue.jobs.lock().unwrap_or_else(PoisonError::into_inner);
         if self.generation != map.generation() {
             jobs.clear();

@@ -1,0 +1,132 @@
+//! The control panel: the three operation sliders (ranges from the model's parameter table)
+//! with the hole geometry, the metrics readout ([`crate::app::readout`]), the view options
+//! and the advanced parameters ([`crate::app::advanced`]).
+
+use downhole_model::spec;
+use egui::{RichText, Slider, Ui};
+
+use crate::app::action::Action;
+use crate::app::advanced::advanced;
+use crate::app::readout::metrics_readout;
+use crate::app::screen::Screen;
+use crate::colors;
+use crate::views::CrossOptions;
+
+/// How an operation slider shows its value.
+#[derive(Clone, Copy, Debug)]
+enum Shown {
+    /// In the model's unit, with this suffix.
+    Suffix(&'static str),
+    /// In the display units (SI or Field), with the unit.
+    InDisplayUnits,
+}
+
+/// The operation sliders: parameter, label, hover text, how the value is shown.
+const OPERATION_SLIDERS: [(&str, &str, &str, Shown); 3] = [
+    (
+        "alpha_deg",
+        "Inclination",
+        "Well inclination: 0 vertical, 90 horizontal",
+        Shown::Suffix(" °"),
+    ),
+    ("wob_kn", "WOB", "Weight on bit", Shown::InDisplayUnits),
+    ("rpm", "Rotary speed", "Top-drive speed set point", Shown::Suffix(" rpm")),
+];
+
+/// Draw the control panel; returns what was asked for.
+pub fn controls(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+    let mut actions = Vec::new();
+    let d = s.settings;
+    ui.add_space(4.0);
+    // The sliders take what the value box and the label ("Rotary speed") leave, so
+    // nothing is clipped in a narrower panel or at the projector's zoom.
+    ui.spacing_mut().slider_width = (ui.available_width() - 200.0).clamp(90.0, 150.0);
+    actions.extend(operation_sliders(ui, s));
+    ui.separator();
+    metrics_readout(ui, s.lab, d.units, d.dark);
+    ui.separator();
+    actions.extend(view_options(ui, &d.cross));
+    actions.extend(advanced(ui, s.lab.params(), d.units, &s.session.param_errors));
+    ui.add_space(8.0);
+    ui.label(RichText::new("Space: play/pause · R: reset").small().weak());
+    actions
+}
+
+/// Inclination, WOB and rotary speed over the model's allowed ranges, the hole geometry
+/// line, and the errors of these three parameters.
+fn operation_sliders(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+    let (lab, units, errors) = (s.lab, s.settings.units, &s.session.param_errors);
+    let mut actions = Vec::new();
+    let p = lab.params();
+    for (name, label, hover, shown) in OPERATION_SLIDERS {
+        let Some(param) = spec(name) else { continue };
+        let mut v = param.get(p);
+        // The slider ranges of before the restructure (0-90 deg, 0-250 kN, 0-250 rpm).
+        let range = if name == "alpha_deg" { 0.0..=90.0 } else { 0.0..=250.0 };
+        let slider = Slider::new(&mut v, range).text(label).step_by(1.0);
+        let slider = match shown {
+            Shown::Suffix(suffix) => slider.suffix(suffix),
+            Shown::InDisplayUnits => {
+                let conv = units.param(param.unit);
+                slider
+                    .custom_formatter(move |v, _| format!("{:.1} {}", conv.show(v), conv.unit))
+                    .custom_parser(move |t| {
+                        t.trim()
+                            .trim_end_matches(conv.unit)
+                            .trim()
+                            .parse::<f64>()
+                            .ok()
+                            .map(|v| conv.back(v))
+                    })
+            }
+        };
+        if ui.add(slider).on_hover_text(hover).changed() {
+            actions.push(Action::SetParam(param.name, v));
+        }
+    }
+    let d = lab.sim().model().derived;
+    let len = units.small_length();
+    let digits = units.small_length_decimals();
+    ui.label(
+        RichText::new(format!(
+            "hole {:.*} {u} · collar {:.*} {u} · clearance {:.*} {u}",
+            digits,
+            len.show(2.0 * d.hole_r),
+            digits,
+            len.show(2.0 * d.collar_r),
+            digits,
+            len.show(d.clearance),
+            u = len.unit
+        ))
+        .small(),
+    );
+    for (name, ..) in OPERATION_SLIDERS {
+        if let Some(e) = errors.get(name) {
+            ui.colored_label(colors::WALL, e);
+        }
+    }
+    actions
+}
+
+/// The cross-section's clearance exaggeration and wall-wear bars.
+fn view_options(ui: &mut Ui, cross: &CrossOptions) -> Vec<Action> {
+    let mut actions = Vec::new();
+    ui.horizontal_wrapped(|ui| {
+        ui.label("clearance ×");
+        let mut e = cross.exaggeration;
+        let r = ui
+            .add(Slider::new(&mut e, 1.0..=3.0).step_by(0.5).fixed_decimals(1))
+            .on_hover_text("Exaggerate the clearance so small motions show (1 = to scale)");
+        if r.changed() {
+            actions.push(Action::SetExaggeration(e));
+        }
+        let mut wear = cross.show_wear;
+        if ui.checkbox(&mut wear, "wall wear").changed() {
+            actions.push(Action::SetShowWear(wear));
+        }
+        if ui.small_button("reset wear").clicked() {
+            actions.push(Action::ResetWear);
+        }
+    });
+    actions
+}

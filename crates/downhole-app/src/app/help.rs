@@ -1,0 +1,43 @@
+//! The help window: the keyboard shortcuts and how to use the lab.
+
+use egui::{RichText, vec2};
+
+use crate::app::action::Action;
+
+/// The keyboard shortcuts, shown in the help window.
+pub const SHORTCUTS: [(&str, &str); 7] = [
+    ("Space", "play / pause"),
+    ("R", "reset to t = 0"),
+    ("?  or  F1", "this help (Esc closes it)"),
+    ("Tab / Shift+Tab", "move between the controls"),
+    ("Enter", "press the focused button"),
+    ("Left / Right", "move the focused slider"),
+    ("Ctrl + / Ctrl -", "zoom (or use Projector)"),
+];
+
+/// Draw the help window; returns [`Action::CloseHelp`] when it was closed.
+pub fn help_window(ctx: &egui::Context) -> Option<Action> {
+    let mut open = true;
+    egui::Window::new("Help")
+        .open(&mut open)
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_CENTER, vec2(0.0, 0.0))
+        .show(ctx, |ui| {
+            ui.label(RichText::new("Keyboard shortcuts").strong());
+            egui::Grid::new("shortcuts").num_columns(2).spacing([24.0, 6.0]).show(ui, |ui| {
+                for (k, what) in SHORTCUTS {
+                    ui.label(RichText::new(k).monospace().strong());
+                    ui.label(what);
+                    ui.end_row();
+                }
+            });
+            ui.add_space(6.0);
+            ui.label(
+                "Move the sliders on the right and watch the cross-section: the state \
+                 label and its explanation change with the motion. Units: SI or Field \
+                 (oilfield) in the top bar; Projector makes everything larger.",
+            );
+        });
+    (!open).then_some(Action::CloseHelp)
+}

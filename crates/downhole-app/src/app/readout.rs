@@ -1,0 +1,83 @@
+//! The metrics readout of the control panel: the lateral and torsional state, the window
+//! metrics with what each means, the motion phase now, and the teaching paragraphs that
+//! explain the states.
+
+use egui::{RichText, Ui};
+
+use crate::colors;
+use crate::lab::{Lab, METRICS_WINDOW_S};
+use crate::teaching;
+use crate::units::Units;
+
+/// Draw the readout of `lab` in `units` (on the `dark` theme or not).
+pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
+    let lat = lab.lateral_state();
+    let tor = lab.torsional_state();
+    ui.label(RichText::new(format!("STATE: {}", lat.as_str())).size(22.0).strong());
+    ui.label(
+        RichText::new(format!("bit: {}", tor.as_str()))
+            .size(18.0)
+            .strong()
+            .color(colors::text(colors::BIT, dark)),
+    );
+    let m = *lab.metrics();
+    let now = lab.latest();
+    let (force, torque) = (units.force(), units.torque());
+    egui::Grid::new("metrics").num_columns(2).spacing([16.0, 2.0]).show(ui, |ui| {
+        let rows: [(&str, String, &str); 8] = [
+            (
+                "contact",
+                format!("{:.0} %", 100.0 * m.contact_fraction),
+                "share of the last 5 s on the wall",
+            ),
+            (
+                "fan",
+                format!("{:.0}° around {:.0}°", m.fan_span_deg, m.fan_center_deg),
+                "2nd–98th percentile span and median of β (from the low side) while in contact",
+            ),
+            (
+                "roll",
+                format!("{:.2}", m.roll_fraction),
+                "share of contact time rolling without slip",
+            ),
+            ("SSI", format!("{:.2}", m.ssi), "stick-slip index of the bit speed"),
+            (
+                "whirl",
+                format!("{:+.2} rev", m.whirl_revs),
+                "net whirl revolutions in the window, + with the spin",
+            ),
+            (
+                "bit stuck",
+                format!("{:.0} %", 100.0 * m.bit_stick_fraction),
+                "share of time the bit is stopped",
+            ),
+            (
+                "wall force",
+                format!("{:.2} {}", force.show(now.normal_force), force.unit),
+                "normal force of the wall on the collar, now",
+            ),
+            (
+                "string torque",
+                format!("{:.2} {}", torque.show(now.string_torque), torque.unit),
+                "torque in the drill pipe, now",
+            ),
+        ];
+        for (k, v, tip) in rows {
+            ui.label(k).on_hover_text(tip);
+            ui.label(RichText::new(v).monospace());
+            ui.end_row();
+        }
+    });
+    ui.label(
+        RichText::new(format!(
+            "metrics over the last {METRICS_WINDOW_S} s · now: {} ({})",
+            lab.phase().as_str(),
+            teaching::phase(lab.phase())
+        ))
+        .small(),
+    );
+    ui.add_space(4.0);
+    ui.label(teaching::lateral(lat));
+    ui.add_space(2.0);
+    ui.label(teaching::torsional(tor));
+}

@@ -1,0 +1,139 @@
+//! The top bar: the time controls (play / pause, step, reset, speed), the preset, units,
+//! projector and theme, the map, share and export buttons, help, the frame figures, and the
+//! status line of the last action.
+
+use downhole_model::{PRESETS, preset};
+use egui::{RichText, Ui};
+
+use crate::app::action::Action;
+use crate::app::screen::Screen;
+use crate::units::Units;
+
+/// Simulation speeds offered.
+pub const SPEEDS: [f64; 7] = [0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0];
+
+/// Draw the top bar; returns what was asked for.
+pub fn top_bar(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+    let mut actions = Vec::new();
+    let lab = s.lab;
+    ui.horizontal_wrapped(|ui| {
+        ui.heading(RichText::new("Downhole").strong());
+        ui.label(RichText::new(format!("t = {:.2} s", lab.time())).monospace().strong());
+        ui.separator();
+        time_controls(ui, s, &mut actions);
+        ui.separator();
+        display_switches(ui, s, &mut actions);
+        exports(ui, &mut actions);
+        if ui.button("?").on_hover_text("Keyboard shortcuts and help (? or F1)").clicked() {
+            actions.push(Action::ToggleHelp);
+        }
+        match s.stats {
+            Some(f) => ui.label(
+                RichText::new(format!(
+                    "{:.0} fps · {:.2}× real time · physics {:.1} ms · UI {:.1} ms",
+                    f.fps, f.realtime_factor, f.physics_ms, f.ui_ms
+                ))
+                .small(),
+            ),
+            None => ui.label(RichText::new("test clock").small()),
+        };
+    });
+    let note = &s.session.action_note;
+    if !note.is_empty() {
+        ui.horizontal(|ui| {
+            ui.label(RichText::new(note).small());
+            if ui.small_button("close").clicked() {
+                actions.push(Action::CloseActionNote);
+            }
+        });
+    }
+    actions
+}
+
+/// Play / pause, step, reset, speed and preset.
+fn time_controls(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
+    let lab = s.lab;
+    let label = if lab.paused { "Play" } else { "Pause" };
+    if ui.button(label).on_hover_text("Space").clicked() {
+        actions.push(Action::TogglePause);
+    }
+    if ui
+        .add_enabled(lab.paused, egui::Button::new("Step"))
+        .on_hover_text("Advance 10 ms of simulated time (while paused)")
+        .clicked()
+    {
+        actions.push(Action::Step);
+    }
+    if ui.button("Reset").on_hover_text("Back to t = 0 (R)").clicked() {
+        actions.push(Action::Reset);
+    }
+    let mut speed = lab.speed;
+    egui::ComboBox::from_label("speed").width(56.0).selected_text(format!("{speed}×")).show_ui(
+        ui,
+        |ui| {
+            for v in SPEEDS {
+                if ui.selectable_value(&mut speed, v, format!("{v}×")).changed() {
+                    actions.push(Action::SetSpeed(v));
+                }
+            }
+        },
+    );
+    let chosen_preset = s.session.preset;
+    let title = match chosen_preset.and_then(preset) {
+        Some(p) if p.params() == *lab.params() => p.title.to_owned(),
+        Some(p) => format!("{} (changed)", p.title),
+        None => "custom".to_owned(),
+    };
+    egui::ComboBox::from_label("Preset").selected_text(title).width(200.0).show_ui(ui, |ui| {
+        for p in PRESETS {
+            if ui
+                .selectable_label(chosen_preset == Some(p.id), p.title)
+                .on_hover_text(p.description)
+                .clicked()
+            {
+                actions.push(Action::LoadPreset(p.id));
+            }
+        }
+    });
+}
+
+/// Units, projector, theme and the map window.
+fn display_switches(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
+    let d = s.settings;
+    let mut units = d.units;
+    ui.selectable_value(&mut units, Units::Si, "SI");
+    ui.selectable_value(&mut units, Units::Field, "Field");
+    if units != d.units {
+        actions.push(Action::SetUnits(units));
+    }
+    ui.separator();
+    if ui.selectable_label(d.projector, "Projector").on_hover_text("Larger text").clicked() {
+        actions.push(Action::ToggleProjector);
+    }
+    if ui.button(if d.dark { "Light" } else { "Dark" }).on_hover_text("Theme").clicked() {
+        actions.push(Action::ToggleDark);
+    }
+    let mut map_open = s.map_open;
+    ui.toggle_value(&mut map_open, "Map")
+        .on_hover_text("Regime map (inclination or WOB × rotary speed)");
+    if map_open != s.map_open {
+        actions.push(Action::SetMapOpen(map_open));
+    }
+}
+
+/// Share link and the export menu.
+fn exports(ui: &mut Ui, actions: &mut Vec<Action>) {
+    if ui.button("Share link").on_hover_text("Copy a link with these parameters").clicked() {
+        actions.push(Action::ShareLink);
+    }
+    ui.menu_button("Export", |ui| {
+        if ui.button("Trace as CSV").on_hover_text("The recorded trace (last 40 s)").clicked() {
+            actions.push(Action::ExportTraceCsv);
+            ui.close();
+        }
+        if ui.button("View as PNG").on_hover_text("A picture of the whole screen").clicked() {
+            actions.push(Action::ExportViewPng);
+            ui.close();
+        }
+    });
+}

@@ -1,0 +1,18 @@
+//! Everything that differs between the desktop app ([`native`]) and the web page (`web`),
+//! behind one set of names: the wall clock ([`now_s`]), saving an export ([`save_file`]), the
+//! link that restores the parameters ([`share_url`]) and keeping the page address in step
+//! ([`replace_url_query`]), writing the saved settings ([`store_settings`]), and starting
+//! the pool that computes the regime map's cells ([`start_cell_pool`]: threads natively, Web
+//! Workers on the web). The web side also holds the page's entry point and the whole JS API.
+//!
+//! This is the only module that asks which platform it is built for.
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod native;
+#[cfg(not(target_arch = "wasm32"))]
+pub use native::{now_s, replace_url_query, save_file, share_url, start_cell_pool, store_settings};
+
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+#[cfg(target_arch = "wasm32")]
+pub use web::{now_s, replace_url_query, save_file, share_url, start_cell_pool, store_settings};

@@ -1,0 +1,14 @@
+//! The desktop app's side of [`crate::platform`]: the `Instant` clock, files written to a
+//! folder, a local share link, no browser storage, and the regime map's cells on threads.
+
+mod clock;
+mod files;
+mod page;
+mod storage;
+pub mod threads;
+
+pub use clock::now_s;
+pub use files::save_file;
+pub use page::{replace_url_query, share_url};
+pub use storage::store_settings;
+pub use threads::{MapThreads, start_cell_pool};

@@ -1,0 +1,18 @@
+//! The web app's side of [`crate::platform`]: the `performance.now()` clock, downloads, the
+//! page address, browser storage, the regime map's cells on Web Workers, the page's entry
+//! point (start, error page, panic watch) and the whole JS API (`window.downhole`).
+
+pub mod clock;
+mod download;
+pub mod entry;
+pub mod js_api;
+mod page;
+pub mod storage;
+pub mod workers;
+
+pub use clock::now_s;
+pub use download::save_file;
+pub use entry::{MakeApp, Startup, start};
+pub use page::{replace_url_query, share_url};
+pub use storage::store_settings;
+pub use workers::{MapWorkers, start_cell_pool};

@@ -1,0 +1,33 @@
+//! The saved settings in browser storage (`localStorage["downhole.v1"]`, format in
+//! [`crate::state::saved`]): written when they change, read at start when the URL has no
+//! parameters. An unreadable entry is removed and a notice says the defaults are used.
+
+use crate::state::saved::{self, Prefs, STORAGE_KEY, Saved};
+use crate::state::url::to_query;
+
+fn storage() -> Option<web_sys::Storage> {
+    web_sys::window()?.local_storage().ok().flatten()
+}
+
+/// Write the saved settings (errors such as a full or disabled storage are ignored).
+pub fn store_settings(saved: &Saved) {
+    if let Some(s) = storage() {
+        let _ = s.set_item(STORAGE_KEY, &saved::to_json(saved));
+    }
+}
+
+/// The saved settings to start with, when the URL has no parameters: `(query, prefs)` for a
+/// readable entry; an unreadable one is removed and its notice pushed to `notices`.
+pub fn restore_settings(notices: &mut Vec<String>) -> Option<(String, Prefs)> {
+    let s = storage()?;
+    let text = s.get_item(STORAGE_KEY).ok().flatten()?;
+    match saved::parse(&text) {
+        Ok(saved) => Some((to_query(&saved.params), saved.prefs)),
+        Err(why) => {
+            log::warn!("saved settings ignored: {why}");
+            let _ = s.remove_item(STORAGE_KEY);
+            notices.push(saved::notice(&why));
+            None
+        }
+    }
+}

@@ -1,0 +1,123 @@
+//! The phase portrait (egui_plot): one of four projections of the lateral motion, with a
+//! fading tail of the last [`PORTRAIT_TAIL_S`] seconds and the current point.
+
+use std::f64::consts::TAU;
+
+use egui::{Color32, Ui, Vec2};
+use egui_plot::{Line, Plot, PlotPoints, Points};
+
+use crate::colors;
+use crate::lab::Lab;
+use crate::units::Units;
+
+/// Projection of the phase portrait.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Projection {
+    /// Lateral x against its velocity.
+    XVx,
+    /// Lateral y (toward the high side) against its velocity.
+    YVy,
+    /// The orbit of the centre, x against y.
+    #[default]
+    Orbit,
+    /// Angle from the low side against the contact slip velocity.
+    BetaSlip,
+}
+
+impl Projection {
+    /// All projections.
+    pub const ALL: [Projection; 4] = [Self::XVx, Self::YVy, Self::Orbit, Self::BetaSlip];
+
+    /// Menu label.
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::XVx => "x – vx",
+            Self::YVy => "y – vy",
+            Self::Orbit => "orbit x – y",
+            Self::BetaSlip => "β – slip velocity",
+        }
+    }
+}
+
+/// The axis labels (x, y) of the phase portrait in a projection, in the display units.
+pub fn portrait_axis_labels(proj: Projection, units: Units) -> (String, String) {
+    let (len, spd, angle) = (units.small_length(), units.velocity(), units.angle());
+    match proj {
+        Projection::XVx => (format!("x ({})", len.unit), format!("vx ({})", spd.unit)),
+        Projection::YVy => (format!("y ({})", len.unit), format!("vy ({})", spd.unit)),
+        Projection::Orbit => (format!("x ({})", len.unit), format!("y ({})", len.unit)),
+        Projection::BetaSlip => {
+            (format!("β from low side ({})", angle.unit), format!("slip velocity ({})", spd.unit))
+        }
+    }
+}
+
+/// Seconds of tail in the phase portrait.
+pub const PORTRAIT_TAIL_S: f64 = 3.0;
+
+/// Draw the phase portrait with a fading tail.
+pub fn phase_portrait(ui: &mut Ui, lab: &Lab, proj: Projection, units: Units, size: Vec2) {
+    let len = units.small_length();
+    let spd = units.velocity();
+    let angle = units.angle();
+    let latest = lab.latest();
+    let f = |r: &downhole_model::Sample| -> [f64; 2] {
+        let s = &r.state;
+        match proj {
+            Projection::XVx => [len.show(s.x), spd.show(s.vx)],
+            Projection::YVy => [len.show(s.y), spd.show(s.vy)],
+            Projection::Orbit => [len.show(s.x), len.show(s.y)],
+            Projection::BetaSlip => [angle.show(r.beta), spd.show(r.slip_velocity)],
+        }
+    };
+    let (xl, yl) = portrait_axis_labels(proj, units);
+    let tail: Vec<[f64; 2]> = lab
+        .trace()
+        .iter()
+        .rev()
+        .take_while(|r| latest.t - r.s.t <= PORTRAIT_TAIL_S)
+        .map(|r| f(&r.s))
+        .collect();
+    let clearance = lab.sim().model().derived.clearance;
+    let mut plot = Plot::new("phase_portrait")
+        .width(size.x)
+        .height(size.y)
+        .x_axis_label(xl)
+        .y_axis_label(yl)
+        .allow_scroll(false)
+        .allow_drag(false)
+        .allow_zoom(false);
+    if proj == Projection::Orbit {
+        let c = len.show(clearance) * 1.1;
+        plot = plot.data_aspect(1.0).include_x(-c).include_x(c).include_y(-c).include_y(c);
+    }
+    plot.show(ui, |pu| {
+        if proj == Projection::Orbit {
+            let c = len.show(clearance);
+            let circle: PlotPoints<'_> = (0..=128)
+                .map(|i| {
+                    let a = TAU * i as f64 / 128.0;
+                    [c * a.cos(), c * a.sin()]
+                })
+                .collect();
+            pu.line(Line::new("clearance", circle).color(Color32::GRAY).width(1.5));
+        }
+        // Fading tail: newest chunk opaque, oldest faint.
+        const CHUNKS: usize = 8;
+        let n = tail.len();
+        if n >= 2 {
+            let step = n.div_ceil(CHUNKS);
+            for (ci, chunk_start) in (0..n - 1).step_by(step).enumerate() {
+                let end = (chunk_start + step + 1).min(n);
+                let a = 1.0 - ci as f32 / CHUNKS as f32;
+                let pts: Vec<[f64; 2]> = tail[chunk_start..end].to_vec();
+                pu.line(
+                    Line::new("tail", PlotPoints::from(pts))
+                        .color(colors::LATERAL.gamma_multiply(a.max(0.1)))
+                        .width(2.0),
+                );
+            }
+        }
+        pu.points(Points::new("now", vec![f(&latest)]).radius(6.0).color(colors::LATERAL));
+    });
+}
