@@ -61,9 +61,7 @@ fn operation_sliders(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     for (name, label, hover, shown) in OPERATION_SLIDERS {
         let Some(param) = spec(name) else { continue };
         let mut v = param.get(p);
-        // The slider ranges of before the restructure (0-90 deg, 0-250 kN, 0-250 rpm).
-        let range = if name == "alpha_deg" { 0.0..=90.0 } else { 0.0..=250.0 };
-        let slider = Slider::new(&mut v, range).text(label).step_by(1.0);
+        let slider = Slider::new(&mut v, param.min..=param.max).text(label).step_by(1.0);
         let slider = match shown {
             Shown::Suffix(suffix) => slider.suffix(suffix),
             Shown::InDisplayUnits => {
