@@ -115,3 +115,31 @@ fn cancel_stops_the_map_and_changing_the_axes_restarts_it() {
         "restarted from the first cell"
     );
 }
+
+#[test]
+fn map_start_from_the_js_api_opens_the_window_and_publishes_the_map_status() {
+    use downhole_app::state::status::map_status_json;
+    let mut h = app();
+    h.run_steps(2);
+    let shared = h.state().shared();
+    assert_eq!(map_status_json(shared.borrow().map_status.as_ref()), "{\"progress\":null}");
+    let spec = MapSpec::from_names(Some("coarse"), Some(4.0), None).expect("valid names");
+    shared.borrow_mut().map_start(spec);
+    h.run_steps(2);
+    assert!(h.state().map.open, "map_start opens the window");
+    assert_eq!(h.state().map.spec, spec);
+    let json = map_status_json(shared.borrow().map_status.as_ref());
+    assert!(json.starts_with("{\"progress\":"), "{json}");
+    assert!(json.contains("\"cells\":90,") && json.contains("\"running\":true,"), "{json}");
+    assert!(json.contains("\"x\":\"alpha_deg\",\"y\":\"rpm\",\"columns\":10,"), "{json}");
+    assert!(json.ends_with("\"]}") && json.contains("\"lateral\":[\""), "{json}");
+}
+
+#[test]
+#[should_panic(expected = "test hook: window.downhole.test_panic() was called")]
+fn the_test_panic_hook_panics_inside_the_next_frame() {
+    let mut h = app();
+    h.run_steps(1);
+    h.state().shared().borrow_mut().test_panic();
+    h.run_steps(1);
+}

@@ -1,4 +1,4 @@
-//! Everything that differs between the desktop app ([`native`]) and the web page (`web`),
+//! Everything that differs between the desktop app (`native`) and the web page (`web`),
 //! behind one set of names: the wall clock ([`now_s`]), saving an export ([`save_file`]), the
 //! link that restores the parameters ([`share_url`]) and keeping the page address in step
 //! ([`replace_url_query`]), writing the saved settings ([`store_settings`]), and starting
