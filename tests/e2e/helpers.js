@@ -167,7 +167,7 @@ async function waitForRunningApp(opened) {
 
 /**
  * Wait until the regime map's hooks (window.downhole.map_start / map_status, installed by
- * crates/downhole-app/src/map_view.rs a frame after the JS API) exist.
+ * crates/downhole-app/src/platform/web/js_api.rs with the rest of the JS API) exist.
  */
 async function waitForMapApi(page) {
   await page.waitForFunction(() => typeof window.downhole.map_start === 'function', null, {

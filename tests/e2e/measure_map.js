@@ -2,7 +2,7 @@
 // Measurement tool (not a test): how long the standard regime map (19 × 17 cells of 20 s,
 // inclination × rotary speed at the default parameters) takes in headless Chromium. Opens the
 // release web bundle, starts the map with window.downhole.map_start() (installed by
-// crates/downhole-app/src/map_view.rs), polls window.downhole.map_status() until every cell is
+// crates/downhole-app/src/platform/web/js_api.rs), polls window.downhole.map_status() until every cell is
 // done, and prints JSON: the app's own Start-to-last-cell time (elapsed_s), the wall time
 // seen from node (wall_s), the time spent inside the map's slices (compute_s), and the app's
 // frames/s and physics milliseconds while the map ran (the UI stays responsive).

@@ -7,7 +7,7 @@
 //!
 //! ## Worker protocol
 //!
-//! The app ([`downhole-app`]'s `map_workers.rs`) starts one Web Worker per core. Each worker
+//! The app ([`downhole-app`]'s `platform/web/workers.rs`) starts one Web Worker per core. Each worker
 //! loads this crate's binary (a small wasm module with the model only) and then answers one
 //! [`CellJob`] at a time with one [`CellReply`]:
 //!
