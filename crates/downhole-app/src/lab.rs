@@ -7,8 +7,8 @@ use std::collections::VecDeque;
 
 pub use downhole_model::WEAR_SECTORS;
 use downhole_model::{
-    Integrator, LateralState, Metrics, MotionPhase, Params, Recorder, Sample, Simulation, State,
-    TorsionalState, health_check,
+    CriticalSpeed, DriveTuning, Integrator, LateralState, Metrics, MotionPhase, Params, Recorder,
+    Sample, Simulation, Start, State, TorsionalState, critical_speed, health_check,
 };
 
 /// Simulated time between two recorded samples (s).
@@ -58,6 +58,11 @@ pub struct Lab {
     pub speed: f64,
     /// Numerical failure that stopped the run (the model's text naming the likely cause).
     failure: Option<String>,
+    /// The critical speed of steady drilling at the current parameters, and with the stiff
+    /// and the soft-torque tuning of the drive.
+    critical: [CriticalSpeed; 3],
+    /// Where [`Lab::reset`] starts the run.
+    start: Start,
 }
 
 /// Model steps between two recorded samples: [`RECORD_INTERVAL_S`] rounded to whole steps.
@@ -95,7 +100,10 @@ impl Lab {
             paused: false,
             speed: 1.0,
             failure: None,
+            critical: [CriticalSpeed::Never; 3],
+            start: Start::Rest,
         };
+        lab.critical = critical_speeds(lab.sim.params());
         let _ = lab.record(); // the initial state is at rest: healthy
         (lab, err)
     }
@@ -113,6 +121,34 @@ impl Lab {
     /// Simulated time (s).
     pub fn time(&self) -> f64 {
         self.sim.time()
+    }
+
+    /// The critical speed of steady drilling at the current parameters (MODEL.md section 7):
+    /// below it any disturbance grows into stick-slip.
+    pub fn critical_speed(&self) -> CriticalSpeed {
+        self.critical[0]
+    }
+
+    /// The critical speed at the current parameters with the drive tuned `tuning`.
+    pub fn critical_speed_with(&self, tuning: DriveTuning) -> CriticalSpeed {
+        match tuning {
+            DriveTuning::Stiff => self.critical[1],
+            DriveTuning::SoftTorque => self.critical[2],
+        }
+    }
+
+    /// Where a reset starts the run.
+    pub fn start(&self) -> Start {
+        self.start
+    }
+
+    /// Start runs from `start` from now on, and reset to it. On error (no steady drilling at
+    /// these parameters) nothing changes and the model's text is returned.
+    pub fn set_start(&mut self, start: Start) -> Result<(), String> {
+        start.state(self.params()).map_err(|e| e.to_string())?;
+        self.start = start;
+        self.reset();
+        Ok(())
     }
 
     /// Metrics over the last [`METRICS_WINDOW_S`].
@@ -320,6 +356,7 @@ impl Lab {
     /// metrics window starts afresh; the trace keeps its newest samples).
     fn after_params_change(&mut self, old_dt: f64) {
         self.recorder.set_model(self.sim.model());
+        self.critical = critical_speeds(self.sim.params());
         if self.params().dt != old_dt {
             let (window_cap, trace_cap) = buffer_caps(self.sim.params());
             self.recorder.resize_window(window_cap);
@@ -333,14 +370,25 @@ impl Lab {
     /// Back to t = 0 and the initial state, keeping the parameters; clears the trace, the
     /// metrics window and the wall-wear histogram. Clears a numerical failure too (the lab
     /// then stays paused, so the parameters can be changed before pressing Play).
-    pub fn reset(&mut self) {
+    /// Starts from [`Lab::start`]; when there is no steady drilling at the parameters any
+    /// more, from rest, and the returned note says so.
+    pub fn reset(&mut self) -> Option<String> {
         self.failure = None;
         self.sim.reset();
+        let mut note = None;
+        match self.start.state(self.sim.params()) {
+            Ok(s) => self.sim.set_state(s),
+            Err(e) => {
+                note = Some(format!("reset from rest: {e}"));
+                self.start = Start::Rest;
+            }
+        }
         self.recorder.reset();
         self.trace.clear();
         self.debt = 0.0;
-        let _ = self.record(); // the initial state is at rest: healthy
+        let _ = self.record(); // the initial state (rest or steady drilling) is healthy
         self.refresh_metrics();
+        note
     }
 
     /// The recorded trace as CSV, the CLI's columns.
@@ -356,6 +404,15 @@ impl Lab {
         }
         out
     }
+}
+
+/// The critical speed of `p` as it is, with the stiff and with the soft-torque drive.
+fn critical_speeds(p: &Params) -> [CriticalSpeed; 3] {
+    let with = |t: DriveTuning| {
+        let (kp, ki) = t.gains(p);
+        critical_speed(&Params { kp, ki, ..*p })
+    };
+    [critical_speed(p), with(DriveTuning::Stiff), with(DriveTuning::SoftTorque)]
 }
 
 /// The defaults are valid (the model crate tests this); never reached.

@@ -1,66 +1,256 @@
 //! Plain-language explanations of the states the model reports: this is where the teaching
-//! happens, so each paragraph says what is happening and which slider moves it.
+//! happens, so each paragraph says what the screen shows now, quotes the measured numbers,
+//! and names the slider that moves it. Every number comes from the model (its metrics over
+//! the window, its derived quantities, its stability analysis); this module only words them.
+//! Each state's sentence was checked against a case that produces it (docs/MODEL-NOTES.md,
+//! "The states on screen").
 
-use downhole_model::{LateralState, MotionPhase, TorsionalState};
+use downhole_model::{
+    CriticalSpeed, Derived, LateralState, Metrics, MotionPhase, Params, SET_SPEED_STOPPED,
+    TorsionalState,
+};
 
-/// What the lateral state means.
-pub fn lateral(s: LateralState) -> &'static str {
+use crate::units::Units;
+
+/// What a paragraph may quote: the window's metrics and the model at the current settings.
+#[derive(Clone, Copy, Debug)]
+pub struct Context<'a> {
+    /// Metrics over the window.
+    pub metrics: &'a Metrics,
+    /// The parameters in use.
+    pub params: &'a Params,
+    /// Their derived quantities.
+    pub derived: &'a Derived,
+    /// The largest torque the bit's static friction holds (N·m).
+    pub static_bit_torque: f64,
+    /// The critical speed of steady drilling at this WOB.
+    pub critical: CriticalSpeed,
+    /// Display units.
+    pub units: Units,
+}
+
+impl Context<'_> {
+    fn pct(v: f64) -> String {
+        format!("{:.0} %", 100.0 * v)
+    }
+
+    fn length(&self, m: f64) -> String {
+        let c = self.units.small_length();
+        format!("{:.*} {}", self.units.small_length_decimals(), c.show(m), c.unit)
+    }
+
+    fn torque(&self, nm: f64) -> String {
+        let c = self.units.torque();
+        format!("{:.1} {}", c.show(nm), c.unit)
+    }
+
+    fn rpm(&self, rad_s: f64) -> String {
+        format!("{:.0} rpm", self.units.rotary_speed().show(rad_s))
+    }
+
+    /// Where the collar lies when nothing moves it: on the low side or hanging free.
+    fn on_the_low_side(&self) -> bool {
+        self.derived.free_sag() > self.derived.clearance
+    }
+}
+
+/// What the lateral state means, for what the screen shows now.
+pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
+    let m = c.metrics;
     match s {
+        LateralState::AtRest => {
+            let place = if c.on_the_low_side() {
+                "on the low side of the hole"
+            } else {
+                "in the hole, off the wall"
+            };
+            if m.set_speed < SET_SPEED_STOPPED {
+                format!(
+                    "Nothing turns: the top drive is stopped, so the collar lies still {place}. \
+                     Set a rotary speed to start drilling."
+                )
+            } else {
+                format!(
+                    "The collar lies still {place}: the bit is stuck, so the collar does not \
+                     turn, while the top drive winds the drill pipe up (watch the string torque \
+                     climb). It stays so until that torque beats the bit's static friction, \
+                     {} here. More rotary speed, or less WOB, frees it sooner.",
+                    c.torque(c.static_bit_torque)
+                )
+            }
+        }
         LateralState::PureRotation => {
-            "The collar turns in the middle of the hole and never touches the wall. Nothing \
-             pushes it sideways: in a vertical well gravity pulls along the hole, not across \
-             it. Raise the inclination and the weight lays the collar on the low side."
+            let lie = if c.params.alpha_deg < 0.5 {
+                "In a vertical well gravity pulls along the hole, not across it. Raise the \
+                 inclination and the weight lays the collar on the low side."
+                    .to_owned()
+            } else {
+                format!(
+                    "At {:.0}° its sag ({}) is less than the clearance ({}), so it hangs \
+                     free; more inclination or more WOB (a softer span) lays it on the low side.",
+                    c.params.alpha_deg,
+                    c.length(c.derived.free_sag()),
+                    c.length(c.derived.clearance)
+                )
+            };
+            format!(
+                "The collar turns in place without touching the wall: its centre moves only \
+                 {} of the clearance around where it sits. {lie}",
+                Context::pct(m.orbit_mean)
+            )
         }
         LateralState::ForwardWhirl => {
-            "The centre of the collar circles the hole in the same direction as the rotation. \
-             A swirling mud flow or the unbalance feeds the orbit, and the collar rubs the \
-             wall all the way round. More damping or less swirl calms it."
+            let path = format!(
+                "The centre of the collar circles the hole in the same direction as the \
+                 rotation, {:.1} times per turn of the collar, at {} of the clearance from its \
+                 mean position",
+                m.whirl_ratio,
+                Context::pct(m.orbit_mean)
+            );
+            let contact = if m.contact_fraction < 0.01 {
+                ", without touching the wall.".to_owned()
+            } else {
+                format!(
+                    ", rubbing the wall {} of the time as it goes round.",
+                    Context::pct(m.contact_fraction)
+                )
+            };
+            let swirl_speed = c.derived.swirl_whirl_speed(c.params.fluid_swirl);
+            let cause = if c.derived.omega > swirl_speed {
+                format!(
+                    " The swirling mud drives it: above about {} the swirl's push round the \
+                     hole (ratio {:.2}) outgrows the damping. Slow the rotation or add damping.",
+                    c.rpm(swirl_speed),
+                    c.params.fluid_swirl
+                )
+            } else {
+                let swirl = if c.params.fluid_swirl > 0.0 {
+                    format!(
+                        " The swirling mud (ratio {:.2}) cancels part of the damping, so the \
+                         orbit grows larger.",
+                        c.params.fluid_swirl
+                    )
+                } else {
+                    String::new()
+                };
+                format!(
+                    " The unbalance drives it: the span's lateral natural frequency is {} here, \
+                     and near it even a {} unbalance throws the collar round.{swirl} Move the \
+                     speed away from {} to calm it.",
+                    c.rpm(c.derived.lateral_frequency()),
+                    c.length(c.params.ecc),
+                    c.rpm(c.derived.lateral_frequency())
+                )
+            };
+            format!("{path}{contact}{cause}")
         }
-        LateralState::BackwardWhirl => {
-            "The collar rolls round the whole hole against the rotation, like a gear inside a \
-             ring. This is fast and violent and fatigues the BHA. More friction, more clearance \
-             or lower speed make it rarer."
-        }
-        LateralState::Tumbling => {
-            "The collar lifts off the wall, flies across the hole and hits it again: contact is \
-             intermittent, with impacts (see the normal-force spikes). It happens where gravity \
-             only just holds the span down, at low and medium inclination."
-        }
+        LateralState::BackwardWhirl => format!(
+            "The collar rolls round the wall against the rotation, like a gear inside a ring: \
+             its centre goes round {:.1} times for each turn of the collar (rolling without \
+             slip gives R/δ = {:.2}). The contact point does not slip ({} of the contact time \
+             without slip), so the wall's friction drives it round, and the collar is pressed \
+             hard into the wall (see the contact force) and bent fast: this fatigues the BHA. \
+             Crews cure it off bottom: stop the rotation, then restart at a lower speed.",
+            m.whirl_ratio.abs(),
+            c.derived.collar_r / c.derived.clearance,
+            Context::pct(m.roll_fraction)
+        ),
+        LateralState::Tumbling => format!(
+            "Tumbling here means contact that comes and goes: the collar is thrown off the low \
+             side and falls back onto it, on the wall {} of the time; each landing is an \
+             impact (the spikes of the contact force). It happens where gravity only just holds \
+             the span down: at {:.0}° its sag ({}) is close to the clearance ({}). (The source \
+             paper says \"tumble\" for the sudden fall back after the collar has crept up the \
+             wall; in this lab that is the \"slipping back\" phase of stick-slip.)",
+            Context::pct(m.contact_fraction),
+            c.params.alpha_deg,
+            c.length(c.derived.free_sag()),
+            c.length(c.derived.clearance)
+        ),
         LateralState::StickSlip => {
-            "The collar rolls up the wall while friction grips the contact point (stick), \
-             until gravity wins; then it slips back to the low side and starts again. The blue \
-             arc shows how far up it travels. Inclination presses it on the wall, rotary speed \
-             and WOB change how hard the string winds up."
-        }
-        LateralState::Creeping => {
-            "The collar rolls on the wall like a wheel, without slipping, and creeps up the side \
-             of the hole opposite to the rotation. Friction holds it there; when friction is \
-             lower or the well steeper it slips back instead."
+            let bit = if m.bit_stick_fraction > 0.0 {
+                format!(
+                    " It stands still with the bit while the bit is stuck ({} of the time); \
+                     when the bit breaks free the collar rolls up the wall on the side opposite \
+                     the rotation, then slips and falls back.",
+                    Context::pct(m.bit_stick_fraction)
+                )
+            } else {
+                String::new()
+            };
+            format!(
+                "Stick-slip at the wall: the collar stays on the low side and its contact point \
+                 alternately grips the wall ({} of the contact time without slip) and slips \
+                 over it.{bit} The blue arc is the range it covers: {:.0}°. The unbalance swings \
+                 it further while the collar spins fast.",
+                Context::pct(m.roll_fraction),
+                m.fan_span_deg
+            )
         }
         LateralState::Sliding => {
-            "The collar lies near the low side and its surface slides over the wall all the \
-             time: kinetic friction brakes the rotation and wears the low side of the hole \
-             (see the wear bars). Faster rotation keeps it sliding steadily."
+            let swing = if m.fan_span_deg >= 10.0 {
+                format!(
+                    " The unbalance swings it to and fro along the low side once per turn: the \
+                     blue arc, {:.0}°.",
+                    m.fan_span_deg
+                )
+            } else {
+                String::new()
+            };
+            format!(
+                "The collar stays on the wall and its surface slides over it all the time: \
+                 kinetic friction brakes the rotation ({} on average) and wears the wall where \
+                 it slides (the wear bars).{swing}",
+                c.torque(m.mean_abs_wall_torque)
+            )
         }
     }
 }
 
-/// What the torsional state means.
-pub fn torsional(s: TorsionalState) -> &'static str {
+/// What the torsional state means, for what the screen shows now.
+pub fn torsional(s: TorsionalState, c: &Context<'_>) -> String {
+    let m = c.metrics;
     match s {
+        TorsionalState::AtRest => "The top drive is stopped and so is the bit.".to_owned(),
         TorsionalState::BitStickSlip => {
-            "Bit stick-slip: the bit stops while the top drive keeps turning and winds the drill \
-             pipe up like a spring; when the torque beats bit friction the bit spins free, far \
-             above the set speed. More rotary speed or less WOB cures it."
+            let basic = format!(
+                "Bit stick-slip: the bit stops ({} of the time) while the top drive keeps \
+                 turning and winds the drill pipe up like a spring; when the torque beats the \
+                 bit's friction the bit spins free, up to {} against the set {:.0} rpm.",
+                Context::pct(m.bit_stick_fraction),
+                c.rpm(m.max_phi_dot),
+                c.params.rpm
+            );
+            let why = match c.critical {
+                CriticalSpeed::Rpm(rc) if c.params.rpm > rc => format!(
+                    " At this WOB steady drilling would be stable above {rc:.0} rpm: this \
+                     stick-slip is the kind that began when the bit started from rest, and it \
+                     survives above that speed (hysteresis). Start from steady drilling, or use \
+                     the soft-torque drive, to see it go."
+                ),
+                CriticalSpeed::Rpm(rc) => format!(
+                    " Below {rc:.0} rpm, this WOB's critical speed, any disturbance grows into \
+                     stick-slip: more rotary speed or less WOB cures it."
+                ),
+                CriticalSpeed::AboveRange => " At this WOB steady drilling is unstable at every \
+                     speed the top drive offers: less WOB cures it."
+                    .to_owned(),
+                CriticalSpeed::Never => " More rotary speed or less WOB cures it.".to_owned(),
+            };
+            basic + &why
         }
-        TorsionalState::Smooth => {
-            "Smooth: the bit turns at a steady speed, within about ±20 % of its mean. This is \
-             what the driller wants."
-        }
-        TorsionalState::TorsionalOscillation => {
-            "Torsional oscillation: the bit speed swings around the set point but never stops. \
-             It is the step before bit stick-slip; lower WOB or higher speed steadies it."
-        }
+        TorsionalState::Smooth => format!(
+            "Smooth: the bit turns at a steady {}, within ±{:.0} % of its mean. This is what \
+             the driller wants.",
+            c.rpm(m.mean_phi_dot),
+            100.0 * m.ssi
+        ),
+        TorsionalState::TorsionalOscillation => format!(
+            "Torsional oscillation: the bit speed swings between {} and {} but never stops. It \
+             is the step before bit stick-slip; lower WOB or higher speed steadies it.",
+            c.rpm(m.min_phi_dot),
+            c.rpm(m.max_phi_dot)
+        ),
     }
 }
 

@@ -95,6 +95,14 @@ impl Units {
         }
     }
 
+    /// Small torques (the wall friction's) from N·m: N·m or ft·lbf.
+    pub fn small_torque(self) -> Conv {
+        match self {
+            Self::Si => Conv { factor: 1.0, unit: "N·m" },
+            Self::Field => Conv { factor: FTLBF_PER_NM, unit: "ft·lbf" },
+        }
+    }
+
     /// Force from N.
     pub fn force(self) -> Conv {
         match self {

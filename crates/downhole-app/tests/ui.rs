@@ -132,7 +132,7 @@ fn the_unit_switch_converts_the_display_not_the_physics() {
     h.run_steps(20);
     let before = *h.state().lab.params();
     assert!(h.query_by_label_contains("hole 215.9 mm").is_some(), "SI geometry shown");
-    assert!(h.query_by_label_contains(" kN·m").is_some(), "SI torque in the readout");
+    assert!(h.query_all_by_label_contains(" kN·m").next().is_some(), "SI torque in the readout");
     h.get_by_label("Field").click();
     h.run_steps(2);
     assert_eq!(h.state().settings.units, Units::Field);
@@ -143,8 +143,11 @@ fn the_unit_switch_converts_the_display_not_the_physics() {
     assert!(h.query_by_label_contains("hole 215.9 mm").is_none());
     // The metrics readout: forces in klbf, torques in kft·lbf, nothing left in SI.
     assert!(h.query_by_label_contains(" klbf").is_some(), "force readout in klbf");
-    assert!(h.query_by_label_contains(" kft·lbf").is_some(), "torque readout in kft·lbf");
-    assert!(h.query_by_label_contains(" kN·m").is_none());
+    assert!(
+        h.query_all_by_label_contains(" kft·lbf").next().is_some(),
+        "torque readout in kft·lbf"
+    );
+    assert!(h.query_all_by_label_contains(" kN·m").next().is_none());
     // The plot axes follow (egui_plot paints its axis labels, so ask the views' labels).
     assert_eq!(downhole_app::views::torque_axis_label(Units::Field), "torque (kft·lbf)");
     let (x, y) = downhole_app::views::portrait_axis_labels(
@@ -323,4 +326,31 @@ fn frame_time_figures() {
         median(phys),
         median(ui)
     );
+}
+
+#[test]
+fn the_drive_and_start_controls_cure_and_restart() {
+    let mut h = harness("");
+    h.run_steps(2);
+    // Soft torque: the derived gains of the model, at the same WOB and speed.
+    h.get_by_label("soft torque").click();
+    h.run_steps(2);
+    let p = *h.state().lab.params();
+    let (kp, ki) = downhole_model::DriveTuning::SoftTorque.gains(&p);
+    assert_eq!((p.kp, p.ki), (kp, ki));
+    assert_eq!((p.wob_kn, p.rpm), (100.0, 60.0), "WOB and speed untouched");
+    assert!(h.query_by_label_contains("steady drilling stable above 34 rpm").is_some());
+    // Reset to steady drilling: t = 0 with the bit at the set speed and the pipe twisted.
+    h.get_by_label("steady drilling").click();
+    h.run_steps(1);
+    let lab = &h.state().lab;
+    assert_eq!(lab.start(), downhole_model::Start::SteadyDrilling);
+    let first = lab.trace()[0].s;
+    assert_eq!(first.t, 0.0);
+    assert!((first.state.phi_dot - 60.0 * std::f64::consts::TAU / 60.0).abs() < 1e-9);
+    assert!(first.state.theta - first.state.phi > 1.0, "the pipe starts twisted");
+    // Back to the stiff drive.
+    h.get_by_label("stiff").click();
+    h.run_steps(2);
+    assert_eq!(h.state().lab.params().kp, 5000.0);
 }

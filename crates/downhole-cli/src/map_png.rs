@@ -95,7 +95,7 @@ impl Image {
         match state.map(|s| s.1) {
             Some(TorsionalState::BitStickSlip) => self.dot(x0, y0, inner, mark),
             Some(TorsionalState::TorsionalOscillation) => self.hatch(x0, y0, inner, mark),
-            Some(TorsionalState::Smooth) | None => {}
+            Some(TorsionalState::Smooth | TorsionalState::AtRest) | None => {}
         }
     }
 
@@ -221,7 +221,7 @@ pub fn render(x: &Axis, y: &Axis, states: &[CellState]) -> Image {
     let bottom = top + grid_h + TICK + 2 + LINE_H + 6 + LINE_H + MARGIN;
 
     let torsional: [(TorsionalState, &str); 3] = [
-        (TorsionalState::Smooth, "smooth (no mark)"),
+        (TorsionalState::Smooth, "smooth or at rest (no mark)"),
         (TorsionalState::BitStickSlip, "bit stick-slip (dot)"),
         (TorsionalState::TorsionalOscillation, "torsional oscillation (hatch)"),
     ];
@@ -293,7 +293,7 @@ pub fn render(x: &Axis, y: &Axis, states: &[CellState]) -> Image {
         match t {
             TorsionalState::BitStickSlip => img.dot(legend_x, row, SWATCH, INK),
             TorsionalState::TorsionalOscillation => img.hatch(legend_x, row, SWATCH, INK),
-            TorsionalState::Smooth => {}
+            TorsionalState::Smooth | TorsionalState::AtRest => {}
         }
         img.text(legend_x + SWATCH + 8, row, label);
         row += LEGEND_ROW;

@@ -20,7 +20,9 @@ const HEADER: [&str; 9] = [
 #[test]
 fn tiny_grid_columns_rows_and_states() {
     let dir = tempfile::tempdir().unwrap();
-    let args = ["sweep", "--x", "alpha_deg=0:90:90", "--y", "rpm=60:60:10", "--duration", "4"];
+    // 10 s: the bit breaks free of its start-up stick after about 3.4 s, so the second half
+    // turns (in 4 s it would still be at rest).
+    let args = ["sweep", "--x", "alpha_deg=0:90:90", "--y", "rpm=60:60:10", "--duration", "10"];
     let o = downhole(dir.path(), &[&args[..], &["--out", "map.csv"]].concat());
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(entries(dir.path()), ["map.csv"]);
@@ -92,7 +94,8 @@ fn diverged_cells_are_marked() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stderr(&o).contains("1 of 2 cells diverged"), "{}", stderr(&o));
     let (_, rows) = read_csv(&dir.path().join("m.csv"));
-    assert_eq!(rows[0][9], "pure rotation");
+    // 1 s from rest: the bit has not broken free yet, nothing turns.
+    assert_eq!(rows[0][9], "at rest");
     assert!(rows[1][2..9].iter().all(String::is_empty), "{:?}", rows[1]);
     assert_eq!(rows[1][9], "diverged");
     assert_eq!(rows[1][10], "diverged");

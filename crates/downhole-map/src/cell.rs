@@ -61,10 +61,14 @@ mod tests {
 
     #[test]
     fn a_cell_is_classified_like_the_paper_cases() {
-        // Vertical: no wall contact; horizontal default: stick-slip on the low side.
+        // Vertical: no wall contact (10 s: the bit is free of its start-up stick by the
+        // second half); horizontal default: stick-slip on the low side.
         let vertical = Params { alpha_deg: 0.0, ..Params::default() };
-        let (lateral, _) = classify_cell(&vertical, 4.0, 1e-6).unwrap();
+        let (lateral, _) = classify_cell(&vertical, 10.0, 1e-6).unwrap();
         assert_eq!(lateral, LateralState::PureRotation);
+        // 4 s: the bit has not broken free yet, nothing turns.
+        let (lateral, _) = classify_cell(&vertical, 4.0, 1e-6).unwrap();
+        assert_eq!(lateral, LateralState::AtRest);
         let job =
             CellJob { generation: 0, cell: 0, cell_s: 10.0, rtol: 1e-6, params: Params::default() };
         let reply = job.compute();

@@ -8,13 +8,13 @@ pub type Rgb = [u8; 3];
 
 /// One fixed colour per lateral state, in [`LateralState::ALL`] order.
 pub const LATERAL_COLORS: [(LateralState, Rgb); 7] = [
+    (LateralState::AtRest, [0x00, 0x9E, 0x73]), // bluish green
     (LateralState::PureRotation, [0x56, 0xB4, 0xE9]), // sky blue
     (LateralState::ForwardWhirl, [0x00, 0x72, 0xB2]), // blue
     (LateralState::BackwardWhirl, [0xD5, 0x5E, 0x00]), // vermillion
-    (LateralState::Tumbling, [0xE6, 0x9F, 0x00]),     // orange
-    (LateralState::StickSlip, [0xCC, 0x79, 0xA7]),    // reddish purple
-    (LateralState::Creeping, [0x00, 0x9E, 0x73]),     // bluish green
-    (LateralState::Sliding, [0xF0, 0xE4, 0x42]),      // yellow
+    (LateralState::Tumbling, [0xE6, 0x9F, 0x00]), // orange
+    (LateralState::StickSlip, [0xCC, 0x79, 0xA7]), // reddish purple
+    (LateralState::Sliding, [0xF0, 0xE4, 0x42]), // yellow
 ];
 
 /// The colour of a cell whose run failed (diverged, or parameters rejected).

@@ -36,6 +36,12 @@ impl BitLaw {
         d_stribeck * t + stribeck * (1.0 - t * t) / self.w_reg
     }
 
+    /// The largest torque the bit's static friction holds, WOB · r_b · μ_sb (N·m): a stuck
+    /// bit breaks free once the pipe's torque beats it.
+    pub fn static_torque(&self) -> f64 {
+        self.wob_times_radius * self.mu_sb
+    }
+
     /// Torque resisting the bit's rotation, T_bit = WOB · r_b · μ_b(φ̇) (N·m).
     #[inline]
     pub fn torque(&self, phi_dot: f64) -> f64 {

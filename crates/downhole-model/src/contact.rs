@@ -51,6 +51,13 @@ impl WallLaw {
         stribeck * tanh_sat(v / self.v_reg)
     }
 
+    /// The friction torque of a normal force sliding, R μ_k F_n (N·m): with the span's buoyed
+    /// weight, the wall friction of a horizontal hole, the scale on which the wall friction's
+    /// change with inclination is plain (the app's wall trace).
+    pub fn sliding_friction_torque(&self, normal_force: f64) -> f64 {
+        self.collar_r * self.mu_k * normal_force
+    }
+
     /// Slope of the friction coefficient, dμ/dv (s/m): negative on the Stribeck branch.
     pub fn friction_slope(&self, v: f64) -> f64 {
         let decay = exp_neg(-v.abs() / self.v_stribeck);

@@ -113,6 +113,19 @@ impl Derived {
     pub fn free_sag(&self) -> f64 {
         self.gravity_load / self.k_eff
     }
+
+    /// The span's lateral natural frequency off the wall, `sqrt(k_eff / M_l)` (rad/s): an
+    /// unbalance spinning at it throws the collar into a synchronous whirl (MODEL.md 6.4).
+    pub fn lateral_frequency(&self) -> f64 {
+        sqrt(self.k_eff * self.inv_lateral_mass)
+    }
+
+    /// The spin (rad/s) above which a fluid swirl ratio `lambda` destabilises forward whirl,
+    /// `sqrt(k_eff / M_l) / λ`: the cross-coupled force `λ c_l φ̇` then outgrows the damping
+    /// `c_l` at the natural frequency (the Jeffcott rotor's threshold). Infinite without swirl.
+    pub fn swirl_whirl_speed(&self, lambda: f64) -> f64 {
+        if lambda > 0.0 { self.lateral_frequency() / lambda } else { f64::INFINITY }
+    }
 }
 
 #[inline]

@@ -96,7 +96,9 @@ pub use integrate::{
 #[cfg(feature = "bdf")]
 pub use integrate::{BDF_MAX_STEP_S, Bdf};
 pub use metrics::{
-    BIT_STICK_THRESHOLD, LateralState, Metrics, MetricsWindow, ROLL_SLIP_THRESHOLD, TorsionalState,
+    AT_REST_SPEED, BIT_STICK_THRESHOLD, CONTACT_FULL, CONTACT_NONE, FAN_TUMBLING_DEG, LateralState,
+    Metrics, MetricsWindow, ORBIT_THRESHOLD, ROLL_SLIDING, ROLL_SLIP_THRESHOLD, SET_SPEED_STOPPED,
+    SSI_SMOOTH, TorsionalState, WHIRL_RATIO_THRESHOLD,
 };
 pub use params::{
     NameBuf, Num, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, RangeText, spec,

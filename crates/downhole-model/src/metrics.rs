@@ -296,21 +296,44 @@ fn percentile_sorted(sorted: &[f32], q: f64) -> f32 {
     sorted[idx.min(sorted.len() - 1)]
 }
 
-/// Lateral motion state over a window (MODEL.md section 5).
+/// Mean bit speed below which the collar does not turn (rad/s): [`LateralState::AtRest`].
+pub const AT_REST_SPEED: f64 = BIT_STICK_THRESHOLD;
+/// [`Metrics::orbit_mean`] from which the centre orbits rather than turning in place.
+pub const ORBIT_THRESHOLD: f64 = 0.3;
+/// |[`Metrics::whirl_ratio`]| from which the centre whirls: a synchronous forward whirl is 1,
+/// rolling backward whirl about −R/δ (−3.25 with the default geometry), the creep and
+/// fall-back of stick-slip well under 0.1.
+pub const WHIRL_RATIO_THRESHOLD: f64 = 0.5;
+/// [`Metrics::contact_fraction`] below which the collar is off the wall.
+pub const CONTACT_NONE: f64 = 0.01;
+/// [`Metrics::contact_fraction`] from which the collar stays on the wall.
+pub const CONTACT_FULL: f64 = 0.9;
+/// [`Metrics::fan_span_deg`] above which contact sweeps too wide to be a fan (°).
+pub const FAN_TUMBLING_DEG: f64 = 90.0;
+/// [`Metrics::roll_fraction`] below which the contact point slips all the time.
+pub const ROLL_SLIDING: f64 = 0.05;
+/// [`Metrics::set_speed`] below which the top drive is stopped (rad/s).
+pub const SET_SPEED_STOPPED: f64 = 0.1;
+
+/// Lateral motion state over a window (MODEL.md section 5 as refined in docs/MODEL-NOTES.md).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum LateralState {
-    /// Off the wall: contact fraction < 0.01.
+    /// The collar does not turn (mean bit speed under 0.1 rad/s) and its centre stays put:
+    /// the top drive is stopped, or the bit is stuck for the whole window.
+    AtRest,
+    /// Off the wall (contact < 0.01) and the centre stays near its mean position
+    /// (orbit < 0.3 of the clearance): the collar turns in place.
     PureRotation,
-    /// At least one net whirl revolution per window in the spin direction.
+    /// The centre orbits with the spin: whirl ratio ≥ 0.5, or an orbit of at least 0.3 of
+    /// the clearance off the wall.
     ForwardWhirl,
-    /// At least one net whirl revolution per window against the spin.
+    /// The centre orbits against the spin: whirl ratio ≤ −0.5 (rolling round the wall).
     BackwardWhirl,
-    /// Intermittent contact (0.01 ≤ contact < 0.9) or a fan wider than 90°.
+    /// Contact comes and goes (0.01 ≤ contact < 0.9), or sweeps more than 90°.
     Tumbling,
-    /// On the wall, alternating rolling and slipping over a fan of at least 10°.
+    /// On the wall, the contact point sticks (rolls, or stands still with a stuck bit) for
+    /// 5 % or more of the contact time and slips the rest.
     StickSlip,
-    /// On the wall, rolling without slip more than 95 % of the time.
-    Creeping,
     /// On the wall, slipping more than 95 % of the time.
     Sliding,
 }
@@ -318,50 +341,56 @@ pub enum LateralState {
 impl LateralState {
     /// Every lateral state, in classification order.
     pub const ALL: [LateralState; 7] = [
+        Self::AtRest,
         Self::PureRotation,
         Self::ForwardWhirl,
         Self::BackwardWhirl,
         Self::Tumbling,
         Self::StickSlip,
-        Self::Creeping,
         Self::Sliding,
     ];
 
-    /// The label exactly as MODEL.md spells it.
+    /// The label, as MODEL.md spells it.
     pub const fn as_str(self) -> &'static str {
         match self {
+            Self::AtRest => "at rest",
             Self::PureRotation => "pure rotation",
             Self::ForwardWhirl => "forward whirl",
             Self::BackwardWhirl => "backward whirl",
             Self::Tumbling => "tumbling",
             Self::StickSlip => "stick-slip",
-            Self::Creeping => "creeping",
             Self::Sliding => "sliding",
         }
     }
 
-    /// Classify window metrics. Rules are applied in MODEL.md's order. One case MODEL.md
-    /// leaves open (on the wall, 0.05 ≤ roll ≤ 0.95 but fan < 10°: stick and slip without
-    /// travelling) is called creeping when roll ≥ 0.5 and sliding otherwise.
+    /// Classify window metrics, rules in the order of [`LateralState::ALL`] (see each
+    /// variant). MODEL.md's `creeping` (roll > 95 % of the contact time) is not a window
+    /// state here: rolling without slip while the collar turns moves the centre round the
+    /// wall at −R/δ times the spin, which is a backward whirl by the whirl-ratio rule, and
+    /// a collar that rolls without turning is standing still. Creeping is the instantaneous
+    /// motion phase ([`crate::MotionPhase::Creeping`]) inside stick-slip. docs/MODEL-NOTES.md
+    /// gives the evidence.
     pub fn classify(m: &Metrics) -> Self {
-        if m.contact_fraction < 0.01 {
-            Self::PureRotation
-        } else if m.whirl_revs >= 1.0 {
+        if m.mean_phi_dot.abs() < AT_REST_SPEED && m.orbit_mean < ORBIT_THRESHOLD {
+            Self::AtRest
+        } else if m.contact_fraction < CONTACT_NONE {
+            if m.orbit_mean < ORBIT_THRESHOLD {
+                Self::PureRotation
+            } else if m.whirl_ratio < 0.0 {
+                Self::BackwardWhirl
+            } else {
+                Self::ForwardWhirl
+            }
+        } else if m.whirl_ratio >= WHIRL_RATIO_THRESHOLD {
             Self::ForwardWhirl
-        } else if m.whirl_revs <= -1.0 {
+        } else if m.whirl_ratio <= -WHIRL_RATIO_THRESHOLD {
             Self::BackwardWhirl
-        } else if m.contact_fraction < 0.9 || m.fan_span_deg > 90.0 {
+        } else if m.contact_fraction < CONTACT_FULL || m.fan_span_deg > FAN_TUMBLING_DEG {
             Self::Tumbling
-        } else if m.roll_fraction > 0.95 {
-            Self::Creeping
-        } else if m.roll_fraction < 0.05 {
+        } else if m.roll_fraction < ROLL_SLIDING {
             Self::Sliding
-        } else if m.fan_span_deg >= 10.0 {
-            Self::StickSlip
-        } else if m.roll_fraction >= 0.5 {
-            Self::Creeping
         } else {
-            Self::Sliding
+            Self::StickSlip
         }
     }
 }
@@ -375,6 +404,8 @@ impl fmt::Display for LateralState {
 /// Torsional state of the bit over a window (MODEL.md section 5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum TorsionalState {
+    /// Nothing turns: the top drive is stopped (set point under 0.1 rad/s) and so is the bit.
+    AtRest,
     /// The bit stops (φ̇ < 0.1 rad/s) at least once in the window.
     BitStickSlip,
     /// Bit speed varies by less than ±20 % of its mean (SSI < 0.2).
@@ -383,14 +414,18 @@ pub enum TorsionalState {
     TorsionalOscillation,
 }
 
+/// SSI below which the bit turns smoothly.
+pub const SSI_SMOOTH: f64 = 0.2;
+
 impl TorsionalState {
     /// Every torsional state.
-    pub const ALL: [TorsionalState; 3] =
-        [Self::BitStickSlip, Self::Smooth, Self::TorsionalOscillation];
+    pub const ALL: [TorsionalState; 4] =
+        [Self::AtRest, Self::BitStickSlip, Self::Smooth, Self::TorsionalOscillation];
 
-    /// The label exactly as MODEL.md spells it.
+    /// The label, as MODEL.md spells it.
     pub const fn as_str(self) -> &'static str {
         match self {
+            Self::AtRest => "at rest",
             Self::BitStickSlip => "bit stick-slip",
             Self::Smooth => "smooth",
             Self::TorsionalOscillation => "torsional oscillation",
@@ -399,9 +434,11 @@ impl TorsionalState {
 
     /// Classify window metrics.
     pub fn classify(m: &Metrics) -> Self {
-        if m.bit_stick_fraction > 0.0 {
+        if m.set_speed.abs() < SET_SPEED_STOPPED && m.mean_phi_dot.abs() < AT_REST_SPEED {
+            Self::AtRest
+        } else if m.bit_stick_fraction > 0.0 {
             Self::BitStickSlip
-        } else if m.ssi < 0.2 {
+        } else if m.ssi < SSI_SMOOTH {
             Self::Smooth
         } else {
             Self::TorsionalOscillation
@@ -479,10 +516,13 @@ mod tests {
         for i in 0..=500 {
             let psi = -(i as f64) * (2.5 * 2.0 * PI / 500.0);
             let wrapped = psi - 2.0 * PI * ((psi + PI) / (2.0 * PI)).floor();
-            w.push(&sample(wrapped, true, 0.1, 5.0));
+            let mut s = sample(wrapped, true, 0.1, 5.0);
+            s.state.phi = 2.0 * PI * i as f64 / 500.0; // one spin revolution in the window
+            w.push(&s);
         }
         let m = w.metrics();
         assert!((m.whirl_revs + 2.5).abs() < 1e-9, "{m:?}");
+        assert!((m.spin_revs - 1.0).abs() < 1e-9 && (m.whirl_ratio + 2.5).abs() < 1e-9, "{m:?}");
         assert_eq!(m.lateral_state(), LateralState::BackwardWhirl);
     }
 
@@ -542,25 +582,102 @@ mod tests {
         assert_eq!(m.lateral_state(), LateralState::PureRotation);
     }
 
+    /// Every classifier rule at its threshold and just either side of it (ε = 1e-6): each
+    /// row is one threshold of docs/MODEL-NOTES.md's table, so moving any threshold, or
+    /// turning a `<` into `<=`, fails a row.
     #[test]
-    fn classifier_follows_model_md_rules() {
-        let base = Metrics { contact_fraction: 1.0, fan_span_deg: 30.0, ..Metrics::default() };
-        let c = |m: Metrics| LateralState::classify(&m);
-        assert_eq!(c(Metrics { contact_fraction: 0.005, ..base }), LateralState::PureRotation);
-        assert_eq!(c(Metrics { whirl_revs: 1.5, ..base }), LateralState::ForwardWhirl);
-        assert_eq!(c(Metrics { whirl_revs: -1.0, ..base }), LateralState::BackwardWhirl);
-        assert_eq!(c(Metrics { contact_fraction: 0.5, ..base }), LateralState::Tumbling);
-        assert_eq!(
-            c(Metrics { fan_span_deg: 120.0, roll_fraction: 0.5, ..base }),
-            LateralState::Tumbling
-        );
-        assert_eq!(c(Metrics { roll_fraction: 0.5, ..base }), LateralState::StickSlip);
-        assert_eq!(c(Metrics { roll_fraction: 0.99, ..base }), LateralState::Creeping);
-        assert_eq!(c(Metrics { roll_fraction: 0.01, ..base }), LateralState::Sliding);
+    fn classifier_table_at_each_threshold() {
+        use LateralState::*;
+        const E: f64 = 1e-6;
+        // Turning on the wall, alternately sticking and slipping over a 30° fan.
+        let wall = Metrics {
+            contact_fraction: 1.0,
+            roll_fraction: 0.5,
+            fan_span_deg: 30.0,
+            mean_phi_dot: 6.0,
+            set_speed: 6.0,
+            orbit_mean: 0.1,
+            spin_revs: 10.0,
+            ..Metrics::default()
+        };
+        let off = Metrics { contact_fraction: 0.0, roll_fraction: 0.0, fan_span_deg: 0.0, ..wall };
+        let rows: [(&str, Metrics, LateralState); 22] = [
+            ("on the wall", wall, StickSlip),
+            ("bit speed just under 0.1", Metrics { mean_phi_dot: 0.1 - E, ..wall }, AtRest),
+            ("bit speed at 0.1", Metrics { mean_phi_dot: 0.1, ..wall }, StickSlip),
+            ("backward bit speed", Metrics { mean_phi_dot: -0.1 + E, ..wall }, AtRest),
+            (
+                "still but orbiting",
+                Metrics { mean_phi_dot: 0.0, orbit_mean: 0.3, ..off },
+                ForwardWhirl,
+            ),
+            (
+                "still, orbit under 0.3",
+                Metrics { mean_phi_dot: 0.0, orbit_mean: 0.3 - E, ..off },
+                AtRest,
+            ),
+            ("off the wall", off, PureRotation),
+            ("off, orbit just under 0.3", Metrics { orbit_mean: 0.3 - E, ..off }, PureRotation),
+            ("off, orbit 0.3", Metrics { orbit_mean: 0.3, ..off }, ForwardWhirl),
+            (
+                "off, orbit 0.3 backward",
+                Metrics { orbit_mean: 0.3, whirl_ratio: -E, ..off },
+                BackwardWhirl,
+            ),
+            (
+                "contact just under 0.01",
+                Metrics { contact_fraction: 0.01 - E, ..off },
+                PureRotation,
+            ),
+            ("contact 0.01", Metrics { contact_fraction: 0.01, ..wall }, Tumbling),
+            ("whirl ratio 0.5", Metrics { whirl_ratio: 0.5, ..wall }, ForwardWhirl),
+            ("whirl ratio under 0.5", Metrics { whirl_ratio: 0.5 - E, ..wall }, StickSlip),
+            ("whirl ratio -0.5", Metrics { whirl_ratio: -0.5, ..wall }, BackwardWhirl),
+            ("whirl ratio over -0.5", Metrics { whirl_ratio: -0.5 + E, ..wall }, StickSlip),
+            ("contact just under 0.9", Metrics { contact_fraction: 0.9 - E, ..wall }, Tumbling),
+            ("contact 0.9", Metrics { contact_fraction: 0.9, ..wall }, StickSlip),
+            ("fan 90", Metrics { fan_span_deg: 90.0, ..wall }, StickSlip),
+            ("fan over 90", Metrics { fan_span_deg: 90.0 + E, ..wall }, Tumbling),
+            ("roll just under 0.05", Metrics { roll_fraction: 0.05 - E, ..wall }, Sliding),
+            ("roll 0.05", Metrics { roll_fraction: 0.05, ..wall }, StickSlip),
+        ];
+        for (what, m, want) in rows {
+            assert_eq!(LateralState::classify(&m), want, "{what}: {m:?}");
+        }
+        // Rolling all the time while turning is classified by its whirl, never "creeping".
+        assert_eq!(LateralState::classify(&Metrics { roll_fraction: 1.0, ..wall }), StickSlip);
+
+        use TorsionalState as T;
         let t = |m: Metrics| TorsionalState::classify(&m);
-        assert_eq!(t(Metrics { bit_stick_fraction: 0.01, ..base }), TorsionalState::BitStickSlip);
-        assert_eq!(t(Metrics { ssi: 0.1, ..base }), TorsionalState::Smooth);
-        assert_eq!(t(Metrics { ssi: 0.5, ..base }), TorsionalState::TorsionalOscillation);
+        let stopped = Metrics { set_speed: 0.1 - E, mean_phi_dot: 0.1 - E, ..wall };
+        assert_eq!(t(stopped), T::AtRest);
+        assert_eq!(
+            t(Metrics { set_speed: 0.1, bit_stick_fraction: 1.0, ..stopped }),
+            T::BitStickSlip
+        );
+        assert_eq!(t(Metrics { mean_phi_dot: 0.1, ..stopped }), T::Smooth);
+        assert_eq!(t(Metrics { bit_stick_fraction: E, ..wall }), T::BitStickSlip);
+        assert_eq!(t(Metrics { ssi: 0.2 - E, ..wall }), T::Smooth);
+        assert_eq!(t(Metrics { ssi: 0.2, ..wall }), T::TorsionalOscillation);
+    }
+
+    /// The per-sample thresholds of the window at ±ε: rolling is |slip| under 5 mm/s, a stuck
+    /// bit is under 0.1 rad/s, contact is a positive normal force.
+    #[test]
+    fn sample_thresholds_at_plus_minus_epsilon() {
+        let frac = |slip: f64, phi_dot: f64, contact: bool| {
+            let mut w = MetricsWindow::new(4);
+            w.push(&sample(-PI / 2.0, contact, slip, phi_dot));
+            let m = w.metrics();
+            (m.roll_fraction, m.bit_stick_fraction, m.contact_fraction)
+        };
+        assert_eq!(frac(5e-3 - 1e-9, 1.0, true).0, 1.0);
+        assert_eq!(frac(5e-3, 1.0, true).0, 0.0);
+        assert_eq!(frac(-5e-3 + 1e-9, 1.0, true).0, 1.0);
+        assert_eq!(frac(0.0, 0.1 - 1e-9, true).1, 1.0);
+        assert_eq!(frac(0.0, 0.1, true).1, 0.0);
+        assert_eq!(frac(0.0, 1.0, false).2, 0.0);
+        assert_eq!(frac(0.0, 1.0, false).0, 0.0, "no contact, no rolling");
     }
 
     #[test]
@@ -569,16 +686,16 @@ mod tests {
         assert_eq!(
             lat,
             [
+                "at rest",
                 "pure rotation",
                 "forward whirl",
                 "backward whirl",
                 "tumbling",
                 "stick-slip",
-                "creeping",
                 "sliding"
             ]
         );
         let tor: Vec<_> = TorsionalState::ALL.iter().map(|s| s.as_str()).collect();
-        assert_eq!(tor, ["bit stick-slip", "smooth", "torsional oscillation"]);
+        assert_eq!(tor, ["at rest", "bit stick-slip", "smooth", "torsional oscillation"]);
     }
 }

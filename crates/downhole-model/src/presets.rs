@@ -65,8 +65,9 @@ pub static PRESETS: &[Preset] = &[
     Preset {
         id: "swirl_whirl",
         title: "Forward whirl (fluid swirl)",
-        description: "Vertical well with a swirling mud flow: the cross-coupled fluid force \
-                      feeds a forward whirl that throws the collar around the hole.",
+        description: "Vertical well near the span's lateral resonance, with a swirling mud \
+                      flow: the unbalance drives a forward whirl, and the swirl, cancelling part \
+                      of the damping, grows it until the collar rubs round the wall.",
         overrides: &[
             ("alpha_deg", 0.0),
             ("rpm", 120.0),

@@ -81,7 +81,7 @@ impl SteadyDrilling {
             let g = |w: f64| params.kp * (omega - w) - resisting(w);
             let mut hi = omega;
             let mut lo = hi;
-            let steps = 2000;
+            let steps = 400;
             let mut found = false;
             for k in 1..=steps {
                 lo = omega * (1.0 - k as f64 / steps as f64);
@@ -153,8 +153,9 @@ pub struct DrillingStability {
     pub stable: bool,
 }
 
-/// Linearise the torsional chain about steady drilling (`None` without an equilibrium).
-pub fn drilling_stability(params: &Params) -> Option<DrillingStability> {
+/// The linearised chain about steady drilling: the equilibrium, the bit damping and the
+/// characteristic polynomial of order 3 or 4.
+fn linearise(params: &Params) -> Option<(SteadyDrilling, f64, [f64; MAX_N + 1], usize)> {
     let steady = SteadyDrilling::of(params)?;
     let model = Model::new(params);
     let w = steady.bit_speed;
@@ -171,7 +172,12 @@ pub fn drilling_stability(params: &Params) -> Option<DrillingStability> {
         [0.0, -1.0, 0.0, 0.0],
     ];
     let order = if params.ki > 0.0 { 4 } else { 3 };
-    let c = characteristic(&a, order);
+    Some((steady, bit_damping, characteristic(&a, order), order))
+}
+
+/// Linearise the torsional chain about steady drilling (`None` without an equilibrium).
+pub fn drilling_stability(params: &Params) -> Option<DrillingStability> {
+    let (steady, bit_damping, c, order) = linearise(params)?;
     let eigenvalues = roots(&c, order);
     let growth_rate = eigenvalues.iter().take(order).map(|z| z.re).fold(f64::MIN, f64::max);
     Some(DrillingStability {
@@ -213,7 +219,7 @@ pub fn critical_speed(params: &Params) -> CriticalSpeed {
     let max_rpm = crate::params::spec("rpm").map_or(300.0, |s| s.max);
     let unstable = |rpm: f64| {
         let p = Params { rpm, ..*params };
-        drilling_stability(&p).is_some_and(|s| !s.stable)
+        linearise(&p).is_some_and(|(_, _, c, order)| !hurwitz_stable(&c, order))
     };
     if unstable(max_rpm) {
         return CriticalSpeed::AboveRange;

@@ -1,7 +1,7 @@
 //! What the user can ask for, from any panel, key or window: the panels return [`Action`]s
 //! and the frame loop applies them here, in one place ([`DownholeApp::apply`]).
 
-use downhole_model::Params;
+use downhole_model::{DriveTuning, Params, Start};
 
 use crate::app::DownholeApp;
 use crate::map::MapAction;
@@ -16,8 +16,13 @@ pub enum Action {
     TogglePause,
     /// Advance one step of simulated time (while paused).
     Step,
-    /// Back to t = 0 with the same parameters (clears a numerical failure).
+    /// Back to t = 0 with the same parameters (clears a numerical failure), from the chosen
+    /// start.
     Reset,
+    /// Start runs from rest or from steady drilling, and reset to it.
+    SetStart(Start),
+    /// Tune the top drive stiff or soft torque (sets `kp` and `ki`).
+    SetDrive(DriveTuning),
     /// Simulated seconds per wall-clock second.
     SetSpeed(f64),
     /// Load a preset's parameters (the motion carries on).
@@ -54,6 +59,8 @@ pub enum Action {
     SetProjection(Projection),
     /// Trace window (s).
     SetTraceWindow(f64),
+    /// Which traces are drawn.
+    SetTraceSet(crate::views::TraceSet),
     /// Clearance exaggeration of the cross-section.
     SetExaggeration(f64),
     /// Draw the wall-wear bars or not.
@@ -72,6 +79,13 @@ impl DownholeApp {
             Err(e) => {
                 self.session.param_errors.insert(name, e);
             }
+        }
+    }
+
+    /// Reset the lab; a note (steady drilling no longer available) goes to the notices.
+    pub fn reset(&mut self) {
+        if let Some(note) = self.lab.reset() {
+            self.session.notices.push(note);
         }
     }
 
@@ -98,7 +112,19 @@ impl DownholeApp {
             Action::Step => {
                 self.lab.single_step();
             }
-            Action::Reset => self.lab.reset(),
+            Action::Reset => self.reset(),
+            Action::SetStart(start) => {
+                if let Err(e) = self.lab.set_start(start) {
+                    self.session.notices.push(e);
+                }
+            }
+            Action::SetDrive(tuning) => {
+                let (kp, ki) = tuning.gains(self.lab.params());
+                let p = Params { kp, ki, ..*self.lab.params() };
+                if let Err(e) = self.lab.set_params(p) {
+                    self.session.notices.push(e);
+                }
+            }
             Action::SetSpeed(s) => self.lab.speed = s,
             Action::LoadPreset(id) => {
                 if let Err(e) = self.load_preset(id) {
@@ -130,6 +156,7 @@ impl DownholeApp {
             Action::DismissNotices => self.session.notices.clear(),
             Action::SetProjection(p) => settings.projection = p,
             Action::SetTraceWindow(w) => settings.trace_window_s = w,
+            Action::SetTraceSet(t) => settings.trace_set = t,
             Action::SetExaggeration(e) => settings.cross.exaggeration = e,
             Action::SetShowWear(on) => settings.cross.show_wear = on,
             Action::Map(m) => self.apply_map(m),

@@ -2,7 +2,7 @@
 //! with the hole geometry, the metrics readout ([`crate::app::readout`]), the view options
 //! and the advanced parameters ([`crate::app::advanced`]).
 
-use downhole_model::spec;
+use downhole_model::{CriticalSpeed, DriveTuning, Start, spec};
 use egui::{RichText, Slider, Ui};
 
 use crate::app::action::Action;
@@ -42,6 +42,7 @@ pub fn controls(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     // nothing is clipped in a narrower panel or at the projector's zoom.
     ui.spacing_mut().slider_width = (ui.available_width() - 200.0).clamp(90.0, 150.0);
     actions.extend(operation_sliders(ui, s));
+    actions.extend(drive_and_start(ui, s));
     ui.separator();
     metrics_readout(ui, s.lab, d.units, d.dark);
     ui.separator();
@@ -103,6 +104,74 @@ fn operation_sliders(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
             ui.colored_label(colors::WALL, e);
         }
     }
+    actions
+}
+
+/// The top drive's tuning (stiff or soft torque) with the critical speed of each, and where a
+/// reset starts the run (rest or steady drilling).
+fn drive_and_start(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+    let lab = s.lab;
+    let mut actions = Vec::new();
+    let tuning = DriveTuning::of(lab.params());
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Top drive:");
+        for t in DriveTuning::ALL {
+            let hover = match t {
+                DriveTuning::Stiff => {
+                    "Holds the speed stiffly (kp 5000, ki 1000): reflects the \
+                                       torsional waves back down the string"
+                }
+                DriveTuning::SoftTorque => {
+                    "Tuned to absorb the torsional waves (kp = the pipe's \
+                                            impedance, ki cancelling the drive's inertia at the \
+                                            stick-slip frequency)"
+                }
+            };
+            if ui.selectable_label(tuning == Some(t), t.label()).on_hover_text(hover).clicked() {
+                actions.push(Action::SetDrive(t));
+            }
+        }
+    });
+    let line = |c: CriticalSpeed| match c {
+        CriticalSpeed::Rpm(r) => format!("{r:.0} rpm"),
+        CriticalSpeed::Never => "every speed".to_owned(),
+        CriticalSpeed::AboveRange => "no speed up to 300 rpm".to_owned(),
+    };
+    let text = match tuning {
+        Some(t) => {
+            let other = match t {
+                DriveTuning::Stiff => DriveTuning::SoftTorque,
+                DriveTuning::SoftTorque => DriveTuning::Stiff,
+            };
+            format!(
+                "steady drilling stable above {} ({}: {})",
+                line(lab.critical_speed()),
+                other.label(),
+                line(lab.critical_speed_with(other))
+            )
+        }
+        None => format!("steady drilling stable above {}", line(lab.critical_speed())),
+    };
+    ui.label(RichText::new(text).small()).on_hover_text(
+        "The critical speed at this WOB (linear stability of steady drilling): below it any \
+         disturbance grows into bit stick-slip. Above it steady drilling survives, but a run \
+         that starts from rest can still stick-slip (hysteresis).",
+    );
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Reset to:");
+        for (st, label) in [(Start::Rest, "rest"), (Start::SteadyDrilling, "steady drilling")] {
+            let hover = match st {
+                Start::Rest => "Start centred and at rest, as a bit going on bottom",
+                Start::SteadyDrilling => {
+                    "Start in steady drilling: the pipe already twisted, \
+                                          the bit at the set speed"
+                }
+            };
+            if ui.selectable_label(lab.start() == st, label).on_hover_text(hover).clicked() {
+                actions.push(Action::SetStart(st));
+            }
+        }
+    });
     actions
 }
 

@@ -124,7 +124,7 @@ impl DownholeApp {
                 }
                 Command::Pause => self.lab.paused = true,
                 Command::Play => self.lab.paused = false,
-                Command::Reset => self.lab.reset(),
+                Command::Reset => self.reset(),
                 Command::MapStart(spec) => {
                     self.map.open = true;
                     self.map.spec = spec;

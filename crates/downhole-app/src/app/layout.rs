@@ -8,7 +8,7 @@ use crate::app::action::Action;
 use crate::app::controls::controls;
 use crate::app::screen::Screen;
 use crate::app::top_bar::top_bar;
-use crate::views::{self, Projection, TRACE_WINDOWS};
+use crate::views::{self, Projection, TRACE_WINDOWS, TraceSet};
 
 /// Width below which the layout becomes one scrolling column (points).
 pub const NARROW_WIDTH: f32 = 900.0;
@@ -24,8 +24,9 @@ pub fn wide_layout(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     });
     egui::CentralPanel::default().show(ui, |ui| {
         let avail = ui.available_size();
-        // The projector's larger text needs more room for the traces' axes and legends.
-        let top_share = if d.projector { 0.52 } else { 0.56 };
+        // Four stacked traces below; the projector's larger text needs more room for their
+        // axes and legends.
+        let top_share = if d.projector { 0.5 } else { 0.52 };
         let top_h = (avail.y * top_share).max(200.0);
         let half = (avail.x - 8.0) * 0.5;
         ui.horizontal(|ui| {
@@ -39,10 +40,10 @@ pub fn wide_layout(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
             });
         });
         ui.add_space(4.0);
-        actions.extend(trace_header(ui, d.trace_window_s));
+        actions.extend(trace_header(ui, d.trace_window_s, d.trace_set));
         let h = ui.available_height();
         let size = vec2(ui.available_width(), h);
-        views::torque_trace(ui, s.lab, d.units, d.trace_window_s, size);
+        views::torque_trace(ui, s.lab, d.units, d.trace_window_s, d.trace_set, size);
     });
     actions
 }
@@ -61,8 +62,8 @@ pub fn narrow_layout(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
             ui.separator();
             actions.extend(portrait_header(ui, d.projection));
             views::phase_portrait(ui, s.lab, d.projection, d.units, vec2(w, 260.0));
-            actions.extend(trace_header(ui, d.trace_window_s));
-            views::torque_trace(ui, s.lab, d.units, d.trace_window_s, vec2(w, 360.0));
+            actions.extend(trace_header(ui, d.trace_window_s, d.trace_set));
+            views::torque_trace(ui, s.lab, d.units, d.trace_window_s, d.trace_set, vec2(w, 480.0));
         });
     });
     actions
@@ -85,18 +86,25 @@ fn portrait_header(ui: &mut Ui, projection: Projection) -> Option<Action> {
     (chosen != projection).then_some(Action::SetProjection(chosen))
 }
 
-/// "Torque and speed" and the trace windows.
-fn trace_header(ui: &mut Ui, window_s: f64) -> Option<Action> {
-    let mut action = None;
-    ui.horizontal(|ui| {
-        ui.label(RichText::new("Torque and speed").strong());
+/// "Traces", the trace windows and which traces are drawn.
+fn trace_header(ui: &mut Ui, window_s: f64, set: TraceSet) -> Vec<Action> {
+    let mut actions = Vec::new();
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new("Traces").strong());
         ui.label("window");
         let mut chosen = window_s;
         for w in TRACE_WINDOWS {
             if ui.selectable_value(&mut chosen, w, format!("{w} s")).changed() {
-                action = Some(Action::SetTraceWindow(w));
+                actions.push(Action::SetTraceWindow(w));
+            }
+        }
+        ui.separator();
+        let mut shown = set;
+        for t in TraceSet::ALL {
+            if ui.selectable_value(&mut shown, t, t.label()).changed() {
+                actions.push(Action::SetTraceSet(t));
             }
         }
     });
-    action
+    actions
 }

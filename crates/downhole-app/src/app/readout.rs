@@ -24,7 +24,7 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
     let now = lab.latest();
     let (force, torque) = (units.force(), units.torque());
     egui::Grid::new("metrics").num_columns(2).spacing([16.0, 2.0]).show(ui, |ui| {
-        let rows: [(&str, String, &str); 8] = [
+        let rows: [(&str, String, &str); 9] = [
             (
                 "contact",
                 format!("{:.0} %", 100.0 * m.contact_fraction),
@@ -43,8 +43,14 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
             ("SSI", format!("{:.2}", m.ssi), "stick-slip index of the bit speed"),
             (
                 "whirl",
-                format!("{:+.2} rev", m.whirl_revs),
-                "net whirl revolutions in the window, + with the spin",
+                format!("{:+.2} per turn", m.whirl_ratio),
+                "whirl revolutions of the centre per spin revolution of the collar, + with the \
+                 spin (1: synchronous forward whirl; rolling backward whirl about -R/clearance)",
+            ),
+            (
+                "orbit",
+                format!("{:.0} %", 100.0 * m.orbit_mean),
+                "mean distance of the centre from its mean position, in % of the clearance",
             ),
             (
                 "bit stuck",
@@ -76,8 +82,17 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
         ))
         .small(),
     );
+    let model = lab.sim().model();
+    let context = teaching::Context {
+        metrics: &m,
+        params: &model.params,
+        derived: &model.derived,
+        static_bit_torque: model.bit.static_torque(),
+        critical: lab.critical_speed(),
+        units,
+    };
     ui.add_space(4.0);
-    ui.label(teaching::lateral(lat));
+    ui.label(teaching::lateral(lat, &context));
     ui.add_space(2.0);
-    ui.label(teaching::torsional(tor));
+    ui.label(teaching::torsional(tor, &context));
 }

@@ -25,6 +25,8 @@ pub struct DisplaySettings {
     pub cross: CrossOptions,
     /// Trace window (s).
     pub trace_window_s: f64,
+    /// Which traces are drawn.
+    pub trace_set: crate::views::TraceSet,
     /// The help window (shortcuts) is open.
     pub show_help: bool,
 }
@@ -39,6 +41,7 @@ impl Default for DisplaySettings {
             projection: Projection::Orbit,
             cross: CrossOptions::default(),
             trace_window_s: 10.0,
+            trace_set: crate::views::TraceSet::All,
             show_help: false,
         }
     }

@@ -53,7 +53,7 @@ pub fn legend(
     let neutral = Color32::from_gray(0xDD);
     row(&mut y, neutral, Some(TorsionalState::BitStickSlip), "dot: bit stick-slip", x);
     row(&mut y, neutral, Some(TorsionalState::TorsionalOscillation), "hatch: torsional osc.", x);
-    row(&mut y, neutral, Some(TorsionalState::Smooth), "plain: smooth bit", x);
+    row(&mut y, neutral, Some(TorsionalState::Smooth), "plain: smooth, or not turning", x);
     let c = pos2(x + sw * 0.5, y + sw * 0.5);
     painter.circle_stroke(c, 6.0, Stroke::new(2.0, ink));
     painter.text(pos2(x + sw + 6.0, c.y), Align2::LEFT_CENTER, "live operating point", font, ink);

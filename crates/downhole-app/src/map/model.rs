@@ -421,7 +421,7 @@ mod tests {
     }
 
     #[test]
-    fn a_tiny_map_finishes_with_pure_rotation_when_vertical() {
+    fn a_tiny_map_finishes_with_the_states_of_its_cells() {
         // 2 × 2 cells of 4 s: alpha 0 and 90, rpm 60 and 120 (coarse grid subsampled).
         let spec = MapSpec { cell_s: 4.0, ..MapSpec::default() };
         let mut m = RegimeMap::new(spec, Params::default());
@@ -446,8 +446,12 @@ mod tests {
             CellResult::Done { lateral, .. } => Some(*lateral),
             _ => None,
         };
-        assert_eq!(lat(0, 0), Some(LateralState::PureRotation));
-        assert!(lat(1, 0).is_some_and(|s| s != LateralState::PureRotation), "{:?}", lat(1, 0));
+        // At 60 rpm the bit has not broken free of its start-up stick within 4 s: nothing
+        // turns in the second half. At 120 rpm it has: the vertical collar turns in place, the
+        // horizontal one works on the wall.
+        assert_eq!(lat(0, 0), Some(LateralState::AtRest));
+        assert_eq!(lat(0, 1), Some(LateralState::PureRotation));
+        assert!(lat(1, 1).is_some_and(|s| s != LateralState::PureRotation), "{:?}", lat(1, 1));
     }
 
     #[test]

@@ -21,10 +21,10 @@ fn rgb([r, g, b]: downhole_map::Rgb) -> Color32 {
 }
 
 /// The torsional mark of a cell: a dot for bit stick-slip, a diagonal hatch for torsional
-/// oscillation, nothing for smooth (as in the CLI's PNG).
+/// oscillation, nothing for smooth or at rest (as in the CLI's PNG).
 pub fn torsional_mark(painter: &egui::Painter, r: Rect, t: TorsionalState, c: Color32) {
     match t {
-        TorsionalState::Smooth => {}
+        TorsionalState::Smooth | TorsionalState::AtRest => {}
         TorsionalState::BitStickSlip => {
             painter.circle_filled(r.center(), (r.width().min(r.height()) * 0.16).max(1.5), c);
         }

@@ -170,7 +170,8 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
                 psi + span,
                 Stroke::new(2.5, colors::LATERAL),
             );
-            let kind = if w > 0.0 { "whirl: with the spin" } else { "whirl: against the spin" };
+            // The centre's motion now, not the window's whirl state (the readout gives that).
+            let kind = if w > 0.0 { "centre: with spin" } else { "centre: against spin" };
             p.text(
                 rect.right_bottom() + vec2(-8.0, -8.0),
                 Align2::RIGHT_BOTTOM,

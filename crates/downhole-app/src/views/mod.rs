@@ -12,4 +12,4 @@ pub mod traces;
 
 pub use cross_section::{CrossOptions, cross_section, fan_percentiles};
 pub use phase_portrait::{PORTRAIT_TAIL_S, Projection, phase_portrait, portrait_axis_labels};
-pub use traces::{TRACE_WINDOWS, torque_axis_label, torque_trace};
+pub use traces::{TRACE_WINDOWS, TraceSet, torque_axis_label, torque_trace};
