@@ -570,7 +570,7 @@ mod tests {
         let horizontal = hash(downhole_model::preset("horizontal").unwrap().params());
         let vertical = hash(downhole_model::preset("vertical").unwrap().params());
         println!("golden live lab: horizontal 0x{horizontal:016x}, vertical 0x{vertical:016x}");
-        assert_eq!((horizontal, vertical), (0x959a_a87e_8a6c_aa8a, 0xa1d7_3dd9_d159_9dce));
+        assert_eq!((horizontal, vertical), (0x9dd0_36d6_64f1_302c, 0x8fc5_5fdf_0ad7_6fcd));
     }
 
     #[test]

@@ -332,8 +332,9 @@ params! {
     zeta_lat: 0.05, "-", [0.0, 1.0], Fluid, "lateral viscous damping ratio (structural + fluid)";
     /// Fluid swirl ratio λ of the cross-coupled fluid force.
     fluid_swirl: 0.0, "-", [0.0, 0.5], Fluid, "fluid swirl ratio of the cross-coupled fluid force";
-    /// Mass eccentricity (unbalance) e (m).
-    ecc: 0.003, "m", [0.0, 0.02], Geometry, "mass eccentricity (unbalance)";
+    /// Mass eccentricity (unbalance) e (m). 2 mm, not MODEL.md's 3 mm: the fan of the
+    /// horizontal case is then 32°, the source paper's "about 30°" (docs/MODEL-NOTES.md).
+    ecc: 0.002, "m", [0.0, 0.02], Geometry, "mass eccentricity (unbalance)";
     /// Wall contact stiffness (N/m).
     k_wall: 2e7, "N/m", [1e5, 1e9], Wall, "wall contact stiffness";
     /// Contact damping ratio.

@@ -76,6 +76,9 @@ pub static PRESETS: &[Preset] = &[
             ("zeta_lat", 0.02),
             ("mu_s", 0.1),
             ("mu_k", 0.05),
+            // MODEL.md's default unbalance: with the 2 mm of this code's default the orbit
+            // stays off the wall (docs/MODEL-NOTES.md, "Fan span").
+            ("ecc", 0.003),
         ],
     },
     Preset {

@@ -8,7 +8,10 @@ use downhole_model::{Simulation, State};
 /// Largest |E(t) − E(0)| over 5 s, relative to the initial spin energy, and how many
 /// samples were in wall contact.
 fn drift(alpha: f64, dt: f64) -> (f64, usize) {
-    let p = common::conservative(&[("alpha_deg", alpha), ("dt", dt)]);
+    // The unbalance of the motion this test was written for (MODEL.md's 3 mm; the default
+    // is 2 mm since the fan calibration): the impacts it produces give a drift that halves
+    // cleanly with the step.
+    let p = common::conservative(&[("alpha_deg", alpha), ("dt", dt), ("ecc", 0.003)]);
     let steps_per_sample = (1e-3 / dt).round() as u64;
     let start = State { x: 0.01, vy: 0.3, phi_dot: 8.0, theta_dot: 8.0, ..State::default() };
     let mut sim = Simulation::with_state(p, start).unwrap();
