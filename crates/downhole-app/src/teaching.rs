@@ -47,11 +47,6 @@ impl Context<'_> {
     fn rpm(&self, rad_s: f64) -> String {
         format!("{:.0} rpm", self.units.rotary_speed().show(rad_s))
     }
-
-    /// Where the collar lies when nothing moves it: on the low side or hanging free.
-    fn on_the_low_side(&self) -> bool {
-        self.derived.free_sag() > self.derived.clearance
-    }
 }
 
 /// What the lateral state means, for what the screen shows now.
@@ -59,7 +54,7 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
     let m = c.metrics;
     match s {
         LateralState::AtRest => {
-            let place = if c.on_the_low_side() {
+            let place = if m.contact_fraction > 0.5 {
                 "on the low side of the hole"
             } else {
                 "in the hole, off the wall"
@@ -258,7 +253,7 @@ pub fn torsional(s: TorsionalState, c: &Context<'_>) -> String {
 pub fn phase(p: MotionPhase) -> &'static str {
     match p {
         MotionPhase::OffWall => "not touching the wall",
-        MotionPhase::Creeping => "rolling up the wall without slip",
+        MotionPhase::Creeping => "rolling on the wall without slip",
         MotionPhase::SlippingBack => "slipping back toward the low side",
         MotionPhase::Sliding => "slipping along the wall",
         MotionPhase::Impact => "hitting the wall",

@@ -131,7 +131,8 @@ pub struct SweepArgs {
     #[arg(long, value_name = AXIS, allow_hyphen_values = true, required_unless_present = "map")]
     pub y: Option<String>,
     /// Instead of --x and --y: the grid of one of the app's regime maps, alpha_rpm
-    /// (inclination x rotary speed) or wob_rpm (WOB x rotary speed).
+    /// (inclination x rotary speed), wob_rpm (WOB x rotary speed) or stick_slip_whirl (WOB x
+    /// 0-300 rpm, vertical, mud swirl 0.5: the map sets those two).
     #[arg(long, value_name = "NAME")]
     pub map: Option<String>,
     /// Resolution of --map: coarse, standard (the app's default) or fine.

@@ -6,7 +6,7 @@
 
 use crate::error::{CliError, CliResult};
 use crate::scenario::{lookup, range_text};
-use downhole_model::{ParamSpec, inclusive_values};
+use downhole_model::{ParamSpec, Params, inclusive_values};
 
 /// Largest number of values on one axis.
 pub const MAX_AXIS_VALUES: usize = 10_000;
@@ -83,11 +83,14 @@ pub fn parse_axis(flag: &str, text: &str) -> CliResult<Axis> {
 }
 
 /// The two axes of one of the app's regime maps ([`downhole_map::MapSpec`]): `--map NAME`
-/// (`alpha_rpm`, `wob_rpm`) at `--resolution` (`coarse`, `standard`, `fine`; default
-/// standard). The error names the flag, the value and what is allowed.
-pub fn map_axes(map: &str, resolution: Option<&str>) -> CliResult<(Axis, Axis)> {
+/// (`alpha_rpm`, `wob_rpm`, `stick_slip_whirl`) at `--resolution` (`coarse`, `standard`,
+/// `fine`; default standard), and `base` with the parameters that map sets itself (the
+/// named map `stick_slip_whirl`: vertical, mud swirl 0.5). The error names the flag, the
+/// value and what is allowed.
+pub fn map_axes(map: &str, resolution: Option<&str>, base: &mut Params) -> CliResult<(Axis, Axis)> {
     let spec = downhole_map::MapSpec::from_names(resolution, None, Some(map))
         .map_err(|e| CliError::Input(format!("--map/--resolution: {e}")))?;
+    *base = spec.base(base).map_err(|e| CliError::Input(format!("--map {map}: {e}")))?;
     let (x, y) = spec.grid();
     let axis = |a: downhole_map::Axis| -> CliResult<Axis> {
         let spec = lookup(a.name, "--map")?;

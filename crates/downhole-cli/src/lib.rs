@@ -37,9 +37,9 @@
 //!   point, `--x` to the right and `--y` upward, colour = lateral state (Okabe–Ito), dot =
 //!   bit stick-slip, hatch = torsional oscillation, with tick labels and a legend; refused
 //!   with `--shard`.
-//!   `--map alpha_rpm|wob_rpm [--resolution coarse|standard|fine]` replaces `--x` and `--y`
-//!   by the grid of one of the app's regime maps (`downhole_map::MapSpec`, the same cells as
-//!   the map window; the standard `alpha_rpm` map is 19 × 17 cells).
+//!   `--map alpha_rpm|wob_rpm|stick_slip_whirl [--resolution coarse|standard|fine]` replaces
+//!   `--x` and `--y` by the grid of one of the app's regime maps (`downhole_map::MapSpec`,
+//!   the same cells as the map window; the standard `alpha_rpm` map is 19 × 17 cells).
 //! - `downhole params [--format table|markdown|json]`: every parameter with its default, unit,
 //!   range and meaning.
 //! - `downhole stability [--wob KN] [--alpha DEG] [--rpm RPM] [--preset NAME] [--scenario FILE]

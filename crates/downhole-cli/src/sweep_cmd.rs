@@ -112,8 +112,9 @@ fn progress(n: usize) -> ProgressBar {
 
 /// Execute `downhole sweep`.
 pub fn execute(args: &SweepArgs) -> CliResult<()> {
+    let mut base = assemble(&args.sources, &[])?;
     let (x, y) = match (&args.map, &args.x, &args.y) {
-        (Some(map), _, _) => map_axes(map, args.resolution.as_deref())?,
+        (Some(map), _, _) => map_axes(map, args.resolution.as_deref(), &mut base)?,
         (None, _, _) if args.resolution.is_some() => {
             return Err(CliError::Input(
                 "--resolution is only used with --map (the grid of --x and --y has its own steps)"
@@ -139,7 +140,6 @@ pub fn execute(args: &SweepArgs) -> CliResult<()> {
         )));
     }
     let integrator = choose(args.integrator, args.rtol.as_deref(), IntegratorChoice::Adaptive)?;
-    let base = assemble(&args.sources, &[])?;
     let all_cells = cells(&base, &x, &y, args.duration)?;
     check_dest(&args.out)?;
     if let Some(png) = &args.png {

@@ -115,7 +115,7 @@ fn the_apps_map_grids_by_name() {
     assert_eq!((rows[5][0].as_str(), rows[5][1].as_str()), ("200", "0"));
     assert_eq!((rows[53][0].as_str(), rows[53][1].as_str()), ("200", "160"));
     for (bad, want) in [
-        (&["--map", "depth_rpm"][..], "'depth_rpm' is not one of alpha_rpm, wob_rpm"),
+        (&["--map", "depth_rpm"][..], "'depth_rpm' is not one of alpha_rpm, wob_rpm, stick"),
         (&["--map", "alpha_rpm", "--resolution", "huge"][..], "'huge' is not one of coarse"),
         (&["--map", "alpha_rpm", "--x", "rpm=0:1:1"][..], "cannot be used with"),
         (&["--resolution", "fine", "--x", "rpm=0:1:1", "--y", "wob_kn=0:1:1"][..], "--map"),

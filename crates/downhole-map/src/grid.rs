@@ -7,10 +7,10 @@
 //! --y rpm=0:160:10`.
 
 use alloc::format;
-use alloc::string::String;
+use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 
-use downhole_model::Integrator;
+use downhole_model::{Integrator, Params};
 
 /// Relative tolerance of the cells' adaptive integrator (the CLI's default too).
 pub const MAP_RTOL: f64 = Integrator::DEFAULT_RTOL;
@@ -26,17 +26,31 @@ pub enum MapAxes {
     AlphaRpm,
     /// Weight on bit `wob_kn` (x) × rotary speed `rpm` (y), at the current inclination.
     WobRpm,
+    /// "Bit stick-slip vs whirl": WOB (x) × rotary speed up to 300 rpm (y) in a vertical well
+    /// with a swirling mud flow (swirl ratio 0.5), the other parameters live. Raising the
+    /// speed cures the bit's stick-slip, and past the swirl threshold the fluid drives a
+    /// whirl (docs/MODEL-NOTES.md, "Bit stick-slip against whirl").
+    StickSlipWhirl,
 }
 
 impl MapAxes {
     /// Every choice.
-    pub const ALL: [MapAxes; 2] = [Self::AlphaRpm, Self::WobRpm];
+    pub const ALL: [MapAxes; 3] = [Self::AlphaRpm, Self::WobRpm, Self::StickSlipWhirl];
 
     /// Label for the UI.
     pub const fn label(self) -> &'static str {
         match self {
             Self::AlphaRpm => "inclination × rotary speed",
             Self::WobRpm => "WOB × rotary speed",
+            Self::StickSlipWhirl => "bit stick-slip vs whirl",
+        }
+    }
+
+    /// The parameters this map sets whatever the live ones are (public name, value).
+    pub const fn overrides(self) -> &'static [(&'static str, f64)] {
+        match self {
+            Self::AlphaRpm | Self::WobRpm => &[],
+            Self::StickSlipWhirl => &[("alpha_deg", 0.0), ("fluid_swirl", 0.5)],
         }
     }
 
@@ -45,6 +59,7 @@ impl MapAxes {
         match self {
             Self::AlphaRpm => "alpha_rpm",
             Self::WobRpm => "wob_rpm",
+            Self::StickSlipWhirl => "stick_slip_whirl",
         }
     }
 
@@ -150,21 +165,35 @@ impl MapSpec {
     /// The x and y axes.
     pub fn grid(&self) -> (Axis, Axis) {
         let f = self.resolution.factor();
-        let rpm = Axis::range("rpm", "rotary speed (rpm)", "rpm", (0.0, 160.0, 10.0 * f));
-        let x = match self.axes {
-            MapAxes::AlphaRpm => {
-                Axis::range("alpha_deg", "inclination (deg)", "deg", (0.0, 90.0, 5.0 * f))
-            }
-            MapAxes::WobRpm => {
-                Axis::range("wob_kn", "weight on bit (kN)", "kN", (0.0, 200.0, 20.0 * f))
-            }
+        let rpm = |top: f64, step: f64| {
+            Axis::range("rpm", "rotary speed (rpm)", "rpm", (0.0, top, step * f))
         };
-        (x, rpm)
+        let wob = || Axis::range("wob_kn", "weight on bit (kN)", "kN", (0.0, 200.0, 20.0 * f));
+        match self.axes {
+            MapAxes::AlphaRpm => (
+                Axis::range("alpha_deg", "inclination (deg)", "deg", (0.0, 90.0, 5.0 * f)),
+                rpm(160.0, 10.0),
+            ),
+            MapAxes::WobRpm => (wob(), rpm(160.0, 10.0)),
+            MapAxes::StickSlipWhirl => (wob(), rpm(300.0, 20.0)),
+        }
+    }
+
+    /// The parameters off the axes: `live` with this map's [`MapAxes::overrides`]. The error
+    /// is the model's text.
+    pub fn base(&self, live: &Params) -> Result<Params, String> {
+        let mut p = *live;
+        for &(name, value) in self.axes.overrides() {
+            p.set_unchecked_relations(name, value).map_err(|e| e.to_string())?;
+        }
+        p.validate().map_err(|e| e.to_string())?;
+        Ok(p)
     }
 
     /// The spec named by the JS API's `map_start(resolution, cell_s, axes)`: each argument
     /// optional (`None` keeps the default); `resolution` is `coarse`, `standard` or `fine`,
-    /// `cell_s` one of [`CELL_TIMES_S`], `axes` `alpha_rpm` or `wob_rpm`. The error names the
+    /// `cell_s` one of [`CELL_TIMES_S`], `axes` `alpha_rpm`, `wob_rpm` or `stick_slip_whirl`.
+    /// The error names the
     /// key, the value and what is allowed.
     pub fn from_names(
         resolution: Option<&str>,
@@ -185,8 +214,9 @@ impl MapSpec {
             spec.cell_s = t;
         }
         if let Some(a) = axes {
-            spec.axes = MapAxes::from_name(a)
-                .ok_or_else(|| format!("map axes '{a}' is not one of alpha_rpm, wob_rpm"))?;
+            spec.axes = MapAxes::from_name(a).ok_or_else(|| {
+                format!("map axes '{a}' is not one of alpha_rpm, wob_rpm, stick_slip_whirl")
+            })?;
         }
         Ok(spec)
     }
@@ -211,6 +241,14 @@ mod tests {
         let wob = MapSpec { axes: MapAxes::WobRpm, ..MapSpec::default() };
         let (x, _) = wob.grid();
         assert_eq!((x.name, x.len(), x.values[1]), ("wob_kn", 11, 20.0));
+        // The named map: WOB × 0–300 rpm, vertical, mud swirl 0.5, the rest live.
+        let named = MapSpec { axes: MapAxes::StickSlipWhirl, ..MapSpec::default() };
+        let (x, y) = named.grid();
+        assert_eq!((x.name, x.len(), y.len(), y.values[15]), ("wob_kn", 11, 16, 300.0));
+        let live = Params { rpm: 90.0, mu_k: 0.25, ..Params::default() };
+        let base = named.base(&live).expect("valid");
+        assert_eq!((base.alpha_deg, base.fluid_swirl, base.mu_k), (0.0, 0.5, 0.25));
+        assert_eq!(MapSpec::default().base(&live), Ok(live), "no overrides");
     }
 
     #[test]
@@ -227,6 +265,6 @@ mod tests {
         assert_eq!(e, "map cell_s = 7 s is not one of 4, 10, 20, 30, 60 s");
         assert!(MapSpec::from_names(None, Some(f64::NAN), None).is_err());
         let e = MapSpec::from_names(None, None, Some("x")).unwrap_err();
-        assert!(e.contains("'x'") && e.contains("alpha_rpm, wob_rpm"), "{e}");
+        assert!(e.contains("'x'") && e.contains("alpha_rpm, wob_rpm, stick_slip_whirl"), "{e}");
     }
 }

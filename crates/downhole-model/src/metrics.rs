@@ -12,6 +12,8 @@ use core::fmt;
 
 /// |slip velocity| below which a contact sample counts as rolling without slip (m/s).
 pub const ROLL_SLIP_THRESHOLD: f64 = 5e-3;
+/// Spin revolutions in a window below which [`Metrics::whirl_ratio`] is 0.
+pub const MIN_SPIN_REVS: f64 = 0.1;
 /// Bit speed below which a sample counts as bit stick (rad/s).
 pub const BIT_STICK_THRESHOLD: f64 = 0.1;
 
@@ -87,7 +89,8 @@ pub struct Metrics {
     pub spin_revs: f64,
     /// Whirl revolutions per spin revolution, `whirl_revs / |spin_revs|`: + with the spin
     /// (1 for a synchronous forward whirl, about −R/δ for rolling backward whirl); 0 when the
-    /// collar does not turn.
+    /// collar turns less than [`MIN_SPIN_REVS`] in the window (a ratio of two small numbers
+    /// would be noise).
     pub whirl_ratio: f64,
     /// The top drive's speed set point Ω when the window was summarised (rad/s).
     pub set_speed: f64,
@@ -256,7 +259,11 @@ impl MetricsWindow {
             mean_abs_wall_torque: sum_wall / n,
             orbit_mean: orbit / self.clearance,
             spin_revs,
-            whirl_ratio: if spin_revs.abs() > 1e-9 { whirl_revs / spin_revs.abs() } else { 0.0 },
+            whirl_ratio: if spin_revs.abs() >= MIN_SPIN_REVS {
+                whirl_revs / spin_revs.abs()
+            } else {
+                0.0
+            },
             set_speed: self.set_speed,
         }
     }
@@ -300,10 +307,12 @@ fn percentile_sorted(sorted: &[f32], q: f64) -> f32 {
 pub const AT_REST_SPEED: f64 = BIT_STICK_THRESHOLD;
 /// [`Metrics::orbit_mean`] from which the centre orbits rather than turning in place.
 pub const ORBIT_THRESHOLD: f64 = 0.3;
-/// |[`Metrics::whirl_ratio`]| from which the centre whirls: a synchronous forward whirl is 1,
-/// rolling backward whirl about −R/δ (−3.25 with the default geometry), the creep and
-/// fall-back of stick-slip well under 0.1.
-pub const WHIRL_RATIO_THRESHOLD: f64 = 0.5;
+/// |[`Metrics::whirl_ratio`]| from which the centre whirls. A synchronous forward whirl
+/// (unbalance) is 1, the fluid-driven whirl above the swirl threshold is sub-synchronous
+/// (0.37–0.44: the centre goes round at the span's natural frequency), rolling backward whirl
+/// is about −R/δ (−3.25 with the default geometry); stick-slip, sliding and tumbling stay
+/// under 0.01.
+pub const WHIRL_RATIO_THRESHOLD: f64 = 0.2;
 /// [`Metrics::contact_fraction`] below which the collar is off the wall.
 pub const CONTACT_NONE: f64 = 0.01;
 /// [`Metrics::contact_fraction`] from which the collar stays on the wall.
@@ -324,10 +333,10 @@ pub enum LateralState {
     /// Off the wall (contact < 0.01) and the centre stays near its mean position
     /// (orbit < 0.3 of the clearance): the collar turns in place.
     PureRotation,
-    /// The centre orbits with the spin: whirl ratio ≥ 0.5, or an orbit of at least 0.3 of
+    /// The centre orbits with the spin: whirl ratio ≥ 0.2, or an orbit of at least 0.3 of
     /// the clearance off the wall.
     ForwardWhirl,
-    /// The centre orbits against the spin: whirl ratio ≤ −0.5 (rolling round the wall).
+    /// The centre orbits against the spin: whirl ratio ≤ −0.2 (rolling round the wall).
     BackwardWhirl,
     /// Contact comes and goes (0.01 ≤ contact < 0.9), or sweeps more than 90°.
     Tumbling,
@@ -630,10 +639,10 @@ mod tests {
                 PureRotation,
             ),
             ("contact 0.01", Metrics { contact_fraction: 0.01, ..wall }, Tumbling),
-            ("whirl ratio 0.5", Metrics { whirl_ratio: 0.5, ..wall }, ForwardWhirl),
-            ("whirl ratio under 0.5", Metrics { whirl_ratio: 0.5 - E, ..wall }, StickSlip),
-            ("whirl ratio -0.5", Metrics { whirl_ratio: -0.5, ..wall }, BackwardWhirl),
-            ("whirl ratio over -0.5", Metrics { whirl_ratio: -0.5 + E, ..wall }, StickSlip),
+            ("whirl ratio 0.2", Metrics { whirl_ratio: 0.2, ..wall }, ForwardWhirl),
+            ("whirl ratio under 0.2", Metrics { whirl_ratio: 0.2 - E, ..wall }, StickSlip),
+            ("whirl ratio -0.2", Metrics { whirl_ratio: -0.2, ..wall }, BackwardWhirl),
+            ("whirl ratio over -0.2", Metrics { whirl_ratio: -0.2 + E, ..wall }, StickSlip),
             ("contact just under 0.9", Metrics { contact_fraction: 0.9 - E, ..wall }, Tumbling),
             ("contact 0.9", Metrics { contact_fraction: 0.9, ..wall }, StickSlip),
             ("fan 90", Metrics { fan_span_deg: 90.0, ..wall }, StickSlip),

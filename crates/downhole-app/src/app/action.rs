@@ -170,6 +170,12 @@ impl DownholeApp {
             MapAction::Start => self.map.start(&live),
             MapAction::Cancel => self.map.cancel(),
             MapAction::LoadCell(cell @ (xn, xv, yn, yv)) => {
+                // A named map's own parameters too, so the live run is the cell's.
+                let overrides =
+                    self.map.map.as_ref().map_or(&[][..], |m| m.spec().axes.overrides());
+                for &(name, v) in overrides {
+                    self.set_param(name, v);
+                }
                 self.set_param(xn, xv);
                 self.set_param(yn, yv);
                 self.map.loaded = Some(cell);

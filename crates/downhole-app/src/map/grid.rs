@@ -13,7 +13,7 @@ use crate::map::panel::CellChoice;
 /// Below this width (points) the legend goes under the grid instead of beside it.
 pub const NARROW_MAP_W: f32 = 560.0;
 /// Height of the two-column legend under the grid (9 rows).
-pub const NARROW_LEGEND_H: f32 = 9.0 * LEGEND_ROW_H + 12.0;
+pub const NARROW_LEGEND_H: f32 = 10.0 * LEGEND_ROW_H + 12.0;
 
 /// Draw the grid, ticks, legend and operating point; returns the parameters of a clicked
 /// cell.
@@ -117,6 +117,20 @@ pub fn draw_map(
                 painter.line_segment([pos2(p.x, p.y - r - 5.0), pos2(p.x, p.y - r + 3.0)], (w, c));
                 painter.line_segment([pos2(p.x, p.y + r - 3.0), pos2(p.x, p.y + r + 5.0)], (w, c));
             }
+        }
+    }
+
+    // The critical speed of steady drilling: stable above the line, any disturbance grows
+    // into stick-slip below it.
+    let line: Vec<Pos2> = m
+        .critical_line()
+        .iter()
+        .map(|[w, r]| pos2(grid.left() + px(xa, *w), grid.bottom() - px(ya, *r)))
+        .filter(|p| grid.contains(*p))
+        .collect();
+    if line.len() >= 2 {
+        for (w, c) in [(5.0, Color32::WHITE), (2.5, Color32::BLACK)] {
+            painter.add(egui::Shape::line(line.clone(), Stroke::new(w, c)));
         }
     }
 

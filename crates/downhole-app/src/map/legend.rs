@@ -56,5 +56,21 @@ pub fn legend(
     row(&mut y, neutral, Some(TorsionalState::Smooth), "plain: smooth, or not turning", x);
     let c = pos2(x + sw * 0.5, y + sw * 0.5);
     painter.circle_stroke(c, 6.0, Stroke::new(2.0, ink));
-    painter.text(pos2(x + sw + 6.0, c.y), Align2::LEFT_CENTER, "live operating point", font, ink);
+    painter.text(
+        pos2(x + sw + 6.0, c.y),
+        Align2::LEFT_CENTER,
+        "live operating point",
+        font.clone(),
+        ink,
+    );
+    y += LEGEND_ROW_H;
+    let c = pos2(x + sw * 0.5, y + sw * 0.5);
+    painter.line_segment([c - vec2(sw * 0.5, 0.0), c + vec2(sw * 0.5, 0.0)], Stroke::new(2.5, ink));
+    painter.text(
+        pos2(x + sw + 6.0, c.y),
+        Align2::LEFT_CENTER,
+        "line: critical speed (WOB maps)",
+        font,
+        ink,
+    );
 }

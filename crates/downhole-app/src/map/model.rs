@@ -59,6 +59,9 @@ pub struct Cell {
 pub struct RegimeMap {
     spec: MapSpec,
     base: Params,
+    /// The critical speed of steady drilling along the x axis, (x, rpm), for a map of WOB ×
+    /// rotary speed; empty otherwise.
+    critical_line: Vec<[f64; 2]>,
     x: Axis,
     y: Axis,
     cells: Vec<Cell>,
@@ -79,6 +82,21 @@ fn new_generation() -> u32 {
     use std::sync::atomic::{AtomicU32, Ordering};
     static NEXT: AtomicU32 = AtomicU32::new(1);
     NEXT.fetch_add(1, Ordering::Relaxed)
+}
+
+/// Points of the critical-speed line over a WOB (x) × rpm (y) grid: 41 WOB values across
+/// the axis, the model's critical speed at each.
+fn critical_line(base: &Params, x: &Axis, y: &Axis) -> Vec<[f64; 2]> {
+    if x.name != "wob_kn" || y.name != "rpm" || x.is_empty() {
+        return Vec::new();
+    }
+    let (w0, w1) = (x.values[0], x.values[x.len() - 1]);
+    (0..=40)
+        .filter_map(|k| {
+            let wob_kn = w0 + (w1 - w0) * f64::from(k) / 40.0;
+            downhole_model::critical_speed(&Params { wob_kn, ..*base }).rpm().map(|r| [wob_kn, r])
+        })
+        .collect()
 }
 
 impl From<CellOutcome> for CellResult {
@@ -116,6 +134,7 @@ impl RegimeMap {
         let in_flight = vec![false; cells.len()];
         Self {
             spec,
+            critical_line: critical_line(&base, &x, &y),
             base,
             x,
             y,
@@ -132,6 +151,13 @@ impl RegimeMap {
     /// What this map computes.
     pub fn spec(&self) -> MapSpec {
         self.spec
+    }
+
+    /// The critical speed of steady drilling (MODEL.md section 7) along the x axis, as
+    /// (WOB, rpm) points, for the maps over WOB and rotary speed (empty for the others, and
+    /// where steady drilling is stable at every speed).
+    pub fn critical_line(&self) -> &[[f64; 2]] {
+        &self.critical_line
     }
 
     /// The parameters off the axes (those of the live simulation when the map was made).
@@ -452,6 +478,24 @@ mod tests {
         assert_eq!(lat(0, 0), Some(LateralState::AtRest));
         assert_eq!(lat(0, 1), Some(LateralState::PureRotation));
         assert!(lat(1, 1).is_some_and(|s| s != LateralState::PureRotation), "{:?}", lat(1, 1));
+    }
+
+    #[test]
+    fn maps_over_wob_carry_the_critical_speed_line() {
+        let wob = MapSpec { axes: MapAxes::WobRpm, ..MapSpec::default() };
+        let m = RegimeMap::new(wob, Params::default());
+        let line = m.critical_line();
+        // No critical speed without WOB; from a few kN on, one that rises with WOB.
+        assert!(line.len() >= 39, "{line:?}");
+        assert!(line.windows(2).all(|w| w[1][1] > w[0][1]), "rises with WOB: {line:?}");
+        let at_100 = line.iter().find(|p| p[0] == 100.0).expect("a point at 100 kN");
+        let model = downhole_model::critical_speed(&Params::default()).rpm().expect("Ω_c");
+        assert_eq!(at_100[1], model, "the model's critical speed");
+        assert!(RegimeMap::new(MapSpec::default(), Params::default()).critical_line().is_empty());
+        // The named map computes it at its own vertical, swirling base.
+        let named = MapSpec { axes: MapAxes::StickSlipWhirl, ..MapSpec::default() };
+        let base = named.base(&Params::default()).expect("valid");
+        assert!(!RegimeMap::new(named, base).critical_line().is_empty());
     }
 
     #[test]

@@ -69,7 +69,10 @@ impl MapPanel {
             m.spec() == self.spec && m.base() == &off_axes(live, m) && !m.is_complete()
         });
         if !resume {
-            self.map = Some(RegimeMap::new(self.spec, *live));
+            // The named maps set some parameters themselves; the base is always valid then
+            // (the overrides are valid values of parameters with no relations to others).
+            let base = self.spec.base(live).unwrap_or(*live);
+            self.map = Some(RegimeMap::new(self.spec, base));
             self.started_at = (self.clock)();
             self.finished_at = None;
         }
@@ -157,11 +160,12 @@ impl MapPanel {
     }
 }
 
-/// `live` with the map's axis parameters set to the base's values: equal to the base when
-/// only the axis parameters changed since the map was made.
+/// `live` with the map's axis parameters and its overrides set to the base's values: equal
+/// to the base when only those changed since the map was made.
 pub fn off_axes(live: &Params, m: &RegimeMap) -> Params {
     let mut p = *live;
-    for name in [m.x_axis().name, m.y_axis().name] {
+    let overrides = m.spec().axes.overrides().iter().map(|o| o.0);
+    for name in [m.x_axis().name, m.y_axis().name].into_iter().chain(overrides) {
         if let Ok(v) = m.base().get(name) {
             let _ = p.set(name, v);
         }

@@ -67,6 +67,11 @@ fn contents(ui: &mut Ui, panel: &MapPanel, live: &Params, out: &mut MapWindowOut
         match m.spec().axes {
             MapAxes::AlphaRpm => format!("WOB {} kN", m.base().wob_kn),
             MapAxes::WobRpm => format!("inclination {} deg", m.base().alpha_deg),
+            MapAxes::StickSlipWhirl => format!(
+                "inclination {} deg, mud swirl {} (this map's own), the rest live",
+                m.base().alpha_deg,
+                m.base().fluid_swirl
+            ),
         }
     );
     if stale {
