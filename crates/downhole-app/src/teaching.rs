@@ -6,8 +6,8 @@
 //! "The states on screen").
 
 use downhole_model::{
-    CriticalSpeed, Derived, LateralState, Metrics, MotionPhase, Params, SET_SPEED_STOPPED,
-    TorsionalState,
+    CriticalSpeed, Derived, DriveTuning, LateralState, Metrics, MotionPhase, Params,
+    SET_SPEED_STOPPED, TorsionalState,
 };
 
 use crate::units::Units;
@@ -25,6 +25,8 @@ pub struct Context<'a> {
     pub static_bit_torque: f64,
     /// The critical speed of steady drilling at this WOB.
     pub critical: CriticalSpeed,
+    /// The critical speed at this WOB with the stiff drive (for the soft drive's sentence).
+    pub critical_stiff: CriticalSpeed,
     /// Display units.
     pub units: Units,
 }
@@ -234,12 +236,23 @@ pub fn torsional(s: TorsionalState, c: &Context<'_>) -> String {
             };
             basic + &why
         }
-        TorsionalState::Smooth => format!(
-            "Smooth: the bit turns at a steady {}, within ±{:.0} % of its mean. This is what \
-             the driller wants.",
-            c.rpm(m.mean_phi_dot),
-            100.0 * m.ssi
-        ),
+        TorsionalState::Smooth => {
+            let smooth = format!(
+                "Smooth: the bit turns at a steady {}, within ±{:.0} % of its mean. This is \
+                 what the driller wants.",
+                c.rpm(m.mean_phi_dot),
+                100.0 * m.ssi
+            );
+            match (DriveTuning::of(c.params), c.critical.rpm(), c.critical_stiff.rpm()) {
+                (Some(DriveTuning::SoftTorque), Some(soft), Some(stiff)) => format!(
+                    "{smooth} The soft-torque drive absorbs the torsional wave instead of \
+                     reflecting it. It moves the critical speed little ({soft:.0} against \
+                     {stiff:.0} rpm with the stiff drive); it works by shrinking the band above \
+                     that speed where stick-slip, once started, survives."
+                ),
+                _ => smooth,
+            }
+        }
         TorsionalState::TorsionalOscillation => format!(
             "Torsional oscillation: the bit speed swings between {} and {} but never stops. It \
              is the step before bit stick-slip; lower WOB or higher speed steadies it.",

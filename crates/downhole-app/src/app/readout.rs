@@ -89,6 +89,7 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
         derived: &model.derived,
         static_bit_torque: model.bit.static_torque(),
         critical: lab.critical_speed(),
+        critical_stiff: lab.critical_speed_with(downhole_model::DriveTuning::Stiff),
         units,
     };
     ui.add_space(4.0);
