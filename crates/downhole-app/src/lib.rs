@@ -17,12 +17,14 @@
 //! - [`views`]: the cross-section, phase portrait and traces.
 //! - [`state`]: the URL query, the saved settings, and the status and command queue shared
 //!   with the JS API.
+//! - [`lessons`]: the guided lessons (data in `assets/lessons.toml`) and their live checks.
 //! - [`lab`] (the running experiment: stepping, trace, metrics window), [`units`],
 //!   [`colors`], [`teaching`].
 
 pub mod app;
 pub mod colors;
 pub mod lab;
+pub mod lessons;
 pub mod map;
 pub mod platform;
 pub mod state;

@@ -114,6 +114,14 @@ impl Derived {
         self.gravity_load / self.k_eff
     }
 
+    /// The inclination (°) above which the span's free sag exceeds the clearance, so that it
+    /// lies on the low side at rest: `asin(k_eff δ / W_s)`; 90 when even a horizontal span
+    /// hangs free.
+    pub fn lift_off_inclination_deg(&self) -> f64 {
+        let s = self.k_eff * self.clearance / self.buoyed_weight.max(1e-9);
+        if s >= 1.0 { 90.0 } else { crate::math::asin(s).to_degrees() }
+    }
+
     /// The span's lateral natural frequency off the wall, `sqrt(k_eff / M_l)` (rad/s): an
     /// unbalance spinning at it throws the collar into a synchronous whirl (MODEL.md 6.4).
     pub fn lateral_frequency(&self) -> f64 {

@@ -41,6 +41,10 @@ mod backend {
     pub fn ln(x: f64) -> f64 {
         libm::log(x)
     }
+    #[inline(always)]
+    pub fn asin(x: f64) -> f64 {
+        libm::asin(x)
+    }
 }
 
 #[cfg(not(feature = "libm"))]
@@ -77,9 +81,13 @@ mod backend {
     pub fn ln(x: f64) -> f64 {
         x.ln()
     }
+    #[inline(always)]
+    pub fn asin(x: f64) -> f64 {
+        x.asin()
+    }
 }
 
-pub(crate) use backend::{atan2, exp, floor, ln, round, sin_cos, sqrt, tanh};
+pub(crate) use backend::{asin, atan2, exp, floor, ln, round, sin_cos, sqrt, tanh};
 
 /// `tanh(x)` that skips the transcendental where it is exactly ±1 in f64 (|x| > 19.1).
 #[inline(always)]

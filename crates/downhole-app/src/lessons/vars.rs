@@ -1,0 +1,123 @@
+//! The names a lesson's checks and texts may use, and their values now: every model
+//! parameter, the window metrics, the two states, and a few quantities of the model at the
+//! current parameters. All of them come from the model; none is computed here.
+
+use downhole_model::{
+    CriticalSpeed, Derived, DriveTuning, LateralState, Metrics, PARAM_SPECS, Params, Start,
+    TorsionalState,
+};
+
+/// A value a lesson can read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    /// A number, in the unit its name says (SI unless `_deg`, `_kn`, `rpm`, `_mm`).
+    Num(f64),
+    /// A state's name (`lateral_state`, `torsional_state`).
+    Text(&'static str),
+}
+
+/// Everything a lesson reads at one instant.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Vars {
+    values: Vec<(&'static str, Value)>,
+}
+
+/// What [`Vars::new`] is made from.
+#[derive(Clone, Copy, Debug)]
+pub struct Sources<'a> {
+    /// Simulated time (s).
+    pub t: f64,
+    /// Window metrics.
+    pub metrics: &'a Metrics,
+    /// Parameters in use.
+    pub params: &'a Params,
+    /// Their derived quantities.
+    pub derived: &'a Derived,
+    /// Critical speed now, and with the stiff drive.
+    pub critical: (CriticalSpeed, CriticalSpeed),
+    /// Where a reset starts the run.
+    pub start: Start,
+}
+
+fn rpm(rad_s: f64) -> f64 {
+    rad_s * 60.0 / core::f64::consts::TAU
+}
+
+impl Vars {
+    /// The values of `s`.
+    pub fn new(s: &Sources<'_>) -> Self {
+        let m = s.metrics;
+        let mut v: Vec<(&'static str, Value)> = Vec::with_capacity(PARAM_SPECS.len() + 40);
+        v.extend(PARAM_SPECS.iter().map(|p| (p.name, Value::Num(p.get(s.params)))));
+        let num = |name: &'static str, x: f64| (name, Value::Num(x));
+        v.extend([
+            num("t", s.t),
+            num("contact_fraction", m.contact_fraction),
+            num("roll_fraction", m.roll_fraction),
+            num("turning_roll_fraction", m.turning_roll_fraction),
+            num("fan_span_deg", m.fan_span_deg),
+            num("fan_center_deg", m.fan_center_deg),
+            num("whirl_revs", m.whirl_revs),
+            num("whirl_ratio", m.whirl_ratio),
+            num("orbit_mean", m.orbit_mean),
+            num("bit_stick_fraction", m.bit_stick_fraction),
+            num("ssi", m.ssi),
+            num("mean_abs_wall_torque", m.mean_abs_wall_torque),
+            num("mean_bit_rpm", rpm(m.mean_phi_dot)),
+            num("min_bit_rpm", rpm(m.min_phi_dot)),
+            num("max_bit_rpm", rpm(m.max_phi_dot)),
+            num("critical_rpm", s.critical.0.rpm().unwrap_or(f64::NAN)),
+            num("critical_stiff_rpm", s.critical.1.rpm().unwrap_or(f64::NAN)),
+            num("sag_mm", 1e3 * s.derived.free_sag()),
+            num("clearance_mm", 1e3 * s.derived.clearance),
+            num("lift_off_deg", s.derived.lift_off_inclination_deg()),
+            num("lateral_rpm", rpm(s.derived.lateral_frequency())),
+            num("swirl_whirl_rpm", rpm(s.derived.swirl_whirl_speed(s.params.fluid_swirl))),
+            num(
+                "soft_torque",
+                f64::from(DriveTuning::of(s.params) == Some(DriveTuning::SoftTorque)),
+            ),
+            num("start_steady", f64::from(s.start == Start::SteadyDrilling)),
+        ]);
+        v.push(("lateral_state", Value::Text(LateralState::classify(m).as_str())));
+        v.push(("torsional_state", Value::Text(TorsionalState::classify(m).as_str())));
+        Self { values: v }
+    }
+
+    /// The value called `name`.
+    pub fn get(&self, name: &str) -> Option<Value> {
+        self.values.iter().find(|(n, _)| *n == name).map(|(_, v)| *v)
+    }
+
+    /// Every name, in order.
+    pub fn names(&self) -> impl Iterator<Item = &'static str> + '_ {
+        self.values.iter().map(|(n, _)| *n)
+    }
+
+    /// The values of the live run of `lab`.
+    pub fn of_lab(lab: &crate::lab::Lab) -> Self {
+        let model = lab.sim().model();
+        Self::new(&Sources {
+            t: lab.time(),
+            metrics: lab.metrics(),
+            params: &model.params,
+            derived: &model.derived,
+            critical: (lab.critical_speed(), lab.critical_speed_with(DriveTuning::Stiff)),
+            start: lab.start(),
+        })
+    }
+
+    /// The values of a default run at t = 0 (for checking the names a lesson uses).
+    pub fn example() -> Self {
+        let params = Params::default();
+        let derived = Derived::new(&params);
+        Self::new(&Sources {
+            t: 0.0,
+            metrics: &Metrics::default(),
+            params: &params,
+            derived: &derived,
+            critical: (CriticalSpeed::Never, CriticalSpeed::Never),
+            start: Start::Rest,
+        })
+    }
+}
