@@ -67,6 +67,14 @@ pub enum Action {
     SetShowWear(bool),
     /// A request from the regime map window.
     Map(MapAction),
+    /// Start a lesson (its starting state replaces the run).
+    StartLesson(&'static str),
+    /// Answer the lesson's prediction question.
+    AnswerPrediction(usize),
+    /// Go on to the lesson's next instruction.
+    LessonNext,
+    /// Leave the lesson (the run carries on).
+    CloseLesson,
 }
 
 impl DownholeApp {
@@ -86,6 +94,40 @@ impl DownholeApp {
     pub fn reset(&mut self) {
         if let Some(note) = self.lab.reset() {
             self.session.notices.push(note);
+        }
+    }
+
+    /// Start lesson `id` in its starting state; an unknown id is a notice naming the known.
+    pub fn start_lesson(&mut self, id: String) {
+        let Some(lesson) = crate::lessons::find(&id) else {
+            let known: Vec<&str> = crate::lessons::all().iter().map(|l| l.id.as_str()).collect();
+            self.session.notices.push(format!(
+                "lesson '{}' is not one of {}",
+                crate::state::url::clip(&id),
+                known.join(", ")
+            ));
+            return;
+        };
+        match crate::lessons::start_lab(&mut self.lab, lesson) {
+            Ok(()) => {
+                self.session.preset = lesson
+                    .start
+                    .preset
+                    .as_deref()
+                    .and_then(|p| downhole_model::preset(p).map(|p| p.id));
+                self.session.param_errors.clear();
+                self.lesson = Some(crate::lessons::LessonRun::new(lesson));
+            }
+            Err(e) => self.session.notices.push(format!("lesson '{id}': {e}")),
+        }
+    }
+
+    /// Check the lesson against the simulation; a goal met is kept in the progress.
+    pub(crate) fn update_lesson(&mut self) {
+        let Some(run) = &mut self.lesson else { return };
+        run.update(&crate::lessons::vars::Vars::of_lab(&self.lab));
+        if run.goal_met() && self.progress.complete(&run.lesson().id) {
+            self.keeping = crate::platform::store_progress(&self.progress.to_json());
         }
     }
 
@@ -160,6 +202,20 @@ impl DownholeApp {
             Action::SetExaggeration(e) => settings.cross.exaggeration = e,
             Action::SetShowWear(on) => settings.cross.show_wear = on,
             Action::Map(m) => self.apply_map(m),
+            Action::StartLesson(id) => self.start_lesson(id.to_owned()),
+            Action::AnswerPrediction(i) => {
+                if let Some(run) = &mut self.lesson
+                    && let Err(e) = run.answer(i)
+                {
+                    self.session.notices.push(e);
+                }
+            }
+            Action::LessonNext => {
+                if let Some(run) = &mut self.lesson {
+                    run.next();
+                }
+            }
+            Action::CloseLesson => self.lesson = None,
         }
     }
 

@@ -7,6 +7,7 @@ use egui::{RichText, Slider, Ui};
 
 use crate::app::action::Action;
 use crate::app::advanced::advanced;
+use crate::app::lesson_panel::lesson_panel;
 use crate::app::readout::metrics_readout;
 use crate::app::screen::Screen;
 use crate::colors;
@@ -41,6 +42,10 @@ pub fn controls(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     // The sliders take what the value box and the label ("Rotary speed") leave, so
     // nothing is clipped in a narrower panel or at the projector's zoom.
     ui.spacing_mut().slider_width = (ui.available_width() - 200.0).clamp(90.0, 150.0);
+    if !s.settings.touch {
+        // Wide screens: the lesson heads the control panel (narrow ones show it first).
+        actions.extend(lesson(ui, s));
+    }
     actions.extend(operation_sliders(ui, s));
     actions.extend(drive_and_start(ui, s));
     ui.separator();
@@ -51,6 +56,18 @@ pub fn controls(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     ui.add_space(8.0);
     ui.label(RichText::new("Space: play/pause · R: reset").small().weak());
     actions
+}
+
+/// The lesson panel, when a lesson is being taken.
+pub fn lesson(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+    match s.lesson {
+        Some((run, vars)) => {
+            let a = lesson_panel(ui, run, vars, s.progress, s.keeping, s.settings.dark);
+            ui.add_space(6.0);
+            a
+        }
+        None => Vec::new(),
+    }
 }
 
 /// Inclination, WOB and rotary speed over the model's allowed ranges, the hole geometry

@@ -34,6 +34,7 @@ impl eframe::App for DownholeApp {
             self.session.action_note = note;
         }
         self.step_physics();
+        self.update_lesson();
         let t_ui = now_s();
         let touch_screen = ui.input(|i| i.has_touch_screen());
         self.settings.touch = touch_screen || ui.available_width() < NARROW_WIDTH;
@@ -54,7 +55,10 @@ impl eframe::App for DownholeApp {
             self.stats.ui_ms += a * ((now_s() - t_ui) * 1e3 - self.stats.ui_ms);
         }
         self.publish_status();
-        let q = to_query(self.lab.params());
+        let mut q = to_query(self.lab.params());
+        if let Some(run) = &self.lesson {
+            q.push_str(&format!("&lesson={}", run.lesson().id));
+        }
         if q != self.last_query {
             platform::replace_url_query(&q);
             self.last_query = q;
@@ -68,12 +72,16 @@ impl eframe::App for DownholeApp {
 impl DownholeApp {
     /// The top bar, the banners and the layout; returns what was asked for.
     fn panels(&self, ui: &mut Ui) -> Vec<Action> {
+        let vars = self.lesson.as_ref().map(|_| crate::lessons::vars::Vars::of_lab(&self.lab));
         let screen = Screen {
             lab: &self.lab,
             settings: &self.settings,
             session: &self.session,
             stats: self.fixed_steps.is_none().then_some(&self.stats),
             map_open: self.map.open,
+            lesson: self.lesson.as_ref().zip(vars.as_ref()),
+            progress: &self.progress,
+            keeping: self.keeping,
         };
         let mut actions = Vec::new();
         // On a narrow screen the top bar wraps onto several rows: it scrolls with the single

@@ -56,6 +56,8 @@ pub fn narrow_layout(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         egui::ScrollArea::vertical().show(ui, |ui| {
             actions.extend(top_bar(ui, s));
             ui.separator();
+            // The lesson first, then the cross-section: what a phone shows without scrolling.
+            actions.extend(crate::app::controls::lesson(ui, s));
             let w = ui.available_width();
             views::cross_section(ui, s.lab, &d.cross, vec2(w, w.min(420.0)));
             actions.extend(controls(ui, s));

@@ -15,6 +15,7 @@ pub mod frame;
 pub mod help;
 pub mod keyboard;
 pub mod layout;
+pub mod lesson_panel;
 pub mod readout;
 pub mod screen;
 pub mod settings;
@@ -64,6 +65,12 @@ pub struct DownholeApp {
     pub stats: FrameStats,
     /// The regime map window and its computation ([`crate::map`]).
     pub map: MapPanel,
+    /// The lesson being taken, if any ([`crate::lessons`]).
+    pub lesson: Option<crate::lessons::LessonRun>,
+    /// The lessons completed.
+    pub progress: crate::lessons::Progress,
+    /// Where the progress is kept.
+    pub keeping: crate::lessons::Keeping,
     fixed_steps: Option<u64>,
     exports: export::Exports,
     shared: SharedHandle,
@@ -94,12 +101,17 @@ impl DownholeApp {
         }
         let preset =
             q.preset.or_else(|| PRESETS.iter().find(|p| p.params() == q.params).map(|p| p.id));
+        let (stored, keeping) = platform::load_progress();
+        let progress = stored.as_deref().map(crate::lessons::Progress::parse).unwrap_or_default();
         let mut app = Self {
             lab,
             settings,
             session: Session { preset, notices, ..Session::default() },
             stats: FrameStats::default(),
             map: MapPanel::new(opts.map_workers, platform::start_cell_pool, platform::now_s),
+            lesson: None,
+            progress,
+            keeping,
             fixed_steps: opts.fixed_steps_per_frame,
             exports: export::Exports::new(
                 opts.export_dir.unwrap_or_else(|| std::path::PathBuf::from(".")),
@@ -111,6 +123,9 @@ impl DownholeApp {
             last_saved: None,
         };
         app.theme.apply(ctx, &app.settings);
+        if let Some(id) = q.lesson {
+            app.start_lesson(id);
+        }
         app.publish_status();
         app
     }

@@ -18,4 +18,10 @@ pub struct Screen<'a> {
     pub stats: Option<&'a FrameStats>,
     /// Whether the regime map window is open.
     pub map_open: bool,
+    /// The lesson being taken, its live values, the progress and where it is kept.
+    pub lesson: Option<(&'a crate::lessons::LessonRun, &'a crate::lessons::vars::Vars)>,
+    /// The lessons completed.
+    pub progress: &'a crate::lessons::Progress,
+    /// Where the progress is kept.
+    pub keeping: crate::lessons::Keeping,
 }

@@ -24,6 +24,7 @@ pub fn top_bar(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         ui.separator();
         display_switches(ui, s, &mut actions);
         exports(ui, &mut actions);
+        lessons_menu(ui, s, &mut actions);
         if ui.button("?").on_hover_text("Keyboard shortcuts and help (? or F1)").clicked() {
             actions.push(Action::ToggleHelp);
         }
@@ -48,6 +49,19 @@ pub fn top_bar(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         });
     }
     actions
+}
+
+/// The Lessons menu: every lesson, a tick for those done.
+fn lessons_menu(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
+    ui.menu_button("Lessons", |ui| {
+        for l in crate::lessons::all() {
+            let done = if s.progress.is_done(&l.id) { "✓ " } else { "" };
+            if ui.button(format!("{done}{}", l.title)).on_hover_text(&l.goal).clicked() {
+                actions.push(Action::StartLesson(&l.id));
+                ui.close();
+            }
+        }
+    });
 }
 
 /// Play / pause, step, reset, speed and preset.

@@ -41,5 +41,5 @@ pub mod spec;
 pub mod template;
 pub mod vars;
 
-pub use run::{LessonRun, Progress, start_lab};
+pub use run::{Keeping, LessonRun, PROGRESS_KEY, Progress, start_lab};
 pub use spec::{Lesson, all, find};

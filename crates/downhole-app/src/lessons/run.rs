@@ -145,6 +145,15 @@ pub struct Progress {
     completed: Vec<String>,
 }
 
+/// Where the progress is kept, for the panel's last line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Keeping {
+    /// In the browser's storage.
+    Browser,
+    /// For this visit only (storage refused, or the desktop app).
+    ThisVisit,
+}
+
 /// The storage key of the progress.
 pub const PROGRESS_KEY: &str = "downhole.lessons.v1";
 

@@ -10,9 +10,15 @@
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
 #[cfg(not(target_arch = "wasm32"))]
-pub use native::{now_s, replace_url_query, save_file, share_url, start_cell_pool, store_settings};
+pub use native::{
+    load_progress, now_s, replace_url_query, save_file, share_url, start_cell_pool, store_progress,
+    store_settings,
+};
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 #[cfg(target_arch = "wasm32")]
-pub use web::{now_s, replace_url_query, save_file, share_url, start_cell_pool, store_settings};
+pub use web::{
+    load_progress, now_s, replace_url_query, save_file, share_url, start_cell_pool, store_progress,
+    store_settings,
+};

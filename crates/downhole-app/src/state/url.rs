@@ -12,9 +12,14 @@ pub struct Query {
     pub params: Params,
     /// The preset named by `preset=`, if it exists.
     pub preset: Option<&'static str>,
+    /// The lesson named by `lesson=` (checked by the app, which knows the lessons).
+    pub lesson: Option<String>,
     /// One plain-language notice per key or value that was not used.
     pub notices: Vec<String>,
 }
+
+/// Query keys that are not parameters: what the app opens (`preset`, `lesson`).
+pub const APP_KEYS: [&str; 2] = ["preset", "lesson"];
 
 /// Decode `%XX` escapes and `+` (as a space) of one query component.
 fn percent_decode(s: &str) -> String {
@@ -89,7 +94,8 @@ pub fn parse_query(query: &str) -> Query {
 
     let mut params = base;
     let mut set_keys: Vec<&'static str> = Vec::new();
-    for (k, v) in pairs.iter().filter(|(k, _)| k != "preset") {
+    let lesson = pairs.iter().rev().find(|(k, _)| k == "lesson").map(|(_, v)| v.clone());
+    for (k, v) in pairs.iter().filter(|(k, _)| !APP_KEYS.contains(&k.as_str())) {
         let Some(s) = spec(k) else {
             notices.push(format!(
                 "URL: unknown parameter '{}' (value '{}') ignored",
@@ -136,7 +142,7 @@ pub fn parse_query(query: &str) -> Query {
         let _ = params.set_unchecked_relations(k, fallback);
         set_keys.retain(|x| *x != k);
     }
-    Query { params, preset: preset_id, notices }
+    Query { params, preset: preset_id, lesson, notices }
 }
 
 /// Format a value for the URL: shortest form that reads back exactly.

@@ -10,5 +10,5 @@ pub mod threads;
 pub use clock::now_s;
 pub use files::save_file;
 pub use page::{replace_url_query, share_url};
-pub use storage::store_settings;
+pub use storage::{load_progress, store_progress, store_settings};
 pub use threads::{MapThreads, start_cell_pool};

@@ -14,5 +14,5 @@ pub use clock::now_s;
 pub use download::save_file;
 pub use entry::{MakeApp, Startup, start};
 pub use page::{replace_url_query, share_url};
-pub use storage::store_settings;
+pub use storage::{load_progress, store_progress, store_settings};
 pub use workers::{MapWorkers, start_cell_pool};

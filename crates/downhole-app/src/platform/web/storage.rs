@@ -31,3 +31,23 @@ pub fn restore_settings(notices: &mut Vec<String>) -> Option<(String, Prefs)> {
         }
     }
 }
+
+/// Keep the lesson progress in browser storage; where storage is refused (an embedded page,
+/// private mode) it stays in memory for this visit, and the lesson panel says so.
+pub fn store_progress(json: &str) -> crate::lessons::Keeping {
+    match storage().map(|s| s.set_item(crate::lessons::PROGRESS_KEY, json)) {
+        Some(Ok(())) => crate::lessons::Keeping::Browser,
+        _ => crate::lessons::Keeping::ThisVisit,
+    }
+}
+
+/// The lesson progress kept in browser storage, and whether storage can be used.
+pub fn load_progress() -> (Option<String>, crate::lessons::Keeping) {
+    match storage() {
+        Some(s) => match s.get_item(crate::lessons::PROGRESS_KEY) {
+            Ok(v) => (v, crate::lessons::Keeping::Browser),
+            Err(_) => (None, crate::lessons::Keeping::ThisVisit),
+        },
+        None => (None, crate::lessons::Keeping::ThisVisit),
+    }
+}
