@@ -75,10 +75,11 @@ test('the standard map runs on Web Workers and equals downhole sweep cell for ce
   assert.equal(maxWorkers, Math.min(Math.max(cores, 1), 8), `one worker per reported core (${cores}), at most 8`);
   assert.equal(s.compute_s, 0, 'no cell was computed on the UI thread');
   console.log(`standard map: ${s.elapsed_s.toFixed(2)} s on ${maxWorkers} workers`);
-  // Physics (MODEL.md section 6): vertical = no wall contact; horizontal at the paper's
-  // default 60 rpm = stick-slip; at 150 rpm = sliding.
+  // Physics (MODEL.md section 6): vertical = no wall contact (at rest when the drive is
+  // stopped); horizontal at the paper's default 60 rpm = stick-slip; at 150 rpm = sliding.
   const at = (alpha, rpm) => s.lateral[(rpm / 10) * s.columns + alpha / 5];
-  for (let rpm = 0; rpm <= 160; rpm += 10) assert.equal(at(0, rpm), 'pure rotation', `alpha 0, ${rpm} rpm`);
+  assert.equal(at(0, 0), 'at rest', 'alpha 0, 0 rpm: nothing turns');
+  for (let rpm = 10; rpm <= 160; rpm += 10) assert.equal(at(0, rpm), 'pure rotation', `alpha 0, ${rpm} rpm`);
   assert.equal(at(90, 60), 'stick-slip');
   assert.equal(at(90, 150), 'sliding');
   // The same map as the CLI's, every cell.

@@ -78,6 +78,7 @@ mod state;
 mod steady_drilling;
 mod step_limit;
 mod sweep;
+mod telemetry;
 mod top_drive;
 
 pub use batch::{
@@ -117,6 +118,10 @@ pub use steady_drilling::{
 };
 pub use step_limit::{MAX_RATE_TIMES_DT, StepLimit, step_limit};
 pub use sweep::{inclusive_count, inclusive_values};
+pub use telemetry::{
+    LATERAL_HIGH_G, LATERAL_MEDIUM_G, MudPulse, Severity, TELEMETRY_DELAY_S, TELEMETRY_FRAME_S,
+    TELEMETRY_HISTORY, TelemetryFrame,
+};
 pub use top_drive::{DriveTuning, PIPE_INERTIA, STICK_SLIP_FREQUENCY, TopDrive};
 
 /// Wrap an angle in degrees into (−180°, 180°].
