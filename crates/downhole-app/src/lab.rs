@@ -1,14 +1,14 @@
 //! The running experiment behind the screen: the model's [`Simulation`], its [`Recorder`]
-//! (health check, motion phase, the 5-second metrics window, wall wear) and a bounded trace
-//! of recorded samples. No drawing here, and no physics either: everything shown comes from
+//! (health check, motion phase, the 5-second metrics window, wall wear), the mud-pulse
+//! telemetry the driller's view reads ([`MudPulse`]) and a bounded trace of recorded samples. No drawing here, and no physics either: everything shown comes from
 //! the model.
 
 use std::collections::VecDeque;
 
 pub use downhole_model::WEAR_SECTORS;
 use downhole_model::{
-    CriticalSpeed, DriveTuning, Integrator, LateralState, Metrics, MotionPhase, Params, Recorder,
-    Sample, Simulation, Start, State, TorsionalState, critical_speed, health_check,
+    CriticalSpeed, DriveTuning, Integrator, LateralState, Metrics, MotionPhase, MudPulse, Params,
+    Recorder, Sample, Simulation, Start, State, TorsionalState, critical_speed, health_check,
 };
 
 /// Simulated time between two recorded samples (s).
@@ -63,6 +63,10 @@ pub struct Lab {
     critical: [CriticalSpeed; 3],
     /// Where [`Lab::reset`] starts the run.
     start: Start,
+    /// The downhole tool and the mud column.
+    telemetry: MudPulse,
+    /// Simulated time at which running stops and the lab pauses (an exercise's fixed time).
+    stop_at: Option<f64>,
 }
 
 /// Model steps between two recorded samples: [`RECORD_INTERVAL_S`] rounded to whole steps.
@@ -102,6 +106,8 @@ impl Lab {
             failure: None,
             critical: [CriticalSpeed::Never; 3],
             start: Start::Rest,
+            telemetry: MudPulse::default(),
+            stop_at: None,
         };
         lab.critical = critical_speeds(lab.sim.params());
         let _ = lab.record(); // the initial state is at rest: healthy
@@ -199,6 +205,48 @@ impl Lab {
         self.failure.as_deref()
     }
 
+    /// The mud-pulse telemetry: the frames that have reached the surface.
+    pub fn telemetry(&self) -> &MudPulse {
+        &self.telemetry
+    }
+
+    /// Stop running at simulated time `t` (and pause there), or never (`None`). Frame
+    /// advances, [`Lab::advance_steps`] and [`Lab::single_step`] never step past it, so what
+    /// happens at `t` does not depend on the frame rate or on when someone clicks.
+    pub fn set_stop_at(&mut self, t: Option<f64>) {
+        self.stop_at = t;
+    }
+
+    /// The time set by [`Lab::set_stop_at`].
+    pub fn stop_at(&self) -> Option<f64> {
+        self.stop_at
+    }
+
+    /// True when the lab stands at its stop time.
+    pub fn at_stop(&self) -> bool {
+        self.stop_at.is_some_and(|t| self.steps_to(t) == 0)
+    }
+
+    /// Pause when standing at the stop time.
+    fn pause_at_stop(&mut self) {
+        if self.at_stop() {
+            self.paused = true;
+            self.debt = 0.0;
+        }
+    }
+
+    /// Whole model steps from now to simulated time `t` (0 when `t` is not ahead).
+    fn steps_to(&self, t: f64) -> u64 {
+        let ahead = (t - self.sim.time()) / self.sim.params().dt;
+        // Half a step of slack: time is a sum of steps and carries rounding.
+        if ahead > 0.5 { (ahead + 0.5).floor() as u64 } else { 0 }
+    }
+
+    /// `n` steps, fewer when the stop time comes first.
+    fn capped(&self, n: u64) -> u64 {
+        self.stop_at.map_or(n, |t| n.min(self.steps_to(t)))
+    }
+
     /// Replace the simulation state (the time carries on): for tests and the failure
     /// paths, e.g. a state pushed deep into the wall.
     pub fn set_state(&mut self, state: State) {
@@ -239,6 +287,7 @@ impl Lab {
     fn record(&mut self) -> Result<(), &'static str> {
         let s = self.sim.sample();
         let result = self.recorder.record(&s, 1, true);
+        self.telemetry.push(self.sim.model(), &s);
         if s.state.is_finite() {
             if self.trace.len() >= self.trace_cap {
                 self.trace.pop_front();
@@ -300,10 +349,12 @@ impl Lab {
         }
         let dt = self.sim.params().dt;
         self.debt += self.speed * wall_dt.clamp(0.0, MAX_FRAME_S);
-        let n = (self.debt / dt).floor().max(0.0) as u64;
+        let wanted = (self.debt / dt).floor().max(0.0) as u64;
+        let n = self.capped(wanted);
         let t0 = self.sim.time();
         let (steps, hit) = self.run_steps(n, Some(over_budget));
         self.debt = if hit { 0.0 } else { (self.debt - steps as f64 * dt).max(0.0) };
+        self.pause_at_stop();
         self.refresh_metrics();
         Advance { steps, sim_s: self.sim.time() - t0, budget_hit: hit }
     }
@@ -311,7 +362,9 @@ impl Lab {
     /// Advance exactly `n` model steps, whatever the clock says (tests, single step).
     pub fn advance_steps(&mut self, n: u64) -> Advance {
         let t0 = self.sim.time();
+        let n = self.capped(n);
         let (steps, _) = self.run_steps(n, None);
+        self.pause_at_stop();
         self.refresh_metrics();
         Advance { steps, sim_s: self.sim.time() - t0, budget_hit: false }
     }
@@ -384,6 +437,7 @@ impl Lab {
             }
         }
         self.recorder.reset();
+        self.telemetry.reset();
         self.trace.clear();
         self.debt = 0.0;
         let _ = self.record(); // the initial state (rest or steady drilling) is healthy
@@ -460,6 +514,47 @@ mod tests {
         let tr = lab.trace();
         let covered = tr[tr.len() - 1].s.t - tr[0].s.t;
         assert!((covered - TRACE_S).abs() < 0.01, "trace spans {covered} s after the change");
+    }
+
+    #[test]
+    fn a_stop_time_is_reached_exactly_whatever_the_frames_and_pauses_the_lab() {
+        // Invariant: where the run stands at the stop time does not depend on how the time
+        // was cut into frames (an exercise's action lands at a fixed simulated time).
+        let end = |frames: &[f64]| {
+            let (mut lab, _) = Lab::new(Params::default());
+            lab.speed = 4.0;
+            lab.set_stop_at(Some(0.5));
+            for &f in frames.iter().cycle().take(200) {
+                lab.advance(f, &|| false);
+            }
+            (lab.time(), lab.paused, lab.at_stop(), *lab.sim().state())
+        };
+        let a = end(&[1.0 / 60.0]);
+        let b = end(&[0.013, 0.2, 0.05]);
+        assert!((a.0 - 0.5).abs() < 1e-9, "stopped at {}", a.0);
+        assert!(a.1 && a.2, "paused at the stop");
+        assert_eq!(a, b, "same state at the stop time, whatever the frame lengths");
+        // Stepping by hand does not pass it either; lifting the stop lets time run on.
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.set_stop_at(Some(0.02));
+        lab.advance_steps(1000);
+        assert!((lab.time() - 0.02).abs() < 1e-9);
+        lab.set_stop_at(None);
+        lab.advance_steps(100);
+        assert!((lab.time() - 0.03).abs() < 1e-9);
+    }
+
+    #[test]
+    fn telemetry_reaches_the_lab_late_and_reset_clears_it() {
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.advance_steps(139_000); // 13.9 s: the first frame (0–10 s) is still on its way
+        assert!(lab.telemetry().latest().is_none());
+        lab.advance_steps(2_000);
+        let f = lab.telemetry().latest().expect("the 0–10 s frame arrives at 14 s");
+        assert_eq!(f.measured_to_s, 10.0);
+        assert_eq!(f.stick_slip_level, Some(downhole_model::Severity::High), "{f:?}");
+        lab.reset();
+        assert!(lab.telemetry().latest().is_none());
     }
 
     #[test]

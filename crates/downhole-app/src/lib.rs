@@ -27,6 +27,7 @@ pub mod lab;
 pub mod lessons;
 pub mod map;
 pub mod platform;
+pub mod quiz;
 pub mod state;
 pub mod teaching;
 pub mod units;

@@ -63,6 +63,7 @@ mod bit;
 mod contact;
 mod derived;
 mod dynamics;
+mod dysfunction;
 mod error;
 mod fluid;
 mod integrate;
@@ -88,6 +89,7 @@ pub use bit::BitLaw;
 pub use contact::{WallContact, WallLaw};
 pub use derived::{Derived, G};
 pub use dynamics::{Model, Sample, TRACE_COLUMNS};
+pub use dysfunction::Dysfunction;
 pub use error::RunError;
 pub use fluid::FluidLaw;
 pub use integrate::{

@@ -1,10 +1,12 @@
 //! What the user can ask for, from any panel, key or window: the panels return [`Action`]s
 //! and the frame loop applies them here, in one place ([`DownholeApp::apply`]).
 
-use downhole_model::{DriveTuning, Params, Start};
+use downhole_model::{DriveTuning, Dysfunction, Params, Start};
 
 use crate::app::DownholeApp;
+use crate::app::settings::ViewMode;
 use crate::map::MapAction;
+use crate::quiz::{CrewAction, QuizRun};
 use crate::state::url::to_query;
 use crate::units::Units;
 use crate::views::Projection;
@@ -75,6 +77,42 @@ pub enum Action {
     LessonNext,
     /// Leave the lesson (the run carries on).
     CloseLesson,
+    /// Show the lab or the driller's view.
+    SetView(ViewMode),
+    /// In the driller's view: show or hide the downhole views.
+    SetRevealed(bool),
+    /// Show or hide the frame timings in the top bar.
+    ToggleTimings,
+    /// Open or close the narrow top bar's menu.
+    ToggleMenu,
+    /// Start a crew quiz with this seed (a fresh one when `None`).
+    StartQuiz(Option<u64>),
+    /// Name the dysfunction of the current quiz question.
+    QuizName(Dysfunction),
+    /// Take this corrective action (after naming the dysfunction).
+    QuizAct(CrewAction),
+    /// The next quiz question after a verdict.
+    QuizNext,
+    /// Leave the quiz.
+    CloseQuiz,
+}
+
+impl Action {
+    /// True for the requests that change the run's parameters or restart it: refused while
+    /// a quiz runs, whose questions must run as drawn.
+    pub fn changes_the_run(&self) -> bool {
+        matches!(
+            self,
+            Self::Reset
+                | Self::SetStart(_)
+                | Self::SetDrive(_)
+                | Self::LoadPreset(_)
+                | Self::SetParam(..)
+                | Self::AllParamsToDefaults
+                | Self::StartLesson(_)
+                | Self::Map(MapAction::LoadCell(_))
+        )
+    }
 }
 
 impl DownholeApp {
@@ -131,6 +169,56 @@ impl DownholeApp {
         }
     }
 
+    /// Start a crew quiz (`None`: a seed from the clock), in the driller's view; any lesson
+    /// is closed. A failure is a notice.
+    pub fn start_quiz(&mut self, seed: Option<u64>) {
+        let seed = seed.unwrap_or_else(|| (crate::platform::now_s() * 1e3) as u64 % 100_000);
+        self.lesson = None;
+        self.settings.set_view(ViewMode::Driller);
+        self.settings.revealed = false;
+        self.quiz_named = None;
+        match QuizRun::start(seed, &mut self.lab) {
+            Ok(q) => {
+                self.quiz = Some(q);
+                self.session.preset = None;
+                self.session.param_errors.clear();
+            }
+            Err(e) => self.session.notices.push(format!("quiz {seed}: {e}")),
+        }
+    }
+
+    /// Follow the quiz after the physics stepped: the verdict reveals the downhole views.
+    pub(crate) fn update_quiz(&mut self) {
+        let Some(quiz) = &mut self.quiz else { return };
+        if let Err(e) = quiz.update(&mut self.lab) {
+            self.session.notices.push(format!("quiz: {e}"));
+        }
+        if quiz.revealed() {
+            self.settings.revealed = true;
+        }
+    }
+
+    /// Answer the current quiz question with the dysfunction picked and `action`; errors
+    /// (no question waiting, nothing picked) are returned naming what is missing.
+    pub fn quiz_answer(&mut self, named: Dysfunction, action: CrewAction) -> Result<(), String> {
+        let quiz = self.quiz.as_mut().ok_or("quiz_answer: no quiz is running")?;
+        quiz.answer(&mut self.lab, named, action)?;
+        self.quiz_named = Some(named);
+        Ok(())
+    }
+
+    /// The next quiz question (after a verdict): the downhole is hidden again.
+    pub fn quiz_next(&mut self) {
+        let Some(quiz) = &mut self.quiz else { return };
+        if let Err(e) = quiz.next(&mut self.lab) {
+            self.session.notices.push(format!("quiz: {e}"));
+        }
+        if !quiz.revealed() {
+            self.settings.revealed = false;
+        }
+        self.quiz_named = None;
+    }
+
     /// Load a preset by id (parameters only; the motion carries on).
     pub fn load_preset(&mut self, id: &str) -> Result<(), String> {
         let p = downhole_model::preset(id).ok_or_else(|| format!("unknown preset '{id}'"))?;
@@ -138,6 +226,22 @@ impl DownholeApp {
         self.session.preset = Some(p.id);
         self.session.param_errors.clear();
         Ok(())
+    }
+
+    /// The page's query: the quiz's seed while a quiz runs (its parameters would give the
+    /// scenario away), else the parameters, the view and the lesson.
+    pub fn page_query(&self) -> String {
+        if let Some(q) = &self.quiz {
+            return format!("quiz={}", q.seed());
+        }
+        let mut q = to_query(self.lab.params());
+        if self.settings.view != ViewMode::Lab {
+            q.push_str(&format!("&view={}", self.settings.view.id()));
+        }
+        if let Some(run) = &self.lesson {
+            q.push_str(&format!("&lesson={}", run.lesson().id));
+        }
+        q
     }
 
     /// Apply the user's requests, in order.
@@ -148,6 +252,11 @@ impl DownholeApp {
     }
 
     fn apply_one(&mut self, ctx: &egui::Context, action: Action) {
+        if self.quiz.is_some() && action.changes_the_run() {
+            self.session.action_note =
+                "the quiz's questions run as drawn: close the quiz to change the run".to_owned();
+            return;
+        }
         let settings = &mut self.settings;
         match action {
             Action::TogglePause => self.lab.paused = !self.lab.paused,
@@ -188,7 +297,7 @@ impl DownholeApp {
             Action::ToggleDark => settings.dark = !settings.dark,
             Action::SetMapOpen(open) => self.map.open = open,
             Action::ShareLink => {
-                let url = crate::platform::share_url(&to_query(self.lab.params()));
+                let url = crate::platform::share_url(&self.page_query());
                 ctx.copy_text(url.clone());
                 self.session.action_note = format!("copied: {url}");
             }
@@ -216,6 +325,33 @@ impl DownholeApp {
                 }
             }
             Action::CloseLesson => self.lesson = None,
+            Action::SetView(v) => settings.set_view(v),
+            Action::SetRevealed(on) => {
+                // A quiz question keeps the downhole hidden until its verdict.
+                let hidden = self.quiz.as_ref().is_some_and(|q| !q.revealed());
+                settings.revealed = on && !hidden;
+            }
+            Action::ToggleTimings => settings.show_timings = !settings.show_timings,
+            Action::ToggleMenu => settings.menu_open = !settings.menu_open,
+            Action::StartQuiz(seed) => self.start_quiz(seed),
+            Action::QuizName(d) => self.quiz_named = Some(d),
+            Action::QuizAct(a) => match self.quiz_named {
+                Some(d) => {
+                    if let Err(e) = self.quiz_answer(d, a) {
+                        self.session.notices.push(e);
+                    }
+                }
+                None => {
+                    self.session.action_note =
+                        "first name what is happening downhole, then pick the action".to_owned();
+                }
+            },
+            Action::QuizNext => self.quiz_next(),
+            Action::CloseQuiz => {
+                self.quiz = None;
+                self.quiz_named = None;
+                self.lab.set_stop_at(None);
+            }
         }
     }
 

@@ -46,7 +46,7 @@ pub fn controls(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         // Wide screens: the lesson heads the control panel (narrow ones show it first).
         actions.extend(lesson(ui, s));
     }
-    actions.extend(operation_sliders(ui, s));
+    actions.extend(operation_sliders(ui, s, &["alpha_deg", "wob_kn", "rpm"]));
     actions.extend(drive_and_start(ui, s));
     ui.separator();
     metrics_readout(ui, s.lab, d.units, d.dark);
@@ -55,6 +55,15 @@ pub fn controls(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     actions.extend(advanced(ui, s.lab.params(), d.units, &s.session.param_errors));
     ui.add_space(8.0);
     ui.label(RichText::new("Space: play/pause · R: reset").small().weak());
+    actions
+}
+
+/// The driller's controls: WOB, rotary speed and the top drive (what the rig floor can
+/// change; the inclination is the well's).
+pub fn driller_controls(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+    ui.spacing_mut().slider_width = (ui.available_width() - 200.0).clamp(90.0, 150.0);
+    let mut actions = operation_sliders(ui, s, &["wob_kn", "rpm"]);
+    actions.extend(drive_and_start(ui, s));
     actions
 }
 
@@ -70,14 +79,14 @@ pub fn lesson(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     }
 }
 
-/// Inclination, WOB and rotary speed over the model's allowed ranges, the hole geometry
-/// line, and the errors of these three parameters.
-fn operation_sliders(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+/// The operation sliders named in `which` (of inclination, WOB and rotary speed) over the
+/// model's allowed ranges, the hole geometry line, and the errors of these parameters.
+fn operation_sliders(ui: &mut Ui, s: &Screen<'_>, which: &[&str]) -> Vec<Action> {
     let (lab, units, errors) = (s.lab, s.settings.units, &s.session.param_errors);
     let mut actions = Vec::new();
     let p = lab.params();
     for (name, label, hover, shown) in OPERATION_SLIDERS {
-        let Some(param) = spec(name) else { continue };
+        let Some(param) = spec(name).filter(|_| which.contains(&name)) else { continue };
         let mut v = param.get(p);
         let slider = Slider::new(&mut v, param.min..=param.max).text(label).step_by(1.0);
         let slider = match shown {

@@ -12,12 +12,12 @@ use crate::app::help::help_window;
 use crate::app::keyboard::shortcuts;
 use crate::app::layout::{NARROW_WIDTH, narrow_layout, wide_layout};
 use crate::app::screen::Screen;
+use crate::app::settings::ViewMode;
 use crate::app::top_bar::top_bar;
 use crate::map::window as map_window;
 use crate::platform::{self, now_s};
 use crate::state::saved::Saved;
 use crate::state::shared::Command;
-use crate::state::url::to_query;
 
 /// Physics time budget per frame (s): past it the simulation slows down instead of
 /// freezing the page.
@@ -35,6 +35,7 @@ impl eframe::App for DownholeApp {
         }
         self.step_physics();
         self.update_lesson();
+        self.update_quiz();
         let t_ui = now_s();
         let touch_screen = ui.input(|i| i.has_touch_screen());
         self.settings.touch = touch_screen || ui.available_width() < NARROW_WIDTH;
@@ -55,10 +56,7 @@ impl eframe::App for DownholeApp {
             self.stats.ui_ms += a * ((now_s() - t_ui) * 1e3 - self.stats.ui_ms);
         }
         self.publish_status();
-        let mut q = to_query(self.lab.params());
-        if let Some(run) = &self.lesson {
-            q.push_str(&format!("&lesson={}", run.lesson().id));
-        }
+        let q = self.page_query();
         if q != self.last_query {
             platform::replace_url_query(&q);
             self.last_query = q;
@@ -82,6 +80,7 @@ impl DownholeApp {
             lesson: self.lesson.as_ref().zip(vars.as_ref()),
             progress: &self.progress,
             keeping: self.keeping,
+            quiz: self.quiz.as_ref().map(|q| (q, self.quiz_named)),
         };
         let mut actions = Vec::new();
         // On a narrow screen the top bar wraps onto several rows: it scrolls with the single
@@ -101,7 +100,12 @@ impl DownholeApp {
         if !self.session.notices.is_empty() {
             actions.extend(notices_banner(ui, &self.session.notices, self.settings.dark));
         }
-        actions.extend(if narrow { narrow_layout(ui, &screen) } else { wide_layout(ui, &screen) });
+        actions.extend(match (self.settings.view, narrow) {
+            (ViewMode::Lab, false) => wide_layout(ui, &screen),
+            (ViewMode::Lab, true) => narrow_layout(ui, &screen),
+            (ViewMode::Driller, false) => crate::app::driller::wide_driller(ui, &screen),
+            (ViewMode::Driller, true) => crate::app::driller::narrow_driller(ui, &screen),
+        });
         actions
     }
 
@@ -125,6 +129,12 @@ impl DownholeApp {
         let cmds = std::mem::take(&mut self.shared.borrow_mut().commands);
         for c in cmds {
             match c {
+                Command::Set(..) | Command::Reset if self.quiz.is_some() => {
+                    self.session.notices.push(
+                        "set()/reset() refused: a quiz is running (its questions run as drawn)"
+                            .to_owned(),
+                    );
+                }
                 Command::Set(name, v) => {
                     if let Err(e) = self.lab.set_param(&name, v) {
                         self.session.notices.push(e);

@@ -7,7 +7,7 @@ use egui::{RichText, Ui, vec2};
 use crate::app::action::Action;
 use crate::app::controls::controls;
 use crate::app::screen::Screen;
-use crate::app::top_bar::top_bar;
+use crate::app::top_bar::narrow_top_bar;
 use crate::views::{self, Projection, TRACE_WINDOWS, TraceSet};
 
 /// Width below which the layout becomes one scrolling column (points).
@@ -54,7 +54,7 @@ pub fn narrow_layout(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     let d = s.settings;
     egui::CentralPanel::default().show(ui, |ui| {
         egui::ScrollArea::vertical().show(ui, |ui| {
-            actions.extend(top_bar(ui, s));
+            actions.extend(narrow_top_bar(ui, s));
             ui.separator();
             // The lesson first, then the cross-section: what a phone shows without scrolling.
             actions.extend(crate::app::controls::lesson(ui, s));

@@ -10,12 +10,14 @@ pub mod action;
 pub mod advanced;
 pub mod banners;
 pub mod controls;
+pub mod driller;
 pub mod export;
 pub mod frame;
 pub mod help;
 pub mod keyboard;
 pub mod layout;
 pub mod lesson_panel;
+pub mod quiz_panel;
 pub mod readout;
 pub mod screen;
 pub mod settings;
@@ -25,7 +27,7 @@ pub mod top_bar;
 use downhole_model::PRESETS;
 
 pub use action::Action;
-pub use settings::{DisplaySettings, FrameStats, Session};
+pub use settings::{DisplaySettings, FrameStats, Session, ViewMode};
 
 use crate::lab::Lab;
 use crate::map::MapPanel;
@@ -71,6 +73,10 @@ pub struct DownholeApp {
     pub progress: crate::lessons::Progress,
     /// Where the progress is kept.
     pub keeping: crate::lessons::Keeping,
+    /// The crew quiz being taken, if any ([`crate::quiz`]).
+    pub quiz: Option<crate::quiz::QuizRun>,
+    /// The dysfunction the trainee has picked for the current question.
+    pub quiz_named: Option<downhole_model::Dysfunction>,
     fixed_steps: Option<u64>,
     exports: export::Exports,
     shared: SharedHandle,
@@ -112,6 +118,8 @@ impl DownholeApp {
             lesson: None,
             progress,
             keeping,
+            quiz: None,
+            quiz_named: None,
             fixed_steps: opts.fixed_steps_per_frame,
             exports: export::Exports::new(
                 opts.export_dir.unwrap_or_else(|| std::path::PathBuf::from(".")),
@@ -123,8 +131,20 @@ impl DownholeApp {
             last_saved: None,
         };
         app.theme.apply(ctx, &app.settings);
+        if let Some(v) = q.view {
+            match ViewMode::from_id(&v) {
+                Some(view) => app.settings.set_view(view),
+                None => app.session.notices.push(format!(
+                    "URL: view '{}' is not one of lab, driller",
+                    crate::state::url::clip(&v)
+                )),
+            }
+        }
         if let Some(id) = q.lesson {
             app.start_lesson(id);
+        }
+        if let Some(seed) = q.quiz {
+            app.start_quiz(Some(seed));
         }
         app.publish_status();
         app

@@ -24,4 +24,6 @@ pub struct Screen<'a> {
     pub progress: &'a crate::lessons::Progress,
     /// Where the progress is kept.
     pub keeping: crate::lessons::Keeping,
+    /// The crew quiz being taken, and the dysfunction picked for its question.
+    pub quiz: Option<(&'a crate::quiz::QuizRun, Option<downhole_model::Dysfunction>)>,
 }

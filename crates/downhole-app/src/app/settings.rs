@@ -8,6 +8,43 @@ use crate::state::saved::Prefs;
 use crate::units::Units;
 use crate::views::{CrossOptions, Projection};
 
+/// Which screen is shown.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ViewMode {
+    /// The lab: the downhole views, the traces and every control.
+    #[default]
+    Lab,
+    /// The driller's view: what the rig floor shows (surface trends, mud-pulse telemetry),
+    /// the downhole views behind "Reveal downhole".
+    Driller,
+}
+
+impl ViewMode {
+    /// Every view.
+    pub const ALL: [ViewMode; 2] = [Self::Lab, Self::Driller];
+
+    /// The machine name (`?view=`, the JS API's `view(name)`).
+    pub const fn id(self) -> &'static str {
+        match self {
+            Self::Lab => "lab",
+            Self::Driller => "driller",
+        }
+    }
+
+    /// The label of its button.
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::Lab => "Lab view",
+            Self::Driller => "Driller's view",
+        }
+    }
+
+    /// The view with this id.
+    pub fn from_id(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|v| v.id() == id)
+    }
+}
+
 /// How things are shown: nothing here changes the physics.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DisplaySettings {
@@ -29,6 +66,16 @@ pub struct DisplaySettings {
     pub trace_set: crate::views::TraceSet,
     /// The help window (shortcuts) is open.
     pub show_help: bool,
+    /// Which screen is shown.
+    pub view: ViewMode,
+    /// In the driller's view: the downhole views are shown.
+    pub revealed: bool,
+    /// The units of the lab view, kept while the driller's view shows oilfield units.
+    pub lab_units: Option<Units>,
+    /// The frame timings (fps, physics and UI ms) are shown in the top bar.
+    pub show_timings: bool,
+    /// On a narrow screen: the top bar's menu is open.
+    pub menu_open: bool,
 }
 
 impl Default for DisplaySettings {
@@ -43,6 +90,11 @@ impl Default for DisplaySettings {
             trace_window_s: 10.0,
             trace_set: crate::views::TraceSet::All,
             show_help: false,
+            view: ViewMode::Lab,
+            revealed: false,
+            lab_units: None,
+            show_timings: false,
+            menu_open: false,
         }
     }
 }
@@ -51,6 +103,27 @@ impl DisplaySettings {
     /// The preferences kept with the saved settings.
     pub fn prefs(&self) -> Prefs {
         Prefs { units: self.units, dark: self.dark, projector: self.projector }
+    }
+
+    /// Switch to `view`: the driller's view starts with the downhole hidden and in oilfield
+    /// units (the lab view's units come back when leaving it).
+    pub fn set_view(&mut self, view: ViewMode) {
+        if view == self.view {
+            return;
+        }
+        match view {
+            ViewMode::Driller => {
+                self.lab_units = Some(self.units);
+                self.units = Units::Field;
+                self.revealed = false;
+            }
+            ViewMode::Lab => {
+                if let Some(u) = self.lab_units.take() {
+                    self.units = u;
+                }
+            }
+        }
+        self.view = view;
     }
 
     /// Take the saved preferences.

@@ -1,12 +1,15 @@
-//! The top bar: the time controls (play / pause, step, reset, speed), the preset, units,
-//! projector and theme, the map, share and export buttons, help, the frame figures, and the
-//! status line of the last action.
+//! The top bar: the time controls (play / pause, step, reset, speed), the preset, the view
+//! (lab or driller's), units, projector and theme, the map, share and export buttons, the
+//! lessons and the crew quiz, help, the frame timings (behind a toggle), and the status line
+//! of the last action. On a narrow screen ([`narrow_top_bar`]) one row, with everything but
+//! play and reset folded into a menu that opens below it.
 
 use downhole_model::{PRESETS, preset};
 use egui::{RichText, Ui};
 
 use crate::app::action::Action;
 use crate::app::screen::Screen;
+use crate::app::settings::ViewMode;
 use crate::units::Units;
 
 /// Simulation speeds offered.
@@ -20,14 +23,87 @@ pub fn top_bar(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         ui.heading(RichText::new("Downhole").strong());
         ui.label(RichText::new(format!("t = {:.2} s", lab.time())).monospace().strong());
         ui.separator();
-        time_controls(ui, s, &mut actions);
+        play_and_reset(ui, s, &mut actions);
+        more_time_controls(ui, s, &mut actions);
         ui.separator();
+        view_switch(ui, s, &mut actions);
         display_switches(ui, s, &mut actions);
         exports(ui, &mut actions);
         lessons_menu(ui, s, &mut actions);
-        if ui.button("?").on_hover_text("Keyboard shortcuts and help (? or F1)").clicked() {
-            actions.push(Action::ToggleHelp);
+        help_and_timings(ui, s, &mut actions);
+    });
+    action_note(ui, s, &mut actions);
+    actions
+}
+
+/// The narrow top bar: the title, the time, play and reset and a "Menu" switch; the rest of
+/// the bar below it while the menu is open.
+pub fn narrow_top_bar(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+    let mut actions = Vec::new();
+    let open = s.settings.menu_open;
+    ui.horizontal_wrapped(|ui| {
+        ui.heading(RichText::new("Downhole").strong());
+        ui.label(RichText::new(format!("t = {:.1} s", s.lab.time())).monospace().strong());
+        play_and_reset(ui, s, &mut actions);
+        let label = if open { "Close menu" } else { "Menu" };
+        if ui.selectable_label(open, label).on_hover_text("Every other control").clicked() {
+            actions.push(Action::ToggleMenu);
         }
+    });
+    if open {
+        egui::Frame::group(ui.style()).show(ui, |ui| {
+            ui.set_width(ui.available_width());
+            ui.horizontal_wrapped(|ui| more_time_controls(ui, s, &mut actions));
+            ui.horizontal_wrapped(|ui| {
+                view_switch(ui, s, &mut actions);
+                display_switches(ui, s, &mut actions);
+            });
+            ui.horizontal_wrapped(|ui| {
+                exports(ui, &mut actions);
+                lessons_menu(ui, s, &mut actions);
+                help_and_timings(ui, s, &mut actions);
+            });
+        });
+    }
+    action_note(ui, s, &mut actions);
+    actions
+}
+
+/// The lab and the driller's view.
+fn view_switch(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
+    let view = s.settings.view;
+    for v in ViewMode::ALL {
+        let hover = match v {
+            ViewMode::Lab => {
+                "Everything the model knows: the collar in the hole, its motion, the \
+                              traces"
+            }
+            ViewMode::Driller => {
+                "What the rig floor shows: surface torque and speed, and the \
+                                  downhole telemetry, late"
+            }
+        };
+        if ui.selectable_label(view == v, v.label()).on_hover_text(hover).clicked() && view != v {
+            actions.push(Action::SetView(v));
+        }
+    }
+    ui.separator();
+}
+
+/// Help, and the frame timings (for developers: off unless switched on).
+fn help_and_timings(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
+    if ui.button("?").on_hover_text("Keyboard shortcuts and help (? or F1)").clicked() {
+        actions.push(Action::ToggleHelp);
+    }
+    let on = s.settings.show_timings;
+    if ui
+        .selectable_label(on, RichText::new("timings").small())
+        .on_hover_text("Frame rate and the time physics and UI take per frame")
+        .clicked()
+    {
+        actions.push(Action::ToggleTimings);
+    }
+    if on {
         match s.stats {
             Some(f) => ui.label(
                 RichText::new(format!(
@@ -38,7 +114,11 @@ pub fn top_bar(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
             ),
             None => ui.label(RichText::new("test clock").small()),
         };
-    });
+    }
+}
+
+/// The status line of the last action, with its close button.
+fn action_note(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
     let note = &s.session.action_note;
     if !note.is_empty() {
         ui.horizontal(|ui| {
@@ -48,10 +128,9 @@ pub fn top_bar(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
             }
         });
     }
-    actions
 }
 
-/// The Lessons menu: every lesson, a tick for those done.
+/// The Lessons menu: every lesson, a tick for those done, and the crew quiz.
 fn lessons_menu(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
     ui.menu_button("Lessons", |ui| {
         for l in crate::lessons::all() {
@@ -61,25 +140,38 @@ fn lessons_menu(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
                 ui.close();
             }
         }
+        ui.separator();
+        if ui
+            .button("Crew quiz: name the dysfunction, fix it")
+            .on_hover_text("Five scenarios seen only from the rig floor")
+            .clicked()
+        {
+            actions.push(Action::StartQuiz(None));
+            ui.close();
+        }
     });
 }
 
-/// Play / pause, step, reset, speed and preset.
-fn time_controls(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
-    let lab = s.lab;
-    let label = if lab.paused { "Play" } else { "Pause" };
+/// Play / pause and reset.
+fn play_and_reset(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
+    let label = if s.lab.paused { "Play" } else { "Pause" };
     if ui.button(label).on_hover_text("Space").clicked() {
         actions.push(Action::TogglePause);
     }
+    if ui.button("Reset").on_hover_text("Back to t = 0 (R)").clicked() {
+        actions.push(Action::Reset);
+    }
+}
+
+/// Step, speed and preset.
+fn more_time_controls(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
+    let lab = s.lab;
     if ui
         .add_enabled(lab.paused, egui::Button::new("Step"))
         .on_hover_text("Advance 10 ms of simulated time (while paused)")
         .clicked()
     {
         actions.push(Action::Step);
-    }
-    if ui.button("Reset").on_hover_text("Back to t = 0 (R)").clicked() {
-        actions.push(Action::Reset);
     }
     let mut speed = lab.speed;
     egui::ComboBox::from_label("speed").width(56.0).selected_text(format!("{speed}×")).show_ui(

@@ -14,12 +14,29 @@ pub struct Query {
     pub preset: Option<&'static str>,
     /// The lesson named by `lesson=` (checked by the app, which knows the lessons).
     pub lesson: Option<String>,
+    /// The crew quiz's seed, `quiz=SEED` (a whole number).
+    pub quiz: Option<u64>,
+    /// The view named by `view=` (checked by the app, which knows the views).
+    pub view: Option<String>,
     /// One plain-language notice per key or value that was not used.
     pub notices: Vec<String>,
 }
 
-/// Query keys that are not parameters: what the app opens (`preset`, `lesson`).
-pub const APP_KEYS: [&str; 2] = ["preset", "lesson"];
+/// Query keys that are not parameters: what the app opens (`preset`, `lesson`, `quiz`,
+/// `view`).
+pub const APP_KEYS: [&str; 4] = ["preset", "lesson", "quiz", "view"];
+
+/// Read a quiz seed: a whole number from 0 to `u64::MAX`. The error names the key, the
+/// value and what is allowed.
+pub fn parse_quiz_seed(v: &str) -> Result<u64, String> {
+    v.trim().parse::<u64>().map_err(|_| {
+        format!(
+            "quiz seed '{}' is not a whole number from 0 to {}; no quiz started",
+            clip(v),
+            u64::MAX
+        )
+    })
+}
 
 /// Decode `%XX` escapes and `+` (as a space) of one query component.
 fn percent_decode(s: &str) -> String {
@@ -94,7 +111,16 @@ pub fn parse_query(query: &str) -> Query {
 
     let mut params = base;
     let mut set_keys: Vec<&'static str> = Vec::new();
-    let lesson = pairs.iter().rev().find(|(k, _)| k == "lesson").map(|(_, v)| v.clone());
+    let last = |key: &str| pairs.iter().rev().find(|(k, _)| k == key).map(|(_, v)| v.clone());
+    let lesson = last("lesson");
+    let view = last("view");
+    let quiz = last("quiz").and_then(|v| match parse_quiz_seed(&v) {
+        Ok(seed) => Some(seed),
+        Err(e) => {
+            notices.push(format!("URL: {e}"));
+            None
+        }
+    });
     for (k, v) in pairs.iter().filter(|(k, _)| !APP_KEYS.contains(&k.as_str())) {
         let Some(s) = spec(k) else {
             notices.push(format!(
@@ -142,7 +168,7 @@ pub fn parse_query(query: &str) -> Query {
         let _ = params.set_unchecked_relations(k, fallback);
         set_keys.retain(|x| *x != k);
     }
-    Query { params, preset: preset_id, lesson, notices }
+    Query { params, preset: preset_id, lesson, quiz, view, notices }
 }
 
 /// Format a value for the URL: shortest form that reads back exactly.
@@ -192,6 +218,23 @@ pub fn has_params(query: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn quiz_and_view_keys_are_read_and_a_bad_seed_is_named() {
+        let q = parse_query("?quiz=42&view=driller");
+        assert_eq!((q.quiz, q.view.as_deref()), (Some(42), Some("driller")));
+        assert!(q.notices.is_empty(), "{:?}", q.notices);
+        assert_eq!(q.params, Params::default(), "not parameters");
+        let q = parse_query("?quiz=-3");
+        assert_eq!(q.quiz, None);
+        assert_eq!(
+            q.notices,
+            [format!(
+                "URL: quiz seed '-3' is not a whole number from 0 to {}; no quiz started",
+                u64::MAX
+            )]
+        );
+    }
 
     #[test]
     fn test_hooks_key_is_taken_out_of_the_query() {

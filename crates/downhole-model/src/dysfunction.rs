@@ -1,0 +1,128 @@
+//! The drilling dysfunction a crew would name, from the classifier's two states.
+//!
+//! One rule, in this order (the first that applies wins; docs/MODEL-NOTES.md, "Dysfunction
+//! rule"): a **backward whirl** or a **forward whirl** of the collar (lateral state) comes
+//! first, because it damages the BHA fastest; then **stick-slip** (the bit stops: torsional
+//! state bit stick-slip) and **torsional oscillation** (the bit speed swings by more than
+//! ±20 % without stopping); then **tumbling** (contact comes and goes or sweeps the hole);
+//! anything else is **no dysfunction**: pure rotation, the collar sliding or creeping and
+//! slipping back on the low side with a smooth bit, or a string at rest.
+
+use crate::metrics::{LateralState, Metrics, TorsionalState};
+use core::fmt;
+
+/// A drilling dysfunction, or none.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Dysfunction {
+    /// Drilling as it should: nothing to correct.
+    None,
+    /// The bit stops and breaks free again (torsional).
+    StickSlip,
+    /// The bit speed swings without the bit stopping (torsional).
+    TorsionalOscillation,
+    /// The collar's centre orbits the hole with the rotation (lateral).
+    ForwardWhirl,
+    /// The collar rolls round the wall against the rotation (lateral).
+    BackwardWhirl,
+    /// Wall contact comes and goes, or sweeps round the hole (lateral).
+    Tumbling,
+}
+
+impl Dysfunction {
+    /// Every dysfunction, none first.
+    pub const ALL: [Dysfunction; 6] = [
+        Self::None,
+        Self::StickSlip,
+        Self::TorsionalOscillation,
+        Self::ForwardWhirl,
+        Self::BackwardWhirl,
+        Self::Tumbling,
+    ];
+
+    /// The name a crew would use.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Self::None => "no dysfunction",
+            Self::StickSlip => "stick-slip",
+            Self::TorsionalOscillation => "torsional oscillation",
+            Self::ForwardWhirl => "forward whirl",
+            Self::BackwardWhirl => "backward whirl",
+            Self::Tumbling => "tumbling",
+        }
+    }
+
+    /// A short machine name (`snake_case`).
+    pub const fn id(self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::StickSlip => "stick_slip",
+            Self::TorsionalOscillation => "torsional_oscillation",
+            Self::ForwardWhirl => "forward_whirl",
+            Self::BackwardWhirl => "backward_whirl",
+            Self::Tumbling => "tumbling",
+        }
+    }
+
+    /// The dysfunction with this [`Dysfunction::id`] or [`Dysfunction::as_str`].
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|d| d.id() == name || d.as_str() == name)
+    }
+
+    /// The rule of the module docs.
+    pub fn of(lateral: LateralState, torsional: TorsionalState) -> Self {
+        match (lateral, torsional) {
+            (LateralState::BackwardWhirl, _) => Self::BackwardWhirl,
+            (LateralState::ForwardWhirl, _) => Self::ForwardWhirl,
+            (_, TorsionalState::BitStickSlip) => Self::StickSlip,
+            (_, TorsionalState::TorsionalOscillation) => Self::TorsionalOscillation,
+            (LateralState::Tumbling, _) => Self::Tumbling,
+            _ => Self::None,
+        }
+    }
+}
+
+impl fmt::Display for Dysfunction {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl Metrics {
+    /// The dysfunction of these metrics' two states ([`Dysfunction::of`]).
+    pub fn dysfunction(&self) -> Dysfunction {
+        Dysfunction::of(self.lateral_state(), self.torsional_state())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn whirl_outranks_stick_slip_which_outranks_tumbling() {
+        use LateralState as L;
+        use TorsionalState as T;
+        assert_eq!(Dysfunction::of(L::BackwardWhirl, T::BitStickSlip), Dysfunction::BackwardWhirl);
+        assert_eq!(Dysfunction::of(L::ForwardWhirl, T::BitStickSlip), Dysfunction::ForwardWhirl);
+        assert_eq!(Dysfunction::of(L::Tumbling, T::BitStickSlip), Dysfunction::StickSlip);
+        assert_eq!(
+            Dysfunction::of(L::Tumbling, T::TorsionalOscillation),
+            Dysfunction::TorsionalOscillation
+        );
+        assert_eq!(Dysfunction::of(L::Tumbling, T::Smooth), Dysfunction::Tumbling);
+        assert_eq!(Dysfunction::of(L::PureRotation, T::BitStickSlip), Dysfunction::StickSlip);
+        for l in [L::AtRest, L::PureRotation, L::StickSlip, L::Sliding] {
+            assert_eq!(Dysfunction::of(l, T::Smooth), Dysfunction::None, "{l}");
+        }
+        assert_eq!(Dysfunction::of(L::AtRest, T::AtRest), Dysfunction::None);
+    }
+
+    #[test]
+    fn names_round_trip() {
+        for d in Dysfunction::ALL {
+            assert_eq!(Dysfunction::from_name(d.id()), Some(d));
+            assert_eq!(Dysfunction::from_name(d.as_str()), Some(d));
+        }
+        assert_eq!(Dysfunction::from_name("wobble"), None);
+    }
+}
