@@ -149,6 +149,18 @@ impl DownholeApp {
                     let live = *self.lab.params();
                     self.map.start(&live);
                 }
+                Command::LessonStart(id) if self.quiz.is_none() => self.start_lesson(id),
+                Command::LessonStart(_) => self
+                    .session
+                    .notices
+                    .push("lesson_start refused: a quiz is running (close it first)".to_owned()),
+                Command::View(v) => self.settings.set_view(v),
+                Command::QuizStart(seed) => self.start_quiz(Some(seed)),
+                Command::QuizAnswer(named, action) => {
+                    if let Err(e) = self.quiz_answer(named, action) {
+                        self.session.notices.push(e);
+                    }
+                }
                 Command::TestPanic => panic!("test hook: window.downhole.test_panic() was called"),
             }
         }
@@ -200,6 +212,18 @@ impl DownholeApp {
         status.ui_ms = self.stats.ui_ms;
         status.frames = self.stats.frames;
         status.failure = self.lab.failure().map(str::to_owned);
+        status.view = self.settings.view.id();
+        status.revealed = self.settings.view == ViewMode::Lab || self.settings.revealed;
         sh.map_status = self.map.status();
+        sh.lesson_status = match &self.lesson {
+            Some(run) => serde_json::to_string(&run.status()).unwrap_or_else(|_| "null".into()),
+            None => "null".to_owned(),
+        };
+        sh.quiz_status = match &self.quiz {
+            Some(q) => serde_json::to_string(&q.status()).unwrap_or_else(|_| "null".into()),
+            None => "null".to_owned(),
+        };
+        sh.quiz_stage = self.quiz.as_ref().map(crate::quiz::QuizRun::stage);
+        sh.lessons = crate::lessons::catalogue_json(&self.progress);
     }
 }

@@ -41,5 +41,19 @@ pub mod spec;
 pub mod template;
 pub mod vars;
 
-pub use run::{Keeping, LessonRun, PROGRESS_KEY, Progress, start_lab};
+pub use run::{Keeping, LessonRun, LessonStatus, PROGRESS_KEY, Progress, start_lab};
+
+/// The built-in lessons as `window.downhole.lessons()` lists them: `[{"id", "title",
+/// "goal", "done"}, …]`.
+pub fn catalogue_json(progress: &Progress) -> String {
+    let list: Vec<serde_json::Value> = all()
+        .iter()
+        .map(|l| {
+            serde_json::json!({
+                "id": l.id, "title": l.title, "goal": l.goal, "done": progress.is_done(&l.id),
+            })
+        })
+        .collect();
+    serde_json::Value::Array(list).to_string()
+}
 pub use spec::{Lesson, all, find};

@@ -111,6 +111,23 @@ impl LessonRun {
         }
     }
 
+    /// The JS API's view of the lesson.
+    pub fn status(&self) -> LessonStatus {
+        let (held_s, need_s) = self.held();
+        LessonStatus {
+            id: self.lesson.id.clone(),
+            step: self.step,
+            steps: self.lesson.steps.len(),
+            prediction: self.prediction,
+            prediction_given: self.prediction.is_some(),
+            waiting: self.waiting(),
+            goal_met: self.goal_met(),
+            held_s,
+            need_s,
+            explained: self.explained.clone(),
+        }
+    }
+
     /// Go on to the next instruction after reading an explanation.
     pub fn next(&mut self) {
         if self.waiting() {
@@ -118,6 +135,31 @@ impl LessonRun {
             self.since = None;
         }
     }
+}
+
+/// A lesson in progress as `window.downhole.lesson_status()` reports it.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct LessonStatus {
+    /// The lesson's id.
+    pub id: String,
+    /// The current step, 0-based (equal to `steps` once the goal is met).
+    pub step: usize,
+    /// Steps in the lesson.
+    pub steps: usize,
+    /// The prediction chosen (0-based), if any.
+    pub prediction: Option<usize>,
+    /// Whether the prediction has been given.
+    pub prediction_given: bool,
+    /// The current step is met and its explanation waits to be read.
+    pub waiting: bool,
+    /// Every step met by the simulation.
+    pub goal_met: bool,
+    /// Seconds the current step's conditions have held.
+    pub held_s: f64,
+    /// Seconds they must hold.
+    pub need_s: f64,
+    /// The explanations of the steps met, with the numbers measured.
+    pub explained: Vec<String>,
 }
 
 /// Put `lab` in `lesson`'s starting state: the preset (or the defaults) with the lesson's

@@ -7,6 +7,10 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use downhole_map::MapSpec;
+use downhole_model::Dysfunction;
+
+use crate::app::ViewMode;
+use crate::quiz::{CrewAction, Stage};
 
 use crate::state::saved::Prefs;
 use crate::state::status::{MapStatus, Status};
@@ -24,6 +28,14 @@ pub enum Command {
     Reset,
     /// Open the regime map window and start computing this map around the live parameters.
     MapStart(MapSpec),
+    /// Start a lesson (its id checked against the built-in lessons).
+    LessonStart(String),
+    /// Show a view.
+    View(ViewMode),
+    /// Start a crew quiz with this seed.
+    QuizStart(u64),
+    /// Answer the waiting quiz question.
+    QuizAnswer(Dysfunction, CrewAction),
     /// Test hook: panic inside the app's next frame (`window.downhole.test_panic()`, only
     /// installed with `?test_hooks=1`).
     TestPanic,
@@ -36,6 +48,14 @@ pub struct Shared {
     pub status: Status,
     /// Latest status of the regime map (`None` before the first map).
     pub map_status: Option<MapStatus>,
+    /// The lesson being taken, as JSON (`null` without one).
+    pub lesson_status: String,
+    /// The quiz being taken, as JSON (`null` without one).
+    pub quiz_status: String,
+    /// The stage of the quiz being taken, if any (to refuse an answer nobody waits for).
+    pub quiz_stage: Option<Stage>,
+    /// The built-in lessons with the learner's progress, as JSON.
+    pub lessons: String,
     /// Commands not yet applied.
     pub commands: Vec<Command>,
     /// Notices from before the app started (e.g. unreadable saved settings), added to the
@@ -97,6 +117,70 @@ impl Shared {
         self.push(Command::MapStart(spec));
     }
 
+    /// Queue the start of lesson `id`; the error names the id and the known lessons.
+    pub fn lesson_start(&mut self, id: &str) -> Result<(), String> {
+        if crate::lessons::find(id).is_none() {
+            let known: Vec<&str> = crate::lessons::all().iter().map(|l| l.id.as_str()).collect();
+            return Err(format!(
+                "lesson_start: lesson '{}' is not one of {}",
+                crate::state::url::clip(id),
+                known.join(", ")
+            ));
+        }
+        self.push(Command::LessonStart(id.to_owned()));
+        Ok(())
+    }
+
+    /// Queue a switch to the view `name`; the error names it and the views.
+    pub fn view(&mut self, name: &str) -> Result<(), String> {
+        let view = ViewMode::from_id(name).ok_or_else(|| {
+            let known: Vec<&str> = ViewMode::ALL.iter().map(|v| v.id()).collect();
+            format!("view: '{}' is not one of {}", crate::state::url::clip(name), known.join(", "))
+        })?;
+        self.push(Command::View(view));
+        Ok(())
+    }
+
+    /// Queue the start of a quiz with `seed`.
+    pub fn quiz_start(&mut self, seed: u64) {
+        self.quiz_stage = Some(Stage::Observing);
+        self.push(Command::QuizStart(seed));
+    }
+
+    /// Queue the answer to the waiting quiz question: the dysfunction `state` and the
+    /// corrective `action`, by id. The error names what is wrong and what is allowed.
+    pub fn quiz_answer(&mut self, state: &str, action: &str) -> Result<(), String> {
+        let named = Dysfunction::from_name(state).ok_or_else(|| {
+            let known: Vec<&str> = Dysfunction::ALL.iter().map(|d| d.id()).collect();
+            format!(
+                "quiz_answer: state '{}' is not one of {}",
+                crate::state::url::clip(state),
+                known.join(", ")
+            )
+        })?;
+        let act = CrewAction::from_id(action).ok_or_else(|| {
+            let known: Vec<&str> = CrewAction::ALL.iter().map(|a| a.id()).collect();
+            format!(
+                "quiz_answer: action '{}' is not one of {}",
+                crate::state::url::clip(action),
+                known.join(", ")
+            )
+        })?;
+        match self.quiz_stage {
+            Some(Stage::Answering) => {
+                self.quiz_stage = Some(Stage::Acting);
+                self.push(Command::QuizAnswer(named, act));
+                Ok(())
+            }
+            None => Err("quiz_answer: no quiz is running (start one with quiz_start)".to_owned()),
+            Some(_) => Err(
+                "quiz_answer: no question is waiting for an answer yet (quiz_status().stage is \
+                 not 'answering')"
+                    .to_owned(),
+            ),
+        }
+    }
+
     /// Queue the test hook's panic.
     pub fn test_panic(&mut self) {
         self.push(Command::TestPanic);
@@ -116,6 +200,37 @@ mod tests {
         assert!(e.contains("'rpm'"), "{e}");
         assert!(sh.set("nope", 1.0).is_err());
         assert_eq!(sh.commands, vec![Command::Set("rpm".into(), 150.0)]);
+    }
+
+    #[test]
+    fn lesson_view_and_quiz_commands_are_checked_before_queueing() {
+        let mut sh = Shared::default();
+        let e = sh.lesson_start("flying").unwrap_err();
+        assert!(e.contains("'flying'") && e.contains("hysteresis"), "{e}");
+        sh.lesson_start("hysteresis").unwrap();
+        assert!(sh.view("cockpit").unwrap_err().contains("lab, driller"));
+        sh.view("driller").unwrap();
+        let e = sh.quiz_answer("stick_slip", "raise_rpm").unwrap_err();
+        assert!(e.contains("no quiz is running"), "{e}");
+        sh.quiz_start(7);
+        let e = sh.quiz_answer("stick_slip", "raise_rpm").unwrap_err();
+        assert!(e.contains("not 'answering'"), "{e}");
+        sh.quiz_stage = Some(Stage::Answering);
+        let e = sh.quiz_answer("wobble", "raise_rpm").unwrap_err();
+        assert!(e.contains("'wobble'") && e.contains("backward_whirl"), "{e}");
+        let e = sh.quiz_answer("stick_slip", "pray").unwrap_err();
+        assert!(e.contains("'pray'") && e.contains("off_bottom_restart"), "{e}");
+        sh.quiz_answer("stick_slip", "raise_rpm").unwrap();
+        assert!(sh.quiz_answer("stick_slip", "raise_rpm").is_err(), "answered once");
+        assert_eq!(
+            sh.commands,
+            vec![
+                Command::LessonStart("hysteresis".into()),
+                Command::View(ViewMode::Driller),
+                Command::QuizStart(7),
+                Command::QuizAnswer(Dysfunction::StickSlip, CrewAction::RaiseRpm),
+            ]
+        );
     }
 
     #[test]

@@ -33,6 +33,10 @@ pub struct Status {
     pub failure: Option<String>,
     /// Frames rendered so far.
     pub frames: u64,
+    /// The view shown (`lab` or `driller`).
+    pub view: &'static str,
+    /// Whether the downhole views are on screen (always in the lab view).
+    pub revealed: bool,
 }
 
 /// Escape a string for JSON.
@@ -67,7 +71,7 @@ impl Status {
             "{{\"t\":{},\"alpha_deg\":{},\"wob_kn\":{},\"rpm\":{},\"lateral_state\":{},\
              \"torsional_state\":{},\"motion_phase\":{},\"fps\":{},\"realtime_factor\":{},\
              \"paused\":{},\"notices\":[{}],\"physics_ms\":{},\"ui_ms\":{},\"failure\":{},\
-             \"frames\":{}}}",
+             \"frames\":{},\"view\":{},\"revealed\":{}}}",
             json_num(self.t),
             json_num(self.params.alpha_deg),
             json_num(self.params.wob_kn),
@@ -82,7 +86,9 @@ impl Status {
             json_num(self.physics_ms),
             json_num(self.ui_ms),
             self.failure.as_deref().map(json_str).unwrap_or_else(|| "null".to_owned()),
-            self.frames
+            self.frames,
+            json_str(if self.view.is_empty() { "lab" } else { self.view }),
+            self.revealed
         )
     }
 }
@@ -165,7 +171,8 @@ mod tests {
         assert!(j.contains("\"lateral_state\":\"stick-slip\""));
         assert!(j.contains("\"notices\":[\"bad \\\"x\\\"\\n\"]"), "{j}");
         assert!(j.contains("\"fps\":null"));
-        assert!(j.contains("\"paused\":false") && j.ends_with("\"frames\":7}"));
+        assert!(j.contains("\"paused\":false") && j.contains("\"frames\":7,"));
+        assert!(j.ends_with("\"view\":\"lab\",\"revealed\":false}"), "{j}");
         assert!(j.contains("\"failure\":null,"), "{j}");
         assert!(j.contains("\"physics_ms\":0,\"ui_ms\":0,"), "{j}");
         let f = Status { failure: Some("the \"state\"".into()), ..Status::default() };
