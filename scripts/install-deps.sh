@@ -9,8 +9,16 @@
 #   - tests/e2e node modules (playwright-core) with npm ci from the committed lock file
 #   - scripts/tools node modules (binaryen's wasm-opt), only if web/index.html wants wasm-opt
 # Each step is skipped when what it installs is already there, so a second run takes seconds.
-# Usage: bash scripts/install-deps.sh
+# Usage: bash scripts/install-deps.sh           # everything the checks and tests need
+#        bash scripts/install-deps.sh --serve   # only what serving needs: the wasm target,
+#                                               # Trunk and wasm-bindgen-cli (command 1)
 set -euo pipefail
+SERVE_ONLY=0
+case "${1:-}" in
+  --serve) SERVE_ONLY=1 ;;
+  "") ;;
+  *) echo "install-deps: unknown argument '$1' (allowed: --serve, or nothing)" >&2; exit 2 ;;
+esac
 LOG_TAG=install-deps
 # shellcheck source=scripts/lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -22,7 +30,9 @@ installed=()
 command -v cargo >/dev/null 2>&1 || die "cargo not found: install Rust with rustup first (https://rustup.rs)"
 
 # ---- rustup components (a minimal rustup profile has neither) -------------------------------
-for component in rustfmt clippy; do
+components=(rustfmt clippy)
+[ "$SERVE_ONLY" = 1 ] && components=()
+for component in "${components[@]}"; do
   probe=fmt; [ "$component" = clippy ] && probe=clippy
   if cargo "$probe" --version >/dev/null 2>&1; then
     log "rust component $component: present"
@@ -36,7 +46,9 @@ done
 
 # ---- rustup targets -------------------------------------------------------------------------
 sysroot="$(rustc --print sysroot)"
-for target in "${RUST_TARGETS[@]}"; do
+targets=("${RUST_TARGETS[@]}")
+[ "$SERVE_ONLY" = 1 ] && targets=(wasm32-unknown-unknown)
+for target in "${targets[@]}"; do
   if [ -d "$sysroot/lib/rustlib/$target/lib" ] && ! assumed_missing "$target"; then
     log "rust target $target: present"
   else
@@ -70,7 +82,7 @@ cargo_tool() {
 # --locked: without it a newer lightningcss alpha is picked and fails to compile.
 cargo_tool trunk trunk "$TRUNK_VERSION" "about 8 minutes on 2 cores" trunk --locked
 # check.sh runs the fuzz targets.
-cargo_tool cargo-fuzz cargo-fuzz "$CARGO_FUZZ_VERSION" "about 1 minute" "cargo fuzz" --locked
+[ "$SERVE_ONLY" = 1 ] || cargo_tool cargo-fuzz cargo-fuzz "$CARGO_FUZZ_VERSION" "about 1 minute" "cargo fuzz" --locked
 
 # wasm-bindgen-cli: the version of the wasm-bindgen crate in Cargo.lock.
 wbg="$(wasm_bindgen_lock_version)"
@@ -86,6 +98,11 @@ else
       die "Trunk.toml pins wasm_bindgen = \"$pinned\" but Cargo.lock has wasm-bindgen $wbg: make them equal"
     fi
   fi
+fi
+
+if [ "$SERVE_ONLY" = 1 ] && ! needs_wasm_opt; then
+  log "serving needs nothing more ($((SECONDS - start)) s; installed: ${installed[*]:-nothing})"
+  exit 0
 fi
 
 # ---- Debian packages: chromium (e2e tests), mesa-vulkan-drivers (lavapipe for kittest wgpu) --

@@ -9,7 +9,7 @@ LOG_TAG=serve
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$ROOT"
 
-bash "$ROOT/scripts/install-deps.sh"
+bash "$ROOT/scripts/install-deps.sh" --serve
 [ -f "$ROOT/Trunk.toml" ] || die "Trunk.toml not found at the repository root: the web app is not set up yet"
 
 port="${PORT:-8080}"
