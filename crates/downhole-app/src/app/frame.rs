@@ -27,7 +27,7 @@ impl eframe::App for DownholeApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         let t0 = now_s();
         let ctx = ui.ctx().clone();
-        self.drain_commands();
+        self.drain_commands(&ctx);
         let keys = shortcuts(ui);
         self.apply(&ctx, keys);
         if let Some(note) = self.exports.save_screenshot() {
@@ -125,7 +125,7 @@ impl DownholeApp {
     /// Drain the outside command queue.
     ///
     /// Panics on purpose when the test hook asked for it (`window.downhole.test_panic()`).
-    fn drain_commands(&mut self) {
+    fn drain_commands(&mut self, ctx: &egui::Context) {
         let cmds = std::mem::take(&mut self.shared.borrow_mut().commands);
         for c in cmds {
             match c {
@@ -155,6 +155,11 @@ impl DownholeApp {
                     .notices
                     .push("lesson_start refused: a quiz is running (close it first)".to_owned()),
                 Command::View(v) => self.settings.set_view(v),
+                Command::LessonAnswer(i) => self.apply(ctx, [Action::AnswerPrediction(i)]),
+                Command::LessonNext => self.apply(ctx, [Action::LessonNext]),
+                Command::Reveal(on) => self.apply(ctx, [Action::SetRevealed(on)]),
+                Command::Speed(x) => self.lab.speed = x,
+                Command::QuizNext => self.quiz_next(),
                 Command::QuizStart(seed) => self.start_quiz(Some(seed)),
                 Command::QuizAnswer(named, action) => {
                     if let Err(e) = self.quiz_answer(named, action) {
@@ -225,5 +230,6 @@ impl DownholeApp {
         };
         sh.quiz_stage = self.quiz.as_ref().map(crate::quiz::QuizRun::stage);
         sh.lessons = crate::lessons::catalogue_json(&self.progress);
+        sh.lesson_choices = self.lesson.as_ref().map(|l| l.lesson().prediction.choices.len());
     }
 }

@@ -30,8 +30,18 @@ pub enum Command {
     MapStart(MapSpec),
     /// Start a lesson (its id checked against the built-in lessons).
     LessonStart(String),
+    /// Answer the lesson's prediction question (0-based choice).
+    LessonAnswer(usize),
+    /// Go on to the lesson's next instruction.
+    LessonNext,
     /// Show a view.
     View(ViewMode),
+    /// In the driller's view: show or hide the downhole views.
+    Reveal(bool),
+    /// Simulated seconds per wall-clock second.
+    Speed(f64),
+    /// After a quiz verdict: the next question.
+    QuizNext,
     /// Start a crew quiz with this seed.
     QuizStart(u64),
     /// Answer the waiting quiz question.
@@ -56,6 +66,8 @@ pub struct Shared {
     pub quiz_stage: Option<Stage>,
     /// The built-in lessons with the learner's progress, as JSON.
     pub lessons: String,
+    /// Choices of the lesson being taken's prediction, if a lesson is being taken.
+    pub lesson_choices: Option<usize>,
     /// Commands not yet applied.
     pub commands: Vec<Command>,
     /// Notices from before the app started (e.g. unreadable saved settings), added to the
@@ -129,6 +141,56 @@ impl Shared {
         }
         self.push(Command::LessonStart(id.to_owned()));
         Ok(())
+    }
+
+    /// Queue the answer to the lesson's prediction; the error names the choice and the
+    /// allowed range (checked against the published lesson status).
+    pub fn lesson_answer(&mut self, choice: f64) -> Result<(), String> {
+        let n = self.lesson_choices.ok_or("lesson_answer: no lesson is being taken")?;
+        if !(choice.is_finite() && choice >= 0.0 && choice.fract() == 0.0 && choice < n as f64) {
+            return Err(format!(
+                "lesson_answer: choice {choice} is not a whole number from 0 to {}",
+                n.saturating_sub(1)
+            ));
+        }
+        self.push(Command::LessonAnswer(choice as usize));
+        Ok(())
+    }
+
+    /// Queue "next step" of the lesson.
+    pub fn lesson_next(&mut self) -> Result<(), String> {
+        self.lesson_choices.ok_or("lesson_next: no lesson is being taken")?;
+        self.push(Command::LessonNext);
+        Ok(())
+    }
+
+    /// Queue showing (`true`) or hiding the downhole views of the driller's view.
+    pub fn reveal(&mut self, on: bool) {
+        self.push(Command::Reveal(on));
+    }
+
+    /// Queue a simulation speed; the error names the value and the speeds offered.
+    pub fn speed(&mut self, x: f64) -> Result<(), String> {
+        let offered = crate::app::top_bar::SPEEDS;
+        if !offered.contains(&x) {
+            let list: Vec<String> = offered.iter().map(|v| format!("{v}")).collect();
+            return Err(format!("speed: {x} is not one of {}", list.join(", ")));
+        }
+        self.push(Command::Speed(x));
+        Ok(())
+    }
+
+    /// Queue the next quiz question (after a verdict).
+    pub fn quiz_next(&mut self) -> Result<(), String> {
+        match self.quiz_stage {
+            Some(Stage::Verdict) => {
+                self.quiz_stage = Some(Stage::Observing);
+                self.push(Command::QuizNext);
+                Ok(())
+            }
+            None => Err("quiz_next: no quiz is running".to_owned()),
+            Some(_) => Err("quiz_next: the current question has no verdict yet".to_owned()),
+        }
     }
 
     /// Queue a switch to the view `name`; the error names it and the views.
@@ -210,6 +272,15 @@ mod tests {
         sh.lesson_start("hysteresis").unwrap();
         assert!(sh.view("cockpit").unwrap_err().contains("lab, driller"));
         sh.view("driller").unwrap();
+        assert!(sh.lesson_answer(0.0).unwrap_err().contains("no lesson"));
+        sh.lesson_choices = Some(3);
+        let e = sh.lesson_answer(3.0).unwrap_err();
+        assert_eq!(e, "lesson_answer: choice 3 is not a whole number from 0 to 2");
+        assert!(sh.lesson_answer(1.5).is_err() && sh.lesson_answer(f64::NAN).is_err());
+        sh.lesson_answer(2.0).unwrap();
+        assert!(sh.speed(7.0).unwrap_err().contains("0.05, 0.1"));
+        sh.speed(5.0).unwrap();
+        assert!(sh.quiz_next().unwrap_err().contains("no quiz"));
         let e = sh.quiz_answer("stick_slip", "raise_rpm").unwrap_err();
         assert!(e.contains("no quiz is running"), "{e}");
         sh.quiz_start(7);
@@ -227,6 +298,8 @@ mod tests {
             vec![
                 Command::LessonStart("hysteresis".into()),
                 Command::View(ViewMode::Driller),
+                Command::LessonAnswer(2),
+                Command::Speed(5.0),
                 Command::QuizStart(7),
                 Command::QuizAnswer(Dysfunction::StickSlip, CrewAction::RaiseRpm),
             ]
