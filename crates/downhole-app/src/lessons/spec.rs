@@ -54,7 +54,7 @@ pub struct Step {
     pub hold_s: f64,
     /// The explanation, filled with the numbers measured when the check is met.
     pub then: String,
-    /// The conditions, read (filled by [`Lesson::compile`]).
+    /// The conditions, read (filled when the lesson is compiled after loading).
     #[serde(skip)]
     pub conditions: Vec<Condition>,
 }

@@ -1,6 +1,6 @@
 //! The dysfunction quiz for crew training: scenarios drawn by a seeded generator
 //! ([`pool`]), shown only through the driller's view; the trainee names the dysfunction and
-//! picks a corrective action from the playbook ([`playbook`]); the simulation runs it from a
+//! picks a corrective action from the playbook ([`mod@playbook`]); the simulation runs it from a
 //! fixed simulated time and the model's classifier scores both ([`run`]). `?quiz=SEED` gives
 //! a class the same questions.
 
