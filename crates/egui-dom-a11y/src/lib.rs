@@ -1,0 +1,55 @@
+//! # egui-dom-a11y
+//!
+//! Screen readers see and operate an egui app that draws to a `<canvas>`: egui builds an
+//! AccessKit tree of every widget each frame, eframe's web runner drops it, and this crate
+//! keeps a set of transparent DOM elements over the canvas in step with it.
+//!
+//! - [`Mirror`] is the pure core: an AccessKit [`TreeUpdate`](egui::accesskit::TreeUpdate)
+//!   in, a list of [`DomOp`]s out (create, set an attribute, the text, the value, the bounds,
+//!   the child order, remove, the focus); a [`DomEvent`] on a mirrored element in, the
+//!   AccessKit [`ActionRequest`](egui::accesskit::ActionRequest) it stands for out. It has no
+//!   DOM and is tested natively.
+//! - [`element()`] maps one node: buttons are `<button>`s (with `aria-pressed` when they
+//!   toggle), sliders `<input type=range>` with `min`, `max`, `step`, the value and
+//!   `aria-valuetext`, drag values `<input type=number>`, check boxes and radio buttons
+//!   native inputs, text fields `<input>` / `<textarea>`, labels `<span>`s holding their
+//!   text, combo boxes `<button role=combobox>`, everything else a `<div>` with its ARIA
+//!   role. Children of a leaf element (a button, an input, a label) follow it in its
+//!   container instead of nesting inside it.
+//! - [`DomA11yPlugin`] is an [`egui::Plugin`]: `setup` turns AccessKit on,
+//!   `output_hook` feeds the frame's tree update to the mirror and the operations to a
+//!   [`Host`], `input_hook` turns the host's DOM events into
+//!   [`egui::Event::AccessKitActionRequest`]s (egui's widgets take `Click`, `Focus` and
+//!   `SetValue`) and keeps the app focused while the DOM focus is on a mirrored element.
+//! - With the `web` feature, [`web::WebHost`] is the host on a page (how focus works there
+//!   is described in [`web`]). Without it the crate has no web dependency.
+//!
+//! The crate knows nothing of the app that uses it.
+//!
+//! ## What this design follows
+//!
+//! - egui 0.37's `Context::end_pass` (the full `TreeUpdate` every frame, with the focused
+//!   node), its `Plugin` trait (`input_hook`, `output_hook`) and eframe's web `AppRunner`,
+//!   whose `handle_platform_output` leaves `accesskit_update` unused; its keyboard listeners
+//!   sit on the canvas only, so keys on a focused mirrored element reach that element.
+//! - The public plugin `Spodeian/egui-web-accesskit` (README and `src/lib.rs`, `src/mapper.rs`
+//!   read): the same plugin shape without forking eframe, a platform-independent mapper with
+//!   DOM operations tested natively, `pointer-events: none` elements at the widgets' bounds,
+//!   and `RawInput::focused` kept true while a mirrored element has the focus. This crate is
+//!   a smaller design of its own: it diffs whole snapshots instead of using
+//!   `accesskit_consumer`, and keeps the keyboard on the canvas.
+//! - Flutter's web engine (its `flt-semantics` host over the canvas: one positioned,
+//!   transparent element per semantics node, native inputs for sliders and text fields).
+//! - AccessKit's own notes on platform adapters and the `aria-activedescendant` pattern of the
+//!   Ply engine's web plugin (the canvas keeps the keyboard focus and names the focused
+//!   element), also used by Qt for WebAssembly's shadowing HTML elements.
+
+pub mod element;
+pub mod mirror;
+pub mod plugin;
+#[cfg(feature = "web")]
+pub mod web;
+
+pub use element::{Element, Tag, ValueKind, element};
+pub use mirror::{DomEvent, DomOp, Mirror};
+pub use plugin::{DomA11yPlugin, Host};
