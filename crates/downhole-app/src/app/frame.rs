@@ -54,6 +54,8 @@ impl eframe::App for DownholeApp {
             self.stats.ui_ms += a * ((now_s() - t_ui) * 1e3 - self.stats.ui_ms);
         }
         self.publish_status();
+        let (lat, tor) = (self.lab.lateral_state(), self.lab.torsional_state());
+        platform::a11y::announce_states(&ctx, self.lab.time(), lat.as_str(), tor.as_str());
         let q = to_query(self.lab.params());
         if q != self.last_query {
             platform::replace_url_query(&q);

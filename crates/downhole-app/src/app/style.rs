@@ -1,9 +1,13 @@
-//! The look of the app: dark or light theme, the text sizes, touch-sized controls and the
-//! projector's zoom, applied to egui's context only when they change.
+//! The look of the app: dark or light theme, the text sizes, touch-sized controls, the
+//! projector's zoom, a focus ring that shows, and the user's display preferences
+//! ([`crate::platform::user_prefs`]: the high-contrast look for `prefers-contrast: more`,
+//! still trails for `prefers-reduced-motion`), applied to egui's context only when they
+//! change.
 
-use egui::vec2;
+use egui::{Color32, Stroke, vec2};
 
 use crate::app::settings::DisplaySettings;
+use crate::platform::{self, a11y::UserPrefs};
 
 /// Zoom factor of the projector mode: 1280×720 then lays out as 1024×576 points, still the
 /// wide layout (above [`crate::app::layout::NARROW_WIDTH`]) with the traces readable
@@ -11,22 +15,34 @@ use crate::app::settings::DisplaySettings;
 pub const PROJECTOR_ZOOM: f32 = 1.25;
 /// Row height of the controls on a touch screen or a narrow screen (points).
 pub const TOUCH_ROW_HEIGHT: f32 = 40.0;
+/// The keyboard focus ring (and the pressed look): a 2-point outline in this colour, which
+/// stands out on both themes (about 8:1 on the dark panel, 3.6:1 on the light one).
+pub const FOCUS_RING: Color32 = Color32::from_rgb(0xFF, 0xB0, 0x00);
 
-/// The style last applied: (dark, projector, touch).
+/// The style last applied: (dark, projector, touch) and the user's preferences.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Theme {
-    applied: Option<(bool, bool, bool)>,
+    applied: Option<(bool, bool, bool, UserPrefs)>,
+    /// The user's preferences (read once from the platform, or set by a test).
+    prefs: Option<UserPrefs>,
 }
 
 impl Theme {
+    /// A theme with these preferences instead of the platform's (tests).
+    pub fn with_prefs(prefs: UserPrefs) -> Self {
+        Self { applied: None, prefs: Some(prefs) }
+    }
+
     /// Apply the theme, text sizes and zoom of `s` to `ctx`, unless already done.
     pub fn apply(&mut self, ctx: &egui::Context, s: &DisplaySettings) {
-        let key = (s.dark, s.projector, s.touch);
+        let prefs = *self.prefs.get_or_insert_with(platform::user_prefs);
+        let key = (s.dark, s.projector, s.touch, prefs);
         if self.applied == Some(key) {
             return;
         }
         self.applied = Some(key);
         ctx.set_theme(if s.dark { egui::Theme::Dark } else { egui::Theme::Light });
+        crate::views::set_reduced_motion(ctx, prefs.reduced_motion);
         let touch = s.touch;
         ctx.all_styles_mut(|s| {
             use egui::{FontFamily, FontId, TextStyle};
@@ -48,7 +64,41 @@ impl Theme {
                 s.spacing.item_spacing.y = 8.0;
                 s.spacing.slider_rail_height = 10.0;
             }
+            // egui draws the focused widget with its "active" look: make it a ring.
+            s.visuals.widgets.active.bg_stroke = Stroke::new(2.0, FOCUS_RING);
+            s.visuals.widgets.active.expansion = 1.0;
+            if prefs.reduced_motion {
+                s.animation_time = 0.0;
+            }
         });
+        if prefs.more_contrast {
+            ctx.style_mut_of(egui::Theme::Dark, |s| high_contrast(&mut s.visuals, true));
+            ctx.style_mut_of(egui::Theme::Light, |s| high_contrast(&mut s.visuals, false));
+        }
         ctx.set_zoom_factor(if s.projector { PROJECTOR_ZOOM } else { 1.0 });
     }
+}
+
+/// The high-contrast look: black or white backgrounds, text and outlines in the opposite,
+/// every control outlined.
+pub fn high_contrast(v: &mut egui::Visuals, dark: bool) {
+    let (bg, fg) =
+        if dark { (Color32::BLACK, Color32::WHITE) } else { (Color32::WHITE, Color32::BLACK) };
+    v.override_text_color = Some(fg);
+    v.panel_fill = bg;
+    v.window_fill = bg;
+    v.extreme_bg_color = bg;
+    v.faint_bg_color = bg;
+    v.window_stroke = Stroke::new(2.0, fg);
+    v.hyperlink_color = fg;
+    v.selection.stroke = Stroke::new(2.0, fg);
+    let w = &mut v.widgets;
+    for look in [&mut w.noninteractive, &mut w.inactive, &mut w.hovered, &mut w.open] {
+        look.fg_stroke = Stroke::new(1.5, fg);
+        look.bg_stroke = Stroke::new(1.5, fg);
+    }
+    w.noninteractive.bg_stroke = Stroke::new(1.0, fg);
+    w.inactive.bg_fill = bg;
+    w.inactive.weak_bg_fill = bg;
+    w.active.fg_stroke = Stroke::new(2.0, fg);
 }

@@ -3,16 +3,24 @@
 //! link that restores the parameters ([`share_url`]) and keeping the page address in step
 //! ([`replace_url_query`]), writing the saved settings ([`store_settings`]), and starting
 //! the pool that computes the regime map's cells ([`start_cell_pool`]: threads natively, Web
-//! Workers on the web). The web side also holds the page's entry point and the whole JS API.
+//! Workers on the web), the user's display preferences ([`user_prefs`]) and what is said to
+//! assistive technology ([`a11y`]). The web side also holds the page's entry point, the
+//! whole JS API and the DOM mirror of the accessibility tree (the `egui-dom-a11y` crate).
 //!
 //! This is the only module that asks which platform it is built for.
+
+pub mod a11y;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
 #[cfg(not(target_arch = "wasm32"))]
-pub use native::{now_s, replace_url_query, save_file, share_url, start_cell_pool, store_settings};
+pub use native::{
+    now_s, replace_url_query, save_file, share_url, start_cell_pool, store_settings, user_prefs,
+};
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 #[cfg(target_arch = "wasm32")]
-pub use web::{now_s, replace_url_query, save_file, share_url, start_cell_pool, store_settings};
+pub use web::{
+    now_s, replace_url_query, save_file, share_url, start_cell_pool, store_settings, user_prefs,
+};

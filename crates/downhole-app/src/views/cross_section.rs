@@ -13,6 +13,7 @@ use egui::{Align2, Color32, FontId, Sense, Shape, Stroke, Ui, Vec2, pos2, vec2};
 use crate::colors;
 use crate::lab::{Lab, WEAR_SECTORS};
 use crate::views::shapes::{arc, arc_arrow, arrow};
+use crate::views::{reduced_motion, summary};
 
 /// Options of the cross-section.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,6 +48,7 @@ pub fn fan_percentiles(lab: &Lab) -> Option<(f64, f64)> {
 /// Draw the cross-section in a square of side `size`.
 pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     let (resp, p) = ui.allocate_painter(size, Sense::hover());
+    summary::describe(ui, resp.id, || summary::cross_section_summary(lab));
     let rect = resp.rect;
     let dark = ui.visuals().dark_mode;
     let text = ui.visuals().text_color();
@@ -123,10 +125,11 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
         );
     }
 
-    // Fading trail of the centre.
+    // Fading trail of the centre (none when the user asked for less motion).
     let latest = lab.latest();
+    let trail_s = if reduced_motion(ui.ctx()) { 0.0 } else { opts.trail_s };
     let trail: Vec<_> =
-        lab.trace().iter().rev().take_while(|r| latest.t - r.s.t <= opts.trail_s).collect();
+        lab.trace().iter().rev().take_while(|r| latest.t - r.s.t <= trail_s).collect();
     let n = trail.len();
     for (i, w) in trail.windows(2).enumerate().step_by(2) {
         let a = 1.0 - i as f32 / n.max(1) as f32;

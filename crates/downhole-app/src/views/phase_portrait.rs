@@ -9,6 +9,7 @@ use egui_plot::{Line, Plot, PlotPoints, Points};
 use crate::colors;
 use crate::lab::Lab;
 use crate::units::Units;
+use crate::views::{reduced_motion, summary};
 
 /// Projection of the phase portrait.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -91,7 +92,8 @@ pub fn phase_portrait(ui: &mut Ui, lab: &Lab, proj: Projection, units: Units, si
         let c = len.show(clearance) * 1.1;
         plot = plot.data_aspect(1.0).include_x(-c).include_x(c).include_y(-c).include_y(c);
     }
-    plot.show(ui, |pu| {
+    let still = reduced_motion(ui.ctx());
+    let out = plot.show(ui, |pu| {
         if proj == Projection::Orbit {
             let c = len.show(clearance);
             let circle: PlotPoints<'_> = (0..=128)
@@ -102,14 +104,14 @@ pub fn phase_portrait(ui: &mut Ui, lab: &Lab, proj: Projection, units: Units, si
                 .collect();
             pu.line(Line::new("clearance", circle).color(Color32::GRAY).width(1.5));
         }
-        // Fading tail: newest chunk opaque, oldest faint.
+        // Fading tail: newest chunk opaque, oldest faint (one even shade for less motion).
         const CHUNKS: usize = 8;
         let n = tail.len();
         if n >= 2 {
             let step = n.div_ceil(CHUNKS);
             for (ci, chunk_start) in (0..n - 1).step_by(step).enumerate() {
                 let end = (chunk_start + step + 1).min(n);
-                let a = 1.0 - ci as f32 / CHUNKS as f32;
+                let a = if still { 0.5 } else { 1.0 - ci as f32 / CHUNKS as f32 };
                 let pts: Vec<[f64; 2]> = tail[chunk_start..end].to_vec();
                 pu.line(
                     Line::new("tail", PlotPoints::from(pts))
@@ -120,4 +122,5 @@ pub fn phase_portrait(ui: &mut Ui, lab: &Lab, proj: Projection, units: Units, si
         }
         pu.points(Points::new("now", vec![f(&latest)]).radius(6.0).color(colors::LATERAL));
     });
+    summary::describe(ui, out.response.id, || summary::portrait_summary(lab, proj, units));
 }

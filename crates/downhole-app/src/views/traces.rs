@@ -15,6 +15,7 @@ use crate::colors;
 use crate::lab::Lab;
 use crate::units::Units;
 use crate::views::decimate::decimate;
+use crate::views::summary;
 
 /// The y-axis label of the torque trace, in the display units.
 pub fn torque_axis_label(units: Units) -> String {
@@ -198,7 +199,7 @@ pub fn torque_trace(
     let speed = units.rotary_speed();
     let label =
         if short(heights[3]) { speed.unit.to_owned() } else { format!("speed ({})", speed.unit) };
-    plot("speed_trace", size.x, heights[3], label, true, t0, t1)
+    let out = plot("speed_trace", size.x, heights[3], label, true, t0, t1)
         .x_axis_label("simulated time (s)")
         .include_y(0.0)
         .show(ui, |pu| {
@@ -210,6 +211,7 @@ pub fn torque_trace(
                 colors::TOP_DRIVE,
             ));
         });
+    summary::describe(ui, out.response.id, || summary::traces_summary(lab, units, window_s));
 }
 
 #[cfg(test)]

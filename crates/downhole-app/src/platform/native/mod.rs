@@ -4,11 +4,13 @@
 mod clock;
 mod files;
 mod page;
+mod prefs;
 mod storage;
 pub mod threads;
 
 pub use clock::now_s;
 pub use files::save_file;
 pub use page::{replace_url_query, share_url};
+pub use prefs::user_prefs;
 pub use storage::store_settings;
 pub use threads::{MapThreads, start_cell_pool};

@@ -1,12 +1,15 @@
 //! The web entry point: start eframe on the page's canvas, hide the loading indicator,
 //! show a readable message if the app cannot start or panics, and attach `window.downhole`
-//! ([`crate::platform::web::js_api`]).
+//! ([`crate::platform::web::js_api`]), and register the DOM mirror of the accessibility tree
+//! ([`egui_dom_a11y`]) so screen readers see and operate the app.
 //!
 //! Saved settings: the parameters and display preferences are written to
 //! `localStorage["downhole.v1"]` when they change ([`crate::state::saved`]) and restored at
 //! start when the URL has no parameters (the URL wins). An unreadable entry is removed and
 //! a notice says the defaults are used.
 
+use egui_dom_a11y::DomA11yPlugin;
+use egui_dom_a11y::web::WebHost;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
@@ -97,6 +100,8 @@ pub fn start(make_app: MakeApp) {
                 canvas,
                 eframe::WebOptions::default(),
                 Box::new(move |cc| {
+                    // Screen readers: the accessibility tree mirrored into the page.
+                    cc.egui_ctx.add_plugin(DomA11yPlugin::new(WebHost::new(CANVAS_ID)));
                     sh.borrow_mut().repaint = Some(cc.egui_ctx.clone());
                     let map_workers = workers::browser_cores();
                     Ok(make_app(cc, Startup { query, shared: sh, map_workers }))

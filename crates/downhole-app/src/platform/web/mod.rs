@@ -7,6 +7,7 @@ mod download;
 pub mod entry;
 pub mod js_api;
 mod page;
+mod prefs;
 pub mod storage;
 pub mod workers;
 
@@ -14,5 +15,6 @@ pub use clock::now_s;
 pub use download::save_file;
 pub use entry::{MakeApp, Startup, start};
 pub use page::{replace_url_query, share_url};
+pub use prefs::user_prefs;
 pub use storage::store_settings;
 pub use workers::{MapWorkers, start_cell_pool};
