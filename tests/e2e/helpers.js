@@ -93,8 +93,11 @@ const CHROMIUM_ARGS = [
   '--disable-backgrounding-occluded-windows',
 ];
 
-/** Launch headless Debian Chromium with a fresh user-data-dir. Resolves to { context, userDataDir }. */
-async function launchBrowser() {
+/**
+ * Launch headless Debian Chromium with a fresh user-data-dir, with `extraArgs` after the usual
+ * flags (e.g. `--force-renderer-accessibility`). Resolves to { context, userDataDir }.
+ */
+async function launchBrowser(extraArgs = []) {
   const { chromium } = require('playwright-core');
   if (!fs.existsSync(CHROMIUM)) {
     throw new Error(`${CHROMIUM} not found: install Debian's chromium (bash scripts/install-deps.sh)`);
@@ -103,7 +106,7 @@ async function launchBrowser() {
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: CHROMIUM,
     headless: true,
-    args: CHROMIUM_ARGS,
+    args: [...CHROMIUM_ARGS, ...extraArgs],
     viewport: { width: 1280, height: 720 },
   });
   return { context, userDataDir };
@@ -305,13 +308,14 @@ async function stopServer(srv) {
 /**
  * One server and one Chromium for a whole test file: registers `before` and `after` hooks
  * (node:test's, passed in) and returns `{ srv, browser }`, filled in once `before` has run.
- * `beforeClose` (optional, async) runs in `after` before the browser and server stop.
+ * `beforeClose` (optional, async) runs in `after` before the browser and server stop;
+ * `extraArgs` go to Chromium.
  */
-function sharedSession(before, after, beforeClose) {
+function sharedSession(before, after, beforeClose, extraArgs = []) {
   const session = { srv: null, browser: null };
   before(async () => {
     session.srv = await startServer();
-    session.browser = await launchBrowser();
+    session.browser = await launchBrowser(extraArgs);
   });
   after(async () => {
     if (beforeClose) await beforeClose();
@@ -321,7 +325,32 @@ function sharedSession(before, after, beforeClose) {
   return session;
 }
 
+/**
+ * The page's whole accessibility tree as Chromium exposes it to assistive technology (CDP
+ * `Accessibility.getFullAXTree`; the browser needs `--force-renderer-accessibility`).
+ */
+async function axTree(page) {
+  const cdp = await page.context().newCDPSession(page);
+  try {
+    const { nodes } = await cdp.send('Accessibility.getFullAXTree');
+    return nodes;
+  } finally {
+    await cdp.detach().catch(() => {});
+  }
+}
+
+/** Counts of an AX tree: all nodes, those not ignored, and those with a non-empty name. */
+function axCounts(nodes) {
+  return {
+    nodes: nodes.length,
+    not_ignored: nodes.filter((n) => !n.ignored).length,
+    named: nodes.filter((n) => !n.ignored && n.name && String(n.name.value || '').trim() !== '').length,
+  };
+}
+
 module.exports = {
+  axTree,
+  axCounts,
   sharedSession,
   closeBrowser,
   stopServer,

@@ -63,8 +63,14 @@ fn tab_and_enter_alone_pause_play_and_move_a_slider() {
     h.run_steps(2);
     assert!(!h.state().lab.paused, "Enter on Play plays");
 
-    // On through the top bar to the first slider, in reading order.
-    let passed = tab_to(&mut h, "Inclination");
+    // On through the top bar: Enter picks the field units.
+    let mut passed = tab_to(&mut h, "Field");
+    h.key_press(egui::Key::Enter);
+    h.run_steps(2);
+    assert_eq!(h.state().settings.units, downhole_app::units::Units::Field, "Enter on Field");
+    // And on to the first slider of the panel, in reading order.
+    passed.push("Field".to_owned());
+    passed.extend(tab_to(&mut h, "Inclination"));
     for name in ["Reset", "Preset", "SI", "Field", "Map", "Export"] {
         assert!(passed.iter().any(|p| p == name), "Tab passes {name}: {passed:?}");
     }
@@ -163,4 +169,18 @@ fn the_dom_mirror_of_the_app_holds_named_controls_and_sets_a_slider() {
     rec.events.lock().expect("lock").push((rpm, DomEvent::Input("150".into())));
     h.run_steps(3);
     assert_eq!(h.state().lab.params().rpm, 150.0, "the mirrored input set the parameter");
+}
+
+#[test]
+fn the_help_lists_every_shortcut_from_the_keyboard() {
+    let mut h = harness();
+    h.run_steps(2);
+    h.key_press(egui::Key::F1);
+    h.run_steps(2);
+    assert!(h.state().settings.show_help, "F1 opens the help");
+    for (key, what) in downhole_app::app::help::SHORTCUTS {
+        let shown =
+            |s: &str| h.query_all_by(|n| n.value().is_some_and(|v| v == s)).next().is_some();
+        assert!(shown(key) && shown(what), "the help lists {key}: {what}");
+    }
 }
