@@ -165,6 +165,13 @@ fn the_dom_mirror_of_the_app_holds_named_controls_and_sets_a_slider() {
     for name in ["Pause", "Step", "Reset", "SI", "Field", "Map", "Export", "Share link"] {
         assert!(named(Tag::Button, name).is_some(), "no button {name}");
     }
+    for name in ["Preset", "speed"] {
+        let id = named(Tag::Button, name).unwrap_or_else(|| panic!("no combo box {name}"));
+        let p = plugin.lock();
+        let el = p.mirror().node_of(&id).and_then(|n| p.mirror().element(n)).expect("shown");
+        assert!(el.attrs.contains(&("role", "combobox".to_owned())), "{name}: {el:?}");
+        assert!(el.text.as_deref().is_some_and(|t| !t.is_empty()), "{name} shows its value");
+    }
     let rpm = named(Tag::Input, "Rotary speed").expect("slider");
     rec.events.lock().expect("lock").push((rpm, DomEvent::Input("150".into())));
     h.run_steps(3);

@@ -75,10 +75,14 @@ pub struct Element {
 }
 
 impl Element {
-    /// The accessible name it has of its own (its text, or `aria-label`).
+    /// The accessible name it has of its own: `aria-label`, or the text of a label or of a
+    /// button (not of a combo box, whose text is its value).
     pub fn name(&self) -> Option<&str> {
-        let label = self.attrs.iter().find(|(k, _)| *k == "aria-label").map(|(_, v)| v.as_str());
-        label.or(self.text.as_deref()).filter(|s| !s.is_empty())
+        let attr =
+            |name: &str| self.attrs.iter().find(|(k, _)| *k == name).map(|(_, v)| v.as_str());
+        let by_content = matches!(self.tag, Tag::Span | Tag::Button) && attr("role").is_none();
+        let text = self.text.as_deref().filter(|_| by_content);
+        attr("aria-label").or(text).filter(|s| !s.is_empty())
     }
 
     /// Name it `name` when it has no name of its own (a control named by a label next to it,
@@ -87,12 +91,11 @@ impl Element {
         if self.name().is_some() || name.is_empty() {
             return;
         }
-        match self.tag {
-            Tag::Span | Tag::Button if self.text.is_none() => self.text = Some(name),
-            _ => {
-                self.attrs.push(("aria-label", name));
-                self.attrs.sort_by_key(|(k, _)| *k);
-            }
+        if matches!(self.tag, Tag::Span | Tag::Button) && self.text.is_none() {
+            self.text = Some(name);
+        } else {
+            self.attrs.push(("aria-label", name));
+            self.attrs.sort_by_key(|(k, _)| *k);
         }
     }
 }
