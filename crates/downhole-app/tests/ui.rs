@@ -5,7 +5,7 @@ use downhole_app::units::Units;
 use downhole_app::{AppOptions, DownholeApp};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 
 /// Model steps per frame in test mode: 10 ms of simulated time at the default dt.
 const STEPS: u64 = 100;
@@ -142,7 +142,11 @@ fn the_unit_switch_converts_the_display_not_the_physics() {
     assert!(h.query_by_label_contains("clearance 1.00 in").is_some());
     assert!(h.query_by_label_contains("hole 215.9 mm").is_none());
     // The metrics readout: forces in klbf, torques in kft·lbf, nothing left in SI.
-    assert!(h.query_by_label_contains(" klbf").is_some(), "force readout in klbf");
+    // (The traces' text alternative names klbf too: look for the readout's label.)
+    assert!(
+        h.query_all_by_label_contains(" klbf").any(|n| n.accesskit_node().role() != Role::Image),
+        "force readout in klbf"
+    );
     assert!(
         h.query_all_by_label_contains(" kft·lbf").next().is_some(),
         "torque readout in kft·lbf"

@@ -80,7 +80,7 @@ impl Theme {
 }
 
 /// The high-contrast look: black or white backgrounds, text and outlines in the opposite,
-/// every control outlined.
+/// every control outlined, slider rails a mid grey.
 pub fn high_contrast(v: &mut egui::Visuals, dark: bool) {
     let (bg, fg) =
         if dark { (Color32::BLACK, Color32::WHITE) } else { (Color32::WHITE, Color32::BLACK) };
@@ -98,7 +98,43 @@ pub fn high_contrast(v: &mut egui::Visuals, dark: bool) {
         look.bg_stroke = Stroke::new(1.5, fg);
     }
     w.noninteractive.bg_stroke = Stroke::new(1.0, fg);
-    w.inactive.bg_fill = bg;
+    // Buttons on the panel's own black or white; slider rails and check boxes (the strong
+    // fill) a grey that stands out from both the panel and the text.
     w.inactive.weak_bg_fill = bg;
+    w.inactive.bg_fill = Color32::from_gray(if dark { 110 } else { 125 });
     w.active.fg_stroke = Stroke::new(2.0, fg);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_preferences_are_applied() {
+        let ctx = egui::Context::default();
+        let mut plain = Theme::with_prefs(UserPrefs::default());
+        plain.apply(&ctx, &DisplaySettings::default());
+        assert!(!crate::views::reduced_motion(&ctx));
+        let dark_panel = ctx.style_of(egui::Theme::Dark).visuals.panel_fill;
+        assert_ne!(dark_panel, Color32::BLACK, "the plain look is not the high-contrast one");
+
+        let ctx = egui::Context::default();
+        let prefs = UserPrefs { reduced_motion: true, more_contrast: true };
+        Theme::with_prefs(prefs).apply(&ctx, &DisplaySettings::default());
+        assert!(crate::views::reduced_motion(&ctx), "the trails stand still");
+        assert!(ctx.global_style().animation_time <= 0.0, "no egui animations");
+        for (theme, bg, fg) in [
+            (egui::Theme::Dark, Color32::BLACK, Color32::WHITE),
+            (egui::Theme::Light, Color32::WHITE, Color32::BLACK),
+        ] {
+            let v = ctx.style_of(theme).visuals.clone();
+            assert_eq!((v.panel_fill, v.override_text_color), (bg, Some(fg)), "{theme:?}");
+            let rail = v.widgets.inactive.bg_fill;
+            assert!(rail != bg && rail != fg, "the slider rail shows on {theme:?}");
+        }
+        assert_eq!(
+            ctx.style_of(egui::Theme::Dark).visuals.widgets.active.bg_stroke.color,
+            FOCUS_RING
+        );
+    }
 }
