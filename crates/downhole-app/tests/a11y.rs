@@ -2,11 +2,9 @@
 //! the controls, the views carry their text alternatives in the accessibility tree, and the
 //! DOM mirror built from that tree holds the controls the web page exposes.
 
-use std::sync::{Arc, Mutex};
-
 use downhole_app::{AppOptions, DownholeApp};
 use egui::accesskit::Role;
-use egui_dom_a11y::{DomA11yPlugin, DomEvent, DomOp, Host, Mirror, Tag};
+use egui_dom_a11y::{DomA11yPlugin, DomEvent, DomOp, Recorder, Tag};
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT, Queryable};
 
@@ -103,30 +101,6 @@ fn the_views_and_the_state_are_in_the_accessibility_tree() {
     }
 }
 
-/// A host that records the DOM operations and hands out queued DOM events.
-#[derive(Clone, Default)]
-struct Recorder {
-    ops: Arc<Mutex<Vec<DomOp>>>,
-    events: Arc<Mutex<Vec<(String, DomEvent)>>>,
-    said: Arc<Mutex<Vec<String>>>,
-}
-
-impl Host for Recorder {
-    fn setup(&mut self, _ctx: &egui::Context) {}
-    fn apply(&mut self, _mirror: &Mirror, ops: &[DomOp]) {
-        self.ops.lock().expect("lock").extend_from_slice(ops);
-    }
-    fn take_events(&mut self) -> Vec<(String, DomEvent)> {
-        std::mem::take(&mut *self.events.lock().expect("lock"))
-    }
-    fn has_focus(&self) -> bool {
-        false
-    }
-    fn announce(&mut self, text: &str) {
-        self.said.lock().expect("lock").push(text.to_owned());
-    }
-}
-
 #[test]
 fn the_dom_mirror_of_the_app_holds_named_controls_and_sets_a_slider() {
     let rec = Recorder::default();
@@ -143,8 +117,8 @@ fn the_dom_mirror_of_the_app_holds_named_controls_and_sets_a_slider() {
     let named = |tag: Tag, name: &str| {
         let p = plugin.lock();
         let m = p.mirror();
-        let ops = rec.ops.lock().expect("lock");
-        ops.iter()
+        rec.ops()
+            .iter()
             .filter_map(|op| match op {
                 DomOp::Create { id, tag: t } if *t == tag => Some(*id),
                 _ => None,
@@ -173,7 +147,7 @@ fn the_dom_mirror_of_the_app_holds_named_controls_and_sets_a_slider() {
         assert!(el.text.as_deref().is_some_and(|t| !t.is_empty()), "{name} shows its value");
     }
     let rpm = named(Tag::Input, "Rotary speed").expect("slider");
-    rec.events.lock().expect("lock").push((rpm, DomEvent::Input("150".into())));
+    rec.push_event(&rpm, DomEvent::Input("150".into()));
     h.run_steps(3);
     assert_eq!(h.state().lab.params().rpm, 150.0, "the mirrored input set the parameter");
 }

@@ -21,8 +21,9 @@
 //!   [`Host`], `input_hook` turns the host's DOM events into
 //!   [`egui::Event::AccessKitActionRequest`]s (egui's widgets take `Click`, `Focus` and
 //!   `SetValue`) and keeps the app focused while the DOM focus is on a mirrored element.
-//! - With the `web` feature, [`web::WebHost`] is the host on a page (how focus works there
-//!   is described in [`web`]). Without it the crate has no web dependency.
+//! - [`Recorder`] is a host without a DOM for tests (of this crate and of an app).
+//! - With the `web` feature, `web::WebHost` is the host on a page (how focus works there
+//!   is described in the `web` module). Without it the crate has no web dependency.
 //!
 //! The crate knows nothing of the app that uses it.
 //!
@@ -47,9 +48,11 @@
 pub mod element;
 pub mod mirror;
 pub mod plugin;
+pub mod recorder;
 #[cfg(feature = "web")]
 pub mod web;
 
 pub use element::{Element, Tag, ValueKind, element};
 pub use mirror::{DomEvent, DomOp, Mirror};
 pub use plugin::{DomA11yPlugin, Host};
+pub use recorder::Recorder;

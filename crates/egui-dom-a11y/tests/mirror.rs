@@ -1,10 +1,8 @@
 //! The core against real egui frames: what a small UI becomes in the DOM, what changes from
 //! one frame to the next, and DOM events driving the widgets through the plugin.
 
-use std::sync::{Arc, Mutex};
-
 use egui::accesskit::{Node, NodeId, Role, TreeId, TreeInfo, TreeUpdate};
-use egui_dom_a11y::{DomA11yPlugin, DomEvent, DomOp, Host, Mirror, Tag};
+use egui_dom_a11y::{DomA11yPlugin, DomEvent, DomOp, Mirror, Recorder, Tag};
 
 /// The widgets of the test UI and what they hold.
 #[derive(Clone, Debug, Default)]
@@ -44,6 +42,16 @@ fn ctx() -> egui::Context {
     ctx
 }
 
+/// A context, the model, a mirror and the operations of its first update (the second egui
+/// frame: the first lays out).
+fn start(m: Model) -> (egui::Context, Model, Mirror, Vec<DomOp>) {
+    let (ctx, mut m) = (ctx(), m);
+    let mut mirror = Mirror::new("a11y-");
+    frame(&ctx, &mut m, vec![]);
+    let ops = mirror.update(&frame(&ctx, &mut m, vec![]));
+    (ctx, m, mirror, ops)
+}
+
 /// The node whose element was created with `tag` and has this text or `aria-label`.
 fn find(mirror: &Mirror, ops: &[DomOp], tag: Tag, name: &str) -> NodeId {
     ops.iter()
@@ -66,10 +74,7 @@ fn attr<'a>(mirror: &'a Mirror, id: NodeId, name: &str) -> Option<&'a str> {
 
 #[test]
 fn a_small_ui_becomes_native_elements_with_names_values_and_ranges() {
-    let (ctx, mut m) = (ctx(), Model { value: 30.0, ..Default::default() });
-    let mut mirror = Mirror::new("a11y-");
-    frame(&ctx, &mut m, vec![]);
-    let ops = mirror.update(&frame(&ctx, &mut m, vec![]));
+    let (_ctx, _m, mirror, ops) = start(Model { value: 30.0, ..Default::default() });
 
     let label = find(&mirror, &ops, Tag::Span, "STATE: steady");
     assert!(mirror.element(label).is_some());
@@ -103,10 +108,7 @@ fn a_small_ui_becomes_native_elements_with_names_values_and_ranges() {
 
 #[test]
 fn an_unchanged_frame_changes_nothing_and_a_change_changes_only_it() {
-    let (ctx, mut m) = (ctx(), Model::default());
-    let mut mirror = Mirror::new("a11y-");
-    frame(&ctx, &mut m, vec![]);
-    let first = mirror.update(&frame(&ctx, &mut m, vec![]));
+    let (ctx, mut m, mut mirror, first) = start(Model::default());
     assert!(!first.is_empty());
     assert_eq!(mirror.update(&frame(&ctx, &mut m, vec![])), vec![], "a still UI is quiet");
 
@@ -131,10 +133,7 @@ fn an_unchanged_frame_changes_nothing_and_a_change_changes_only_it() {
 
 #[test]
 fn egui_focus_is_reported_and_follows_tab() {
-    let (ctx, mut m) = (ctx(), Model::default());
-    let mut mirror = Mirror::new("a11y-");
-    frame(&ctx, &mut m, vec![]);
-    mirror.update(&frame(&ctx, &mut m, vec![]));
+    let (ctx, mut m, mut mirror, _) = start(Model::default());
     let tab = egui::Event::Key {
         key: egui::Key::Tab,
         physical_key: None,
@@ -154,10 +153,7 @@ fn egui_focus_is_reported_and_follows_tab() {
 
 #[test]
 fn dom_events_become_action_requests_and_bad_input_is_dropped() {
-    let (ctx, mut m) = (ctx(), Model::default());
-    let mut mirror = Mirror::new("a11y-");
-    frame(&ctx, &mut m, vec![]);
-    let ops = mirror.update(&frame(&ctx, &mut m, vec![]));
+    let (_ctx, _m, mirror, ops) = start(Model::default());
     let slider = find(&mirror, &ops, Tag::Input, "Inclination");
     let button = find(&mirror, &ops, Tag::Button, "Pause");
     let label = find(&mirror, &ops, Tag::Span, "STATE: steady");
@@ -202,30 +198,6 @@ fn malformed_trees_do_not_panic() {
     assert!(fresh.is_empty());
 }
 
-/// A host that records what it was asked to do and hands out queued DOM events.
-#[derive(Clone, Default)]
-struct Recorder {
-    ops: Arc<Mutex<Vec<DomOp>>>,
-    events: Arc<Mutex<Vec<(String, DomEvent)>>>,
-    said: Arc<Mutex<Vec<String>>>,
-}
-
-impl Host for Recorder {
-    fn setup(&mut self, _ctx: &egui::Context) {}
-    fn apply(&mut self, _mirror: &Mirror, ops: &[DomOp]) {
-        self.ops.lock().expect("lock").extend_from_slice(ops);
-    }
-    fn take_events(&mut self) -> Vec<(String, DomEvent)> {
-        std::mem::take(&mut *self.events.lock().expect("lock"))
-    }
-    fn has_focus(&self) -> bool {
-        false
-    }
-    fn announce(&mut self, text: &str) {
-        self.said.lock().expect("lock").push(text.to_owned());
-    }
-}
-
 #[test]
 fn the_plugin_drives_widgets_from_dom_events() {
     let ctx = egui::Context::default();
@@ -239,7 +211,7 @@ fn the_plugin_drives_widgets_from_dom_events() {
     };
     run(&mut m);
     run(&mut m);
-    let ops = rec.ops.lock().expect("lock").clone();
+    let ops = rec.ops();
     let mirror_of = |tag, name: &str| {
         let p = ctx.plugin::<DomA11yPlugin>();
         let guard = p.lock();
@@ -257,13 +229,15 @@ fn the_plugin_drives_widgets_from_dom_events() {
             .map(|id| format!("a11y-{}", id.0))
             .expect("a text field"),
     );
-    rec.events.lock().expect("lock").extend([
-        (button, DomEvent::Click),
-        (slider, DomEvent::Input("72".into())),
-        (text, DomEvent::Input("hello".into())),
-        ("a11y-12345".into(), DomEvent::Click),
-        ("not-ours".into(), DomEvent::Click),
-    ]);
+    for (id, event) in [
+        (button.as_str(), DomEvent::Click),
+        (slider.as_str(), DomEvent::Input("72".into())),
+        (text.as_str(), DomEvent::Input("hello".into())),
+        ("a11y-12345", DomEvent::Click),
+        ("not-ours", DomEvent::Click),
+    ] {
+        rec.push_event(id, event);
+    }
     run(&mut m);
     run(&mut m);
     assert_eq!(m.clicks, 1, "the click pressed the button");
@@ -271,6 +245,6 @@ fn the_plugin_drives_widgets_from_dom_events() {
     assert_eq!(m.text, "hello", "the input set the text");
 
     DomA11yPlugin::announce(&ctx, "State now: whirl");
-    assert_eq!(*rec.said.lock().expect("lock"), vec!["State now: whirl".to_owned()]);
+    assert_eq!(rec.said(), vec!["State now: whirl".to_owned()]);
     DomA11yPlugin::announce(&egui::Context::default(), "nobody hears this");
 }
