@@ -93,7 +93,7 @@ section "install missing dependencies"        bash "$ROOT/scripts/install-deps.s
 use_node20_if_installed   # install-deps may just have added Node.js 20 (a child process)
 section "cargo fmt --check"                    cargo fmt --all --check
 section "clippy (host, all targets)"           cargo clippy --workspace --all-targets -- -D warnings
-section "clippy (app, map worker, wasm bench; wasm32)" cargo clippy -p downhole-app -p downhole-map -p downhole-wasm-bench --target wasm32-unknown-unknown -- -D warnings
+section "clippy (app, map worker, wasm bench, DOM mirror; wasm32)" cargo clippy -p downhole-app -p downhole-map -p downhole-wasm-bench -p egui-dom-a11y --target wasm32-unknown-unknown -- -D warnings
 section "cargo test (workspace)"               cargo test --workspace
 section "cargo doc (warnings are errors)"       env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
 section "no_std build (x86_64-unknown-none)"   cargo build -p downhole-model -p downhole-map --lib --no-default-features --features downhole-model/libm,downhole-model/bdf --target x86_64-unknown-none
