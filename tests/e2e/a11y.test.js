@@ -201,6 +201,23 @@ test('prefers-contrast: more gives the high-contrast look (black panels)', { tim
   assert.ok(share > 0.3, `only ${(100 * share).toFixed(1)} % of the screen is black`);
 });
 
+test('after a panic the stopped app leaves the accessibility tree; the message is there', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const own = [];
+  const o = await h.openPage(session.browser.context, session.srv.url + '?test_hooks=1', 'a11y-panic', own, consoleLog);
+  await h.waitForRunningApp(o);
+  assert.ok(await o.page.evaluate(() => !!document.querySelector('[data-egui-dom-a11y] button')), 'mirrored first');
+  await o.page.evaluate(() => window.downhole.test_panic());
+  await o.page.waitForFunction(() => {
+    const e = document.getElementById('error_message');
+    return e && getComputedStyle(e).display !== 'none';
+  }, null, { polling: 250, timeout: 60_000 });
+  await o.page.waitForFunction(() => !document.querySelector('[data-egui-dom-a11y]'), null, { polling: 250, timeout: 10_000 });
+  const nodes = (await h.axTree(o.page)).filter((n) => !n.ignored);
+  assert.ok(!nodes.some((n) => role(n) === 'slider'), 'no slider of the stopped app is left');
+  assert.ok(nodes.some((n) => role(n) === 'button' && name(n) === 'Reload'), 'the Reload button is there');
+  await o.page.close();
+});
+
 test('no page errors', () => {
   assert.deepEqual(problems.filter((p) => /page error|panic|crash/i.test(p)), []);
 });

@@ -49,6 +49,7 @@ type Events = Rc<RefCell<Vec<(String, DomEvent)>>>;
 struct Dom {
     document: Document,
     canvas: HtmlElement,
+    style: HtmlElement,
     root: HtmlElement,
     live: HtmlElement,
     elements: HashMap<NodeId, Element>,
@@ -137,6 +138,7 @@ impl Dom {
         Some(Self {
             document,
             canvas,
+            style,
             root,
             live,
             elements: HashMap::new(),
@@ -258,6 +260,18 @@ impl Dom {
                 }
             }
         }
+    }
+}
+
+/// Take the mirror out of the page (e.g. when the app has stopped and its canvas is replaced
+/// by a message): its elements, the live region and the canvas's attributes go; later
+/// operations do nothing.
+pub fn unmount() {
+    if let Some(dom) = DOM.with(|d| d.borrow_mut().take()) {
+        for el in [&dom.style, &dom.root, &dom.live] {
+            el.remove();
+        }
+        let _ = dom.canvas.remove_attribute("aria-activedescendant");
     }
 }
 

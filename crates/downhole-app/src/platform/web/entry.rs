@@ -138,6 +138,8 @@ fn watch_for_panic(runner: eframe::WebRunner) {
             shown = true;
             let msg = runner.panic_summary().map(|s| s.message()).unwrap_or_default();
             hide(CANVAS_ID);
+            // The stopped app's widgets must not stay in the accessibility tree.
+            egui_dom_a11y::web::unmount();
             show_error(&format!(
                 "Downhole stopped because of an internal error (panic): {msg}. Reload the \
                  page to start again (your parameters are in the address bar)."
