@@ -39,11 +39,18 @@
 //!   and `RawInput::focused` kept true while a mirrored element has the focus. This crate is
 //!   a smaller design of its own: it diffs whole snapshots instead of using
 //!   `accesskit_consumer`, and keeps the keyboard on the canvas.
-//! - Flutter's web engine (its `flt-semantics` host over the canvas: one positioned,
-//!   transparent element per semantics node, native inputs for sliders and text fields).
-//! - AccessKit's own notes on platform adapters and the `aria-activedescendant` pattern of the
-//!   Ply engine's web plugin (the canvas keeps the keyboard focus and names the focused
-//!   element), also used by Qt for WebAssembly's shadowing HTML elements.
+//! - Flutter's web engine (the comment of its view's DOM structure: a `flt-semantics` host
+//!   beside the scene, one element per semantics node, placed over what it stands for).
+//! - The `aria-activedescendant` pattern of the Ply engine's web plugin (the canvas keeps the
+//!   keyboard focus, `role="application"`, and names the focused hidden element), and Qt for
+//!   WebAssembly's accessibility backend (a "shadowing" HTML element per UI element); both
+//!   read only in excerpts.
+//!
+//! Measured in headless Chromium 156 (`Accessibility.getFullAXTree`): the canvas's
+//! `aria-activedescendant` resolves to the mirrored element although it is a sibling of the
+//! canvas, not a descendant; a range input focused by assistive technology moves its slider
+//! with the arrow keys, and Tab then moves the DOM focus to the next mirrored control, with
+//! egui's focus following.
 
 pub mod element;
 pub mod mirror;
