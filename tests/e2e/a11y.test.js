@@ -110,6 +110,19 @@ test('the state label, its explanation and the view summaries are text in the tr
   assert.ok(s.lateral_state.length > 0);
 });
 
+test('the notices of a bad URL are text in the tree, with their Dismiss button', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const o = await h.openPage(session.browser.context, session.srv.url + '?rpm=abc&bogus=1', 'a11y-notices', problems, consoleLog);
+  await h.waitForRunningApp(o);
+  const s = await h.status(o.page);
+  assert.ok(s.notices.length > 0, 'the URL gives notices');
+  const nodes = await waitForAx(o.page, (ns) => (ns.some((n) => name(n) === 'Notice:') ? ns : null), 'the notice banner');
+  for (const notice of s.notices) {
+    assert.ok(nodes.some((n) => name(n) === notice), `notice not in the tree: ${notice}`);
+  }
+  assert.ok(nodes.some((n) => role(n) === 'button' && name(n) === 'Dismiss'), 'no Dismiss button');
+  await o.page.close();
+});
+
 test('a slider set through its mirrored <input> changes the app', { timeout: TEST_TIMEOUT_MS }, async () => {
   const page = await app();
   const found = await page.evaluate(() => {

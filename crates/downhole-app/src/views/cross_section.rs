@@ -254,3 +254,30 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
         text,
     );
 }
+
+#[cfg(test)]
+mod motion_tests {
+    use super::*;
+    use downhole_model::Params;
+
+    /// How many shapes the cross-section paints after 2 s of the default run.
+    fn shapes(reduced_motion: bool) -> usize {
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.advance_steps(20_000);
+        let ctx = egui::Context::default();
+        crate::views::set_reduced_motion(&ctx, reduced_motion);
+        let out = ctx.run_ui(egui::RawInput::default(), |ui| {
+            cross_section(ui, &lab, &CrossOptions::default(), vec2(400.0, 400.0));
+        });
+        let n = out.shapes.len();
+        out.drop_without_applying_deltas();
+        n
+    }
+
+    #[test]
+    fn less_motion_paints_no_trail() {
+        let (plain, still) = (shapes(false), shapes(true));
+        // A second of trail at 1 ms samples is hundreds of segments.
+        assert!(still + 100 < plain, "{still} shapes with less motion, {plain} without");
+    }
+}
