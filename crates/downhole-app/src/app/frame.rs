@@ -56,6 +56,12 @@ impl eframe::App for DownholeApp {
             self.stats.ui_ms += a * ((now_s() - t_ui) * 1e3 - self.stats.ui_ms);
         }
         self.publish_status();
+        // The downhole states are announced only where the screen shows them: not in the
+        // driller's view before "Reveal downhole" (a quiz's answer would be read out).
+        if self.settings.view == ViewMode::Lab || self.settings.revealed {
+            let (lat, tor) = (self.lab.lateral_state(), self.lab.torsional_state());
+            platform::a11y::announce_states(&ctx, self.lab.time(), lat.as_str(), tor.as_str());
+        }
         let q = self.page_query();
         if q != self.last_query {
             platform::replace_url_query(&q);

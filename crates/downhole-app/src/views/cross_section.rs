@@ -13,6 +13,7 @@ use egui::{Align2, Color32, FontId, Sense, Shape, Stroke, Ui, Vec2, pos2, vec2};
 use crate::colors;
 use crate::lab::{Lab, WEAR_SECTORS};
 use crate::views::shapes::{arc, arc_arrow, arrow};
+use crate::views::{reduced_motion, summary};
 
 /// Options of the cross-section.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,6 +48,7 @@ pub fn fan_percentiles(lab: &Lab) -> Option<(f64, f64)> {
 /// Draw the cross-section in a square of side `size`.
 pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     let (resp, p) = ui.allocate_painter(size, Sense::hover());
+    summary::describe(ui, resp.id, || summary::cross_section_summary(lab));
     let rect = resp.rect;
     let dark = ui.visuals().dark_mode;
     let text = ui.visuals().text_color();
@@ -123,10 +125,11 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
         );
     }
 
-    // Fading trail of the centre.
+    // Fading trail of the centre (none when the user asked for less motion).
     let latest = lab.latest();
+    let trail_s = if reduced_motion(ui.ctx()) { 0.0 } else { opts.trail_s };
     let trail: Vec<_> =
-        lab.trace().iter().rev().take_while(|r| latest.t - r.s.t <= opts.trail_s).collect();
+        lab.trace().iter().rev().take_while(|r| latest.t - r.s.t <= trail_s).collect();
     let n = trail.len();
     for (i, w) in trail.windows(2).enumerate().step_by(2) {
         let a = 1.0 - i as f32 / n.max(1) as f32;
@@ -250,4 +253,31 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
         FontId::proportional(18.0),
         text,
     );
+}
+
+#[cfg(test)]
+mod motion_tests {
+    use super::*;
+    use downhole_model::Params;
+
+    /// How many shapes the cross-section paints after 2 s of the default run.
+    fn shapes(reduced_motion: bool) -> usize {
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.advance_steps(20_000);
+        let ctx = egui::Context::default();
+        crate::views::set_reduced_motion(&ctx, reduced_motion);
+        let out = ctx.run_ui(egui::RawInput::default(), |ui| {
+            cross_section(ui, &lab, &CrossOptions::default(), vec2(400.0, 400.0));
+        });
+        let n = out.shapes.len();
+        out.drop_without_applying_deltas();
+        n
+    }
+
+    #[test]
+    fn less_motion_paints_no_trail() {
+        let (plain, still) = (shapes(false), shapes(true));
+        // A second of trail at 1 ms samples is hundreds of segments.
+        assert!(still + 100 < plain, "{still} shapes with less motion, {plain} without");
+    }
 }
