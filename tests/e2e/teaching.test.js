@@ -37,15 +37,22 @@ async function lessonUntil(page, pred, untilT) {
  * wait up to `budget_s` of simulated time for the step. Returns the final lesson status. */
 async function takeLesson(page, id, moves, budgetS) {
   assert.equal(await call(page, 'lesson_start', id), null);
-  await h.waitForStatus(page, async () => (await json(page, 'lesson_status'))?.id === id, `lesson ${id} started`);
+  await until(page, async () => {
+    const l = await json(page, 'lesson_status');
+    return l?.id === id && !l.prediction_given && l.step === 0;
+  }, `lesson ${id} started`);
   assert.equal(await call(page, 'lesson_answer', 0), null);
   let l;
   for (const [k, move] of moves.entries()) {
     for (const [name, value] of move) assert.equal(await call(page, 'set', name, value), null);
     const t0 = (await h.status(page)).t;
-    ({ lesson: l } = await lessonUntil(page, (x) => x.waiting || x.goal_met || x.step > k, t0 + budgetS));
-    if (l.waiting) assert.equal(await call(page, 'lesson_next'), null);
-    if (!(l.waiting || l.goal_met || l.step > k)) break;
+    const met = (x) => x.goal_met || x.step > k || (x.waiting && x.step === k);
+    ({ lesson: l } = await lessonUntil(page, met, t0 + budgetS));
+    if (!met(l)) break;
+    if (l.waiting) {
+      assert.equal(await call(page, 'lesson_next'), null);
+      await until(page, async () => !(await json(page, 'lesson_status')).waiting, `lesson ${id} past step ${k + 1}`);
+    }
   }
   return json(page, 'lesson_status');
 }
