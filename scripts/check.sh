@@ -86,6 +86,10 @@ fuzz() {
 e2e() {
   [ -f "$ROOT/dist/index.html" ] || { echo "dist/index.html missing: trunk build did not produce the bundle" >&2; return 1; }
   node --test --test-concurrency=1 "$ROOT"/tests/e2e/*.test.js
+  # The same bundle under a course server's sub-path: the app and offline tests again there
+  # (the embedding test serves it under a sub-path already).
+  DOWNHOLE_E2E_BASE=/course/y1/downhole/ node --test --test-concurrency=1 \
+    "$ROOT"/tests/e2e/app.test.js "$ROOT"/tests/e2e/offline.test.js
 }
 
 disk_report

@@ -1,7 +1,12 @@
 // Downhole service worker: offline after the first visit.
 // The cache name is stamped at every `trunk build` by web/stamp-sw.sh (post_build hook), so
-// a new build gets a new cache and the old one is deleted on activation.
-const CACHE = 'downhole-__BUILD_STAMP__';
+// a new build gets a new cache and the old one is deleted on activation. The name ends with
+// the worker's scope: two copies of the app under different paths of one server (say
+// /course/y1/downhole/ and /course/y2/downhole/) keep their own caches and delete only their
+// own old ones.
+const SCOPE = self.registration.scope;
+const CACHE = 'downhole-__BUILD_STAMP__ ' + SCOPE;
+const ours = (k) => k.startsWith('downhole-') && (k.endsWith(' ' + SCOPE) || !k.includes(' '));
 const ASSETS = [__ASSETS__];
 
 self.addEventListener('install', (event) => {
@@ -13,7 +18,7 @@ self.addEventListener('install', (event) => {
 self.addEventListener('activate', (event) => {
   event.waitUntil(
     caches.keys()
-      .then((keys) => Promise.all(keys.filter((k) => k.startsWith('downhole-') && k !== CACHE)
+      .then((keys) => Promise.all(keys.filter((k) => ours(k) && k !== CACHE)
         .map((k) => caches.delete(k))))
       .then(() => self.clients.claim())
   );

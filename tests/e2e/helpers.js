@@ -37,8 +37,20 @@ const MIME = {
   '.ttf': 'font/ttf',
 };
 
-/** Serve DIST on 127.0.0.1 at a free port. Resolves to { server, url, requests, notFound }. */
-async function startServer() {
+/** The path the bundle is served under: `/`, or a course server's sub-path such as
+ * `/course/y1/downhole/` (set DOWNHOLE_E2E_BASE; the suite runs the app and offline tests
+ * there too). */
+const BASE = normaliseBase(process.env.DOWNHOLE_E2E_BASE || '/');
+
+function normaliseBase(b) {
+  const withSlashes = `/${b}/`.replace(/\/+/g, '/');
+  return withSlashes;
+}
+
+/** Serve DIST on 127.0.0.1 at a free port, under `base` (default BASE); any path outside it
+ * is a 404. Resolves to { server, url (ends with the base), requests, notFound }. */
+async function startServer({ base = BASE } = {}) {
+  base = normaliseBase(base);
   if (!fs.existsSync(path.join(DIST, 'index.html'))) {
     throw new Error(`${DIST}/index.html not found: build the web bundle first (trunk build --release)`);
   }
@@ -47,7 +59,12 @@ async function startServer() {
   const server = http.createServer(async (req, res) => {
     const urlPath = decodeURIComponent(new URL(req.url, 'http://x').pathname);
     requests.push(urlPath);
-    let file = path.normalize(path.join(DIST, urlPath));
+    if (!urlPath.startsWith(base)) {
+      notFound.push(urlPath);
+      res.writeHead(404, { 'Content-Type': 'text/plain' }).end('not found (outside the app\'s path)');
+      return;
+    }
+    let file = path.normalize(path.join(DIST, urlPath.slice(base.length - 1)));
     if (!file.startsWith(DIST)) {
       res.writeHead(403).end('forbidden');
       return;
@@ -75,7 +92,7 @@ async function startServer() {
     server.listen(0, '127.0.0.1', resolve);
   });
   const { port } = server.address();
-  return { server, url: `http://127.0.0.1:${port}/`, requests, notFound };
+  return { server, url: `http://127.0.0.1:${port}${base}`, requests, notFound };
 }
 
 const CHROMIUM_ARGS = [
@@ -349,6 +366,7 @@ function axCounts(nodes) {
 }
 
 module.exports = {
+  BASE,
   axTree,
   axCounts,
   sharedSession,

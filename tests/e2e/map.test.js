@@ -79,7 +79,10 @@ test('the standard map runs on Web Workers and equals downhole sweep cell for ce
   // stopped); horizontal at the paper's default 60 rpm = stick-slip; at 150 rpm = sliding.
   const at = (alpha, rpm) => s.lateral[(rpm / 10) * s.columns + alpha / 5];
   assert.equal(at(0, 0), 'at rest', 'alpha 0, 0 rpm: nothing turns');
-  for (let rpm = 10; rpm <= 160; rpm += 10) assert.equal(at(0, rpm), 'pure rotation', `alpha 0, ${rpm} rpm`);
+  // At 10 rpm the top drive is still winding the string up against the stuck bit after 20 s
+  // (about 27 rad of twist to break the bit free at 1 rad/s): the collar has not turned yet.
+  assert.equal(at(0, 10), 'at rest', 'alpha 0, 10 rpm: the bit has not broken free in 20 s');
+  for (let rpm = 20; rpm <= 160; rpm += 10) assert.equal(at(0, rpm), 'pure rotation', `alpha 0, ${rpm} rpm`);
   assert.equal(at(90, 60), 'stick-slip');
   assert.equal(at(90, 150), 'sliding');
   // The same map as the CLI's, every cell.

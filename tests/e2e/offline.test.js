@@ -26,8 +26,13 @@ test('after the first visit the app starts and runs without the server', { timeo
     for (const n of names) {
       for (const req of await (await caches.open(n)).keys()) urls.push(new URL(req.url).pathname);
     }
-    return { active: !!reg.active, controlled: !!navigator.serviceWorker.controller, names, urls };
+    return { active: !!reg.active, controlled: !!navigator.serviceWorker.controller, names, urls, scope: reg.scope };
   });
+  // The worker's scope is the folder the app is served from (a sub-path with DOWNHOLE_E2E_BASE),
+  // and its cache is named for that scope only.
+  assert.equal(cached.scope, srv.url, 'the service worker is scoped to the app\'s folder');
+  assert.ok(cached.names.every((n) => n.endsWith(` ${srv.url}`)), `cache named for its scope: ${cached.names}`);
+  assert.ok(cached.urls.every((u) => u.startsWith(new URL(srv.url).pathname)), `every cached asset is under ${srv.url}`);
   t.diagnostic(`service worker caches ${JSON.stringify(cached.names)}: ${cached.urls.length} entries`);
   assert.ok(cached.active && cached.controlled, `service worker not in control: ${JSON.stringify(cached)}`);
   assert.equal(cached.names.length, 1, 'exactly one cache of this build');

@@ -1,7 +1,7 @@
 //! The URL query, read and written in this one place: the parameter set it asks for (plus
 //! the notices to show for anything that could not be used), the query that restores a
-//! parameter set, the `test_hooks` key and whether a query sets anything at all. Pure
-//! functions, tested natively.
+//! parameter set, the `test_hooks` key, the origins allowed to drive an embedded app
+//! (`embed=`) and whether a query sets anything at all. Pure functions, tested natively.
 
 use downhole_model::{PARAM_SPECS, Params, preset, spec};
 
@@ -23,8 +23,105 @@ pub struct Query {
 }
 
 /// Query keys that are not parameters: what the app opens (`preset`, `lesson`, `quiz`,
-/// `view`).
-pub const APP_KEYS: [&str; 4] = ["preset", "lesson", "quiz", "view"];
+/// `view`) and the page's embedding allow-list (`embed`, read by [`embed_origins`]).
+pub const APP_KEYS: [&str; 5] = ["preset", "lesson", "quiz", "view", "embed"];
+
+/// The origins allowed to drive the app through the embedding bridge: every `embed=` value,
+/// each a comma-separated list of origins such as `https://school.example` or
+/// `http://127.0.0.1:8000` (scheme `http` or `https`, a host, an optional port, no path).
+/// Origins are written as browsers report them (lower case, no default port). Returns the
+/// origins and one notice per value that is not an origin, naming the key, the value and
+/// the form allowed.
+pub fn embed_origins(query: &str) -> (Vec<String>, Vec<String>) {
+    let q = query.strip_prefix('?').unwrap_or(query);
+    let (mut origins, mut notices) = (Vec::new(), Vec::new());
+    for part in q.split('&') {
+        let (k, v) = part.split_once('=').unwrap_or((part, ""));
+        if percent_decode(k).trim() != "embed" {
+            continue;
+        }
+        for item in percent_decode(v).split(',').map(str::trim) {
+            match normalise_origin(item) {
+                Some(o) if !origins.contains(&o) => origins.push(o),
+                Some(_) => {}
+                None => notices.push(format!(
+                    "URL: embed '{}' is not an origin like https://host or http://host:port \
+                     (scheme http or https, no path); messages from it are ignored",
+                    clip(item)
+                )),
+            }
+        }
+    }
+    (origins, notices)
+}
+
+/// Query `q` with the `embed=` pairs of `current` (the page's query) appended as written, so
+/// that rewriting the address keeps the embedding allow-list.
+pub fn with_embed_of(q: &str, current: &str) -> String {
+    let embed =
+        current.strip_prefix('?').unwrap_or(current).split('&').filter(|p| {
+            p.split_once('=').is_some_and(|(k, _)| percent_decode(k).trim() == "embed")
+        });
+    let mut out = q.to_owned();
+    for part in embed {
+        if !out.is_empty() {
+            out.push('&');
+        }
+        out.push_str(part);
+    }
+    out
+}
+
+/// `scheme://host[:port]` in the form a browser's `MessageEvent.origin` has, or `None`.
+fn normalise_origin(s: &str) -> Option<String> {
+    let s = s.strip_suffix('/').unwrap_or(s);
+    let (scheme, rest) = s.split_once("://")?;
+    let scheme = scheme.to_ascii_lowercase();
+    let default_port = match scheme.as_str() {
+        "http" => "80",
+        "https" => "443",
+        _ => return None,
+    };
+    // An IPv6 host is bracketed (`[::1]:9000`); any other host has no ':'.
+    let (host, port) = match rest.find(']') {
+        Some(end) if rest.starts_with('[') => match &rest[end + 1..] {
+            "" => (&rest[..=end], None),
+            tail => (&rest[..=end], Some(tail.strip_prefix(':')?)),
+        },
+        _ => match rest.split_once(':') {
+            Some((h, p)) => (h, Some(p)),
+            None => (rest, None),
+        },
+    };
+    let host_ok = |h: &str| {
+        let inner = h.strip_prefix('[').and_then(|h| h.strip_suffix(']'));
+        match inner {
+            Some(v6) => !v6.is_empty() && v6.chars().all(|c| c.is_ascii_hexdigit() || c == ':'),
+            None => {
+                !h.is_empty()
+                    && h.chars().all(|c| c.is_ascii_alphanumeric() || c == '.' || c == '-')
+            }
+        }
+    };
+    if !host_ok(host) {
+        return None;
+    }
+    let host = host.to_ascii_lowercase();
+    match port {
+        None => Some(format!("{scheme}://{host}")),
+        Some(p) if !p.is_empty() && p.len() <= 5 && p.bytes().all(|b| b.is_ascii_digit()) => {
+            let n: u32 = p.parse().ok()?;
+            if n == 0 || n > 65_535 {
+                None
+            } else if p == default_port {
+                Some(format!("{scheme}://{host}"))
+            } else {
+                Some(format!("{scheme}://{host}:{n}"))
+            }
+        }
+        Some(_) => None,
+    }
+}
 
 /// Read a quiz seed: a whole number from 0 to `u64::MAX`. The error names the key, the
 /// value and what is allowed.
@@ -210,14 +307,64 @@ pub fn split_test_hooks(query: &str) -> (String, bool) {
     (rest.join("&"), on)
 }
 
-/// Whether a URL query sets anything (then it wins over saved settings).
+/// Whether a URL query sets anything (then it wins over saved settings). The embedding
+/// allow-list (`embed=`) sets nothing.
 pub fn has_params(query: &str) -> bool {
-    query.strip_prefix('?').unwrap_or(query).split('&').any(|p| !p.trim().is_empty())
+    query.strip_prefix('?').unwrap_or(query).split('&').any(|p| {
+        let key = p.split_once('=').map_or(p, |(k, _)| k).trim();
+        !key.is_empty() && key != "embed"
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The allow-list holds origins as browsers write them; anything else is named in a
+    /// notice and allowed nothing.
+    #[test]
+    fn embed_origins_are_normalised_and_bad_ones_named() {
+        let (o, n) = embed_origins(
+            "?rpm=80&embed=https://School.Example,http://127.0.0.1:8000/&embed=https%3A%2F%2Fa.b%3A443",
+        );
+        assert_eq!(o, ["https://school.example", "http://127.0.0.1:8000", "https://a.b"]);
+        assert!(n.is_empty(), "{n:?}");
+        assert_eq!(embed_origins("?embed=http://[::1]:9000").0, ["http://[::1]:9000"]);
+        for bad in [
+            "*",
+            "ftp://x",
+            "https://a.b/course",
+            "http://",
+            "https://a.b:0",
+            "https://a.b:99999",
+            "javascript:alert(1)",
+            "https://a b",
+        ] {
+            let (o, n) = embed_origins(&format!("embed={bad}"));
+            assert!(o.is_empty(), "{bad} allowed {o:?}");
+            assert_eq!(n.len(), 1, "{bad}: {n:?}");
+            assert!(n[0].contains("embed") && n[0].contains("origin"), "{}", n[0]);
+        }
+        assert!(embed_origins("?rpm=80").0.is_empty());
+    }
+
+    /// Rewriting the address keeps the allow-list and nothing else of the old query.
+    #[test]
+    fn the_address_keeps_embed() {
+        let old = "?rpm=60&embed=https%3A%2F%2Fa.b&alpha_deg=3";
+        assert_eq!(with_embed_of("rpm=80", old), "rpm=80&embed=https%3A%2F%2Fa.b");
+        assert_eq!(with_embed_of("", old), "embed=https%3A%2F%2Fa.b");
+        assert_eq!(with_embed_of("rpm=80", "?rpm=60"), "rpm=80");
+    }
+
+    /// `embed=` alone does not stop the saved settings from being restored, and the query
+    /// parser takes it as an app key, not an unknown parameter.
+    #[test]
+    fn embed_is_not_a_parameter() {
+        assert!(!has_params("?embed=https://a.b"));
+        assert!(has_params("?embed=https://a.b&rpm=80"));
+        assert!(parse_query("?embed=https://a.b").notices.is_empty());
+    }
 
     #[test]
     fn quiz_and_view_keys_are_read_and_a_bad_seed_is_named() {

@@ -13,9 +13,9 @@ use egui_dom_a11y::web::WebHost;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
-use crate::platform::web::{js_api, storage, workers};
+use crate::platform::web::{embed, js_api, storage, workers};
 use crate::state::shared::SharedHandle;
-use crate::state::url::{has_params, split_test_hooks};
+use crate::state::url::{embed_origins, has_params, split_test_hooks};
 
 /// Id of the canvas in `index.html`.
 pub const CANVAS_ID: &str = "the_canvas_id";
@@ -86,8 +86,10 @@ pub fn start(make_app: MakeApp) {
         let search = window.location().search().unwrap_or_default();
         let (mut query, test_hooks) = split_test_hooks(&search);
         let shared: SharedHandle = Default::default();
+        let (embedders, embed_notices) = embed_origins(&query);
+        shared.borrow_mut().startup_notices = embed_notices;
         if !has_params(&query) {
-            let mut notices = Vec::new();
+            let mut notices = std::mem::take(&mut shared.borrow_mut().startup_notices);
             if let Some((q, prefs)) = storage::restore_settings(&mut notices) {
                 query = q;
                 shared.borrow_mut().restore_prefs = Some(prefs);
@@ -113,6 +115,11 @@ pub fn start(make_app: MakeApp) {
                 hide("loading");
                 if let Err(e) = js_api::install(&shared, test_hooks) {
                     log::error!("could not install window.downhole: {e:?}");
+                }
+                if !embedders.is_empty()
+                    && let Err(e) = embed::install(&shared, test_hooks, embedders)
+                {
+                    log::error!("could not install the embedding bridge: {e:?}");
                 }
                 watch_for_panic(runner);
             }

@@ -4,6 +4,7 @@
 
 pub mod clock;
 mod download;
+pub mod embed;
 pub mod entry;
 pub mod js_api;
 mod page;

@@ -12,16 +12,19 @@ pub fn share_url(q: &str) -> String {
     format!("{base}?{q}")
 }
 
-/// Keep the page address in step with the parameters (`history.replaceState`).
+/// Keep the page address in step with the parameters (`history.replaceState`). The
+/// embedding allow-list (`embed=`) stays in the address, so a reload keeps the bridge.
 pub fn replace_url_query(q: &str) {
     if let Some(w) = web_sys::window()
         && let Ok(h) = w.history()
     {
         let path = w.location().pathname().unwrap_or_default();
+        let search = w.location().search().unwrap_or_default();
+        let query = crate::state::url::with_embed_of(q, &search);
         let _ = h.replace_state_with_url(
             &wasm_bindgen::JsValue::NULL,
             "",
-            Some(&format!("{path}?{q}")),
+            Some(&format!("{path}?{query}")),
         );
     }
 }
