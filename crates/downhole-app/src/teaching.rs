@@ -270,5 +270,6 @@ pub fn phase(p: MotionPhase) -> &'static str {
         MotionPhase::SlippingBack => "slipping back toward the low side",
         MotionPhase::Sliding => "slipping along the wall",
         MotionPhase::Impact => "hitting the wall",
+        MotionPhase::Resting => "lying still on the wall",
     }
 }

@@ -32,13 +32,13 @@ pub fn check_duration(duration: f64, dt: f64) -> CliResult<()> {
 /// Shares of the whole run spent in each motion phase, serialised as an object keyed by
 /// [`MotionPhase::as_str`].
 #[derive(Debug, Clone, Copy)]
-pub struct PhaseFractions(pub [f64; 5]);
+pub struct PhaseFractions(pub [f64; MotionPhase::COUNT]);
 
 impl PhaseFractions {
     /// Fractions from the summary's phase counts (all zero when nothing was counted).
-    pub fn from_counts(counts: &[u64; 5]) -> Self {
+    pub fn from_counts(counts: &[u64; MotionPhase::COUNT]) -> Self {
         let total: u64 = counts.iter().sum();
-        let mut f = [0.0; 5];
+        let mut f = [0.0; MotionPhase::COUNT];
         if total > 0 {
             for (fi, &c) in f.iter_mut().zip(counts) {
                 *fi = c as f64 / total as f64;

@@ -11,6 +11,7 @@ use crate::integrate::Integrator;
 use crate::math::round;
 use crate::metrics::{LateralState, Metrics, TorsionalState};
 use crate::params::Params;
+use crate::phase::MotionPhase;
 use crate::record::Recorder;
 use crate::simulation::Simulation;
 use crate::state::State;
@@ -41,7 +42,7 @@ pub struct RunSummary {
     pub duration_s: f64,
     /// How many steps of the whole run fell in each [`crate::MotionPhase`] (indexed by
     /// [`crate::MotionPhase::index`]); counted every metrics interval.
-    pub phase_counts: [u64; 5],
+    pub phase_counts: [u64; MotionPhase::COUNT],
     /// Largest penetration into the wall over the run (m).
     pub max_penetration: f64,
     /// Right-hand-side evaluations (4 per RK4 step).

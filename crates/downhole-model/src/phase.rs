@@ -7,7 +7,8 @@
 //! |---|---|
 //! | off the wall | F_n = 0 |
 //! | impact | contact regained after at least [`IMPACT_MIN_FLIGHT_S`] off the wall, for the first [`IMPACT_HOLD_S`] of contact, while F_n exceeds [`IMPACT_FORCE_RATIO`] × the quasi-static wall load (the normal-force spike) |
-//! | creeping | on the wall, \|v_slip\| < 5 mm/s: rolling without slip, toward the rolling side |
+//! | resting | on the wall, \|v_slip\| < 5 mm/s, \|φ̇\| < [`RESTING_MAX_SPIN`] and \|u\| < [`CREEP_MIN_SPEED`]: no slip because nothing moves (a stopped drive) |
+//! | creeping | on the wall, \|v_slip\| < 5 mm/s, otherwise: rolling without slip, toward the rolling side |
 //! | slipping back | on the wall, slipping, the centre moving back toward the low side (β·u < 0 with \|u\| ≥ [`SLIP_BACK_MIN_SPEED`], u the tangential centre speed) |
 //! | sliding | on the wall, slipping, not moving back |
 
@@ -23,6 +24,14 @@ pub const IMPACT_HOLD_S: f64 = 0.02;
 pub const IMPACT_FORCE_RATIO: f64 = 1.5;
 /// Tangential centre speed above which slipping counts as moving back (m/s).
 pub const SLIP_BACK_MIN_SPEED: f64 = 1e-3;
+/// Tangential centre speed below which a collar on the wall that does not slip and does not
+/// turn (|φ̇| < [`RESTING_MAX_SPIN`]) is resting, not creeping (m/s): 0.1 mm/s, 1 mm in
+/// 10 s. The creep of the horizontal preset's stick phase is 0.5–1 mm/s at φ̇ of
+/// 0.006–0.012 rad/s (docs/MODEL-NOTES.md, "Resting and creeping").
+pub const CREEP_MIN_SPEED: f64 = 1e-4;
+/// Spin below which a collar on the wall that does not slip or move is resting (rad/s):
+/// 0.01 rpm.
+pub const RESTING_MAX_SPIN: f64 = 1e-3;
 
 /// The instantaneous motion phase.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -37,12 +46,24 @@ pub enum MotionPhase {
     Sliding,
     /// Contact just regained with a normal-force spike.
     Impact,
+    /// On the wall, not slipping, not turning and not moving (|φ̇| below
+    /// [`RESTING_MAX_SPIN`], centre speed below [`CREEP_MIN_SPEED`]): no slip, no rolling.
+    Resting,
 }
 
 impl MotionPhase {
-    /// Every phase.
-    pub const ALL: [MotionPhase; 5] =
-        [Self::OffWall, Self::Creeping, Self::SlippingBack, Self::Sliding, Self::Impact];
+    /// How many phases there are.
+    pub const COUNT: usize = 6;
+
+    /// Every phase, in the order of [`MotionPhase::index`].
+    pub const ALL: [MotionPhase; Self::COUNT] = [
+        Self::OffWall,
+        Self::Creeping,
+        Self::SlippingBack,
+        Self::Sliding,
+        Self::Impact,
+        Self::Resting,
+    ];
 
     /// Label for display and output.
     pub const fn as_str(self) -> &'static str {
@@ -52,6 +73,7 @@ impl MotionPhase {
             Self::SlippingBack => "slipping back",
             Self::Sliding => "sliding",
             Self::Impact => "impact",
+            Self::Resting => "resting",
         }
     }
 
@@ -126,12 +148,18 @@ impl PhaseTracker {
                 self.in_impact = false;
             }
         }
-        if s.slip_velocity.abs() < ROLL_SLIP_THRESHOLD {
-            return MotionPhase::Creeping;
-        }
         // Tangential centre speed u = t·v with t = (−y, x)/r; β grows with u.
         let u =
             if s.r > 0.0 { (s.state.vy * s.state.x - s.state.vx * s.state.y) / s.r } else { 0.0 };
+        if s.slip_velocity.abs() < ROLL_SLIP_THRESHOLD {
+            // No slip: creeping while the centre rolls along the wall (however slowly: the
+            // creep of the stick phase is at about 0.01 rad/s), resting when it neither
+            // turns nor moves.
+            if s.state.phi_dot.abs() < RESTING_MAX_SPIN && u.abs() < CREEP_MIN_SPEED {
+                return MotionPhase::Resting;
+            }
+            return MotionPhase::Creeping;
+        }
         if s.beta * u < 0.0 && u.abs() >= SLIP_BACK_MIN_SPEED {
             MotionPhase::SlippingBack
         } else {

@@ -79,7 +79,7 @@ pub struct Recorder {
     tracker: PhaseTracker,
     window: MetricsWindow,
     phase: MotionPhase,
-    phase_counts: [u64; 5],
+    phase_counts: [u64; MotionPhase::COUNT],
     max_penetration: f64,
     wear: WallWear,
     /// Time of the last sample recorded (the wear's interval starts there).
@@ -94,7 +94,7 @@ impl Recorder {
             tracker: PhaseTracker::new(model.derived.gravity_load),
             window: window_for(model, window_capacity),
             phase: MotionPhase::OffWall,
-            phase_counts: [0; 5],
+            phase_counts: [0; MotionPhase::COUNT],
             max_penetration: f64::NEG_INFINITY,
             wear: WallWear::default(),
             last_t: None,
@@ -149,7 +149,7 @@ impl Recorder {
         self.tracker.reset();
         self.window.clear();
         self.phase = MotionPhase::OffWall;
-        self.phase_counts = [0; 5];
+        self.phase_counts = [0; MotionPhase::COUNT];
         self.max_penetration = f64::NEG_INFINITY;
         self.wear.clear();
         self.last_t = None;
@@ -171,7 +171,7 @@ impl Recorder {
     }
 
     /// Weighted count of recorded samples in each [`MotionPhase`] (by [`MotionPhase::index`]).
-    pub fn phase_counts(&self) -> [u64; 5] {
+    pub fn phase_counts(&self) -> [u64; MotionPhase::COUNT] {
         self.phase_counts
     }
 
