@@ -110,11 +110,17 @@ const CHROMIUM_ARGS = [
   '--disable-backgrounding-occluded-windows',
 ];
 
+/** Chromium's default flags as a user would run it headless here: no SwiftShader ANGLE
+ * choice, no throttling switches (issue 13: the map must not starve behind the live view). */
+const DEFAULT_ARGS = ['--no-sandbox', '--enable-unsafe-swiftshader'];
+
 /**
  * Launch headless Debian Chromium with a fresh user-data-dir, with `extraArgs` after the usual
- * flags (e.g. `--force-renderer-accessibility`). Resolves to { context, userDataDir }.
+ * flags (e.g. `--force-renderer-accessibility`). With `{ defaultFlags: true }` (or
+ * DOWNHOLE_E2E_FLAGS=default) the usual flags are DEFAULT_ARGS instead of CHROMIUM_ARGS.
+ * Resolves to { context, userDataDir }.
  */
-async function launchBrowser(extraArgs = []) {
+async function launchBrowser(extraArgs = [], { defaultFlags = process.env.DOWNHOLE_E2E_FLAGS === 'default' } = {}) {
   const { chromium } = require('playwright-core');
   if (!fs.existsSync(CHROMIUM)) {
     throw new Error(`${CHROMIUM} not found: install Debian's chromium (bash scripts/install-deps.sh)`);
@@ -123,7 +129,7 @@ async function launchBrowser(extraArgs = []) {
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: CHROMIUM,
     headless: true,
-    args: [...CHROMIUM_ARGS, ...extraArgs],
+    args: [...(defaultFlags ? DEFAULT_ARGS : CHROMIUM_ARGS), ...extraArgs],
     viewport: { width: 1280, height: 720 },
   });
   return { context, userDataDir };
@@ -367,6 +373,8 @@ function axCounts(nodes) {
 
 module.exports = {
   BASE,
+  CHROMIUM_ARGS,
+  DEFAULT_ARGS,
   axTree,
   axCounts,
   sharedSession,

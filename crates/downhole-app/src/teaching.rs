@@ -68,9 +68,9 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
                 )
             } else {
                 format!(
-                    "The collar lies still {place}: the bit is stuck, so the collar does not \
-                     turn, while the top drive winds the drill pipe up (watch the string torque \
-                     climb). It stays so until that torque beats the bit's static friction, \
+                    "The collar barely moves {place}: the bit is stuck, so the collar turns at \
+                     under 1 rpm and at most creeps slowly up the wall, while the top drive \
+                     winds the drill pipe up (watch the string torque climb). It stays so until that torque beats the bit's static friction, \
                      {} here. More rotary speed, or less WOB, frees it sooner.",
                     c.torque(c.static_bit_torque)
                 )

@@ -26,6 +26,9 @@ pub const PHYSICS_BUDGET_S: f64 = 0.008;
 impl eframe::App for DownholeApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         let t0 = now_s();
+        if self.fixed_steps.is_none() {
+            self.live_yield.frame_start(t0);
+        }
         let ctx = ui.ctx().clone();
         self.drain_commands(&ctx);
         let keys = shortcuts(ui);
@@ -67,8 +70,15 @@ impl eframe::App for DownholeApp {
             platform::replace_url_query(&q);
             self.last_query = q;
         }
-        if !self.lab.paused {
-            ctx.request_repaint();
+        // While a map computes on workers the frames are spaced out (app/yielding.rs).
+        let off_thread = self.map.is_running() && self.map.workers() > 0;
+        let wait = self.live_yield.next_wait(off_thread && self.fixed_steps.is_none());
+        if !self.lab.paused || self.map.is_running() {
+            if wait > 0.0 {
+                ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait));
+            } else {
+                ctx.request_repaint();
+            }
         }
     }
 }
@@ -120,10 +130,8 @@ impl DownholeApp {
     fn map_window(&mut self, ui: &Ui) {
         let live = *self.lab.params();
         self.map.advance(&live);
-        if self.map.is_running() {
-            ui.ctx().request_repaint();
-        }
-        let out = map_window::show(ui.ctx(), &self.map, &live);
+        let slowed = self.live_yield.active().then(|| self.live_yield.fps());
+        let out = map_window::show(ui.ctx(), &self.map, &live, slowed);
         self.map.grid_rect = out.grid_rect;
         self.apply(ui.ctx(), out.actions.into_iter().map(Action::Map));
     }
@@ -225,6 +233,7 @@ impl DownholeApp {
         status.failure = self.lab.failure().map(str::to_owned);
         status.view = self.settings.view.id();
         status.revealed = self.settings.view == ViewMode::Lab || self.settings.revealed;
+        status.yielding = self.live_yield.active();
         sh.map_status = self.map.status();
         sh.lesson_status = match &self.lesson {
             Some(run) => serde_json::to_string(&run.status()).unwrap_or_else(|_| "null".into()),

@@ -4,7 +4,8 @@
 //! [`readout`], [`advanced`]), the regime map window and the help window ([`help`]), and
 //! applies what they return ([`action`]) in one place. The app's state is the lab, the map
 //! panel and a few small groups ([`settings`]); the look is [`style`], the exports
-//! [`export`], the keyboard shortcuts [`keyboard`].
+//! [`export`], the keyboard shortcuts [`keyboard`], the frame spacing that leaves the CPU to
+//! a regime map's workers [`yielding`].
 
 pub mod action;
 pub mod advanced;
@@ -23,6 +24,7 @@ pub mod screen;
 pub mod settings;
 pub mod style;
 pub mod top_bar;
+pub mod yielding;
 
 use downhole_model::PRESETS;
 
@@ -82,6 +84,8 @@ pub struct DownholeApp {
     shared: SharedHandle,
     theme: style::Theme,
     last_frame: Option<f64>,
+    /// The live view's frame spacing while a map computes off the UI thread.
+    pub live_yield: yielding::LiveYield,
     last_query: String,
     /// What was last written to the saved settings (to write only on change).
     last_saved: Option<Saved>,
@@ -127,6 +131,7 @@ impl DownholeApp {
             shared,
             theme: style::Theme::default(),
             last_frame: None,
+            live_yield: yielding::LiveYield::default(),
             last_query: String::new(),
             last_saved: None,
         };

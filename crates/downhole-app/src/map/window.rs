@@ -34,8 +34,14 @@ pub struct MapWindowOutput {
     pub grid_rect: Option<Rect>,
 }
 
-/// Draw the map window when `panel` is open, around the `live` parameters.
-pub fn show(ctx: &egui::Context, panel: &MapPanel, live: &Params) -> MapWindowOutput {
+/// Draw the map window when `panel` is open, around the `live` parameters; `slowed_fps` is
+/// the live view's frame rate when it yields the CPU to the map (app/yielding.rs).
+pub fn show(
+    ctx: &egui::Context,
+    panel: &MapPanel,
+    live: &Params,
+    slowed_fps: Option<f64>,
+) -> MapWindowOutput {
     let mut out = MapWindowOutput::default();
     if !panel.open {
         return out;
@@ -46,7 +52,15 @@ pub fn show(ctx: &egui::Context, panel: &MapPanel, live: &Params) -> MapWindowOu
         .default_size([780.0, 520.0])
         .default_pos([120.0, 90.0])
         .resizable(true)
-        .show(ctx, |ui| contents(ui, panel, live, &mut out));
+        .show(ctx, |ui| {
+            if let Some(fps) = slowed_fps {
+                ui.label(format!(
+                    "The live view is slowed to {fps:.1} frames/s while the map computes, so \
+                     the map's workers get the processor."
+                ));
+            }
+            contents(ui, panel, live, &mut out)
+        });
     if !open {
         out.actions.push(MapAction::Close);
     }

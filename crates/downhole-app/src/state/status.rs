@@ -37,6 +37,8 @@ pub struct Status {
     pub view: &'static str,
     /// Whether the downhole views are on screen (always in the lab view).
     pub revealed: bool,
+    /// Whether the live view is yielding the CPU to a map computing on workers.
+    pub yielding: bool,
 }
 
 /// Escape a string for JSON.
@@ -71,7 +73,7 @@ impl Status {
             "{{\"t\":{},\"alpha_deg\":{},\"wob_kn\":{},\"rpm\":{},\"lateral_state\":{},\
              \"torsional_state\":{},\"motion_phase\":{},\"fps\":{},\"realtime_factor\":{},\
              \"paused\":{},\"notices\":[{}],\"physics_ms\":{},\"ui_ms\":{},\"failure\":{},\
-             \"frames\":{},\"view\":{},\"revealed\":{}}}",
+             \"frames\":{},\"view\":{},\"revealed\":{},\"yielding\":{}}}",
             json_num(self.t),
             json_num(self.params.alpha_deg),
             json_num(self.params.wob_kn),
@@ -88,7 +90,8 @@ impl Status {
             self.failure.as_deref().map(json_str).unwrap_or_else(|| "null".to_owned()),
             self.frames,
             json_str(if self.view.is_empty() { "lab" } else { self.view }),
-            self.revealed
+            self.revealed,
+            self.yielding
         )
     }
 }
@@ -172,7 +175,7 @@ mod tests {
         assert!(j.contains("\"notices\":[\"bad \\\"x\\\"\\n\"]"), "{j}");
         assert!(j.contains("\"fps\":null"));
         assert!(j.contains("\"paused\":false") && j.contains("\"frames\":7,"));
-        assert!(j.ends_with("\"view\":\"lab\",\"revealed\":false}"), "{j}");
+        assert!(j.ends_with("\"view\":\"lab\",\"revealed\":false,\"yielding\":false}"), "{j}");
         assert!(j.contains("\"failure\":null,"), "{j}");
         assert!(j.contains("\"physics_ms\":0,\"ui_ms\":0,"), "{j}");
         let f = Status { failure: Some("the \"state\"".into()), ..Status::default() };
