@@ -231,6 +231,45 @@ test('after a panic the stopped app leaves the accessibility tree; the message i
   await o.page.close();
 });
 
+test('a lesson is heard: its title, question and choices are in the tree, and a choice is a button', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const own = [];
+  const o = await h.openPage(session.browser.context, session.srv.url + '?lesson=low_side', 'a11y-lesson', own, consoleLog);
+  await h.waitForRunningApp(o);
+  const nodes = await waitForAx(o.page, (ns) => (ns.some((n) => name(n) === 'Lesson: Why the collar lies on the low side') ? ns : null), 'the lesson title');
+  assert.ok(nodes.some((n) => name(n).startsWith('The well will be turned from vertical to horizontal')), 'the prediction question is text');
+  const choice = nodes.find((n) => role(n) === 'button' && name(n) === 'Lying on the low side, rubbing the wall');
+  assert.ok(choice, `the choices are buttons: ${nodes.filter((n) => role(n) === 'button').map(name).join(', ')}`);
+  assert.ok(nodes.some((n) => role(n) === 'button' && name(n) === 'Close lesson'));
+  // Choosing through the mirrored button, as a screen reader would, answers the prediction.
+  await o.page.evaluate(() => {
+    const b = [...document.querySelectorAll('[data-egui-dom-a11y] button')].find((e) => e.textContent === 'Lying on the low side, rubbing the wall' || e.getAttribute('aria-label') === 'Lying on the low side, rubbing the wall');
+    b.click();
+  });
+  await o.page.waitForFunction(() => JSON.parse(window.downhole.lesson_status()).prediction_given, null, { polling: 250, timeout: 30_000 });
+  assert.equal(JSON.parse(await o.page.evaluate(() => window.downhole.lesson_status())).prediction, 1);
+  assert.deepEqual(own.filter((p) => /page error|panic|crash/i.test(p)), []);
+  await o.page.close();
+});
+
+test("the quiz's driller's view is heard without giving the answer away", { timeout: TEST_TIMEOUT_MS }, async () => {
+  const own = [];
+  const o = await h.openPage(session.browser.context, session.srv.url + '?quiz=12', 'a11y-quiz', own, consoleLog);
+  await h.waitForRunningApp(o);
+  assert.equal(await o.page.evaluate(() => window.downhole.speed(5)), null);
+  await o.page.waitForFunction(() => JSON.parse(window.downhole.quiz_status()).stage === 'answering', null, { polling: 250, timeout: 240_000 });
+  const nodes = await waitForAx(o.page, (ns) => (ns.some((n) => name(n) === 'stick-slip') ? ns : null), 'the dysfunction choices');
+  for (const d of ['no dysfunction', 'stick-slip', 'torsional oscillation', 'forward whirl', 'backward whirl', 'tumbling']) {
+    assert.ok(nodes.some((n) => name(n) === d && ['button', 'togglebutton', 'radio', 'option'].includes(role(n))), `the choice "${d}" is a control`);
+  }
+  assert.ok(nodes.some((n) => role(n) === 'image' && name(n).startsWith('Surface trends over the last ')), 'the trends are described');
+  const s = JSON.parse(await o.page.evaluate(() => window.downhole.status()));
+  // Nothing downhole is in the tree before the verdict: no state label, no view of the collar.
+  assert.ok(!nodes.some((n) => name(n).startsWith('STATE: ') || name(n).startsWith('Cross-section looking downhole')), 'no downhole view in the tree');
+  assert.ok(!nodes.some((n) => name(n).includes(s.lateral_state) && name(n).includes('state')), `the lateral state "${s.lateral_state}" is not given away`);
+  assert.deepEqual(own.filter((p) => /page error|panic|crash/i.test(p)), []);
+  await o.page.close();
+});
+
 test('no page errors', () => {
   assert.deepEqual(problems.filter((p) => /page error|panic|crash/i.test(p)), []);
 });

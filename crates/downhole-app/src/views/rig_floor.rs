@@ -9,6 +9,7 @@ use crate::colors;
 use crate::lab::{Lab, TRACE_S};
 use crate::units::Units;
 use crate::views::decimate::decimate;
+use crate::views::summary;
 
 /// The trend window of the driller's view (s): all that the trace keeps.
 pub const TREND_WINDOW_S: f64 = TRACE_S;
@@ -64,10 +65,13 @@ pub fn surface_trends(ui: &mut Ui, lab: &Lab, units: Units, size: Vec2) {
             .default_x_bounds(t0, t1)
     };
     let tq = units.torque();
-    plot("surface_torque_trend", tq.unit.to_owned(), false).show(ui, |pu| {
+    let torque_plot = plot("surface_torque_trend", tq.unit.to_owned(), false).show(ui, |pu| {
         pu.set_plot_bounds_x(t0..=t1);
         let pts = PlotPoints::from(series(&|s| tq.show(s.motor_torque)));
         pu.line(Line::new("top-drive torque", pts).color(colors::TOP_DRIVE).width(2.0));
+    });
+    summary::describe(ui, torque_plot.response.id, || {
+        summary::surface_trends_summary(lab, units, TREND_WINDOW_S)
     });
     let speed = units.rotary_speed();
     plot("surface_speed_trend", speed.unit.to_owned(), true)
