@@ -113,6 +113,27 @@ pub fn portrait_summary(lab: &Lab, proj: Projection, units: Units) -> String {
     )
 }
 
+/// The rig floor's surface trends over the last `window_s` (nothing downhole), e.g. "Surface
+/// trends over the last 30 s: top-drive torque 2.1–9.8 kN·m, top-drive speed 52–71 rpm, set
+/// point 60 rpm".
+pub fn surface_trends_summary(lab: &Lab, units: Units, window_s: f64) -> String {
+    let t1 = lab.latest().t;
+    let recent = || lab.trace().iter().filter(move |r| t1 - r.s.t <= window_s).map(|r| r.s);
+    let (speed, torque) = (units.rotary_speed(), units.torque());
+    let parts: Vec<String> = [
+        span("top-drive torque", range(recent().map(|s| s.motor_torque)), torque, 1),
+        span("top-drive speed", range(recent().map(|s| s.state.theta_dot)), speed, 0),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    let what = if parts.is_empty() { "no samples yet".to_owned() } else { parts.join(", ") };
+    format!(
+        "Surface trends over the last {window_s:.0} s: {what}, set point {:.0} rpm",
+        lab.params().rpm
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -138,25 +159,4 @@ mod tests {
         assert_eq!(range([f64::NAN, 2.0, -1.0].into_iter()), Some((-1.0, 2.0)));
         assert_eq!(range(std::iter::empty()), None);
     }
-}
-
-/// The rig floor's surface trends over the last `window_s` (nothing downhole), e.g. "Surface
-/// trends over the last 30 s: top-drive torque 2.1–9.8 kN·m, top-drive speed 52–71 rpm, set
-/// point 60 rpm".
-pub fn surface_trends_summary(lab: &Lab, units: Units, window_s: f64) -> String {
-    let t1 = lab.latest().t;
-    let recent = || lab.trace().iter().filter(move |r| t1 - r.s.t <= window_s).map(|r| r.s);
-    let (speed, torque) = (units.rotary_speed(), units.torque());
-    let parts: Vec<String> = [
-        span("top-drive torque", range(recent().map(|s| s.motor_torque)), torque, 1),
-        span("top-drive speed", range(recent().map(|s| s.state.theta_dot)), speed, 0),
-    ]
-    .into_iter()
-    .flatten()
-    .collect();
-    let what = if parts.is_empty() { "no samples yet".to_owned() } else { parts.join(", ") };
-    format!(
-        "Surface trends over the last {window_s:.0} s: {what}, set point {:.0} rpm",
-        lab.params().rpm
-    )
 }
