@@ -8,9 +8,9 @@ use egui::{RichText, Ui, vec2};
 
 use crate::app::action::Action;
 use crate::app::controls::{driller_controls, lesson};
+use crate::app::layout::narrow_column;
 use crate::app::quiz_panel::quiz_panel;
 use crate::app::screen::Screen;
-use crate::app::top_bar::narrow_top_bar;
 use crate::colors;
 use crate::views;
 
@@ -97,30 +97,24 @@ pub fn wide_driller(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
 
 /// The narrow driller's view: one scrolling column, the quiz or lesson first.
 pub fn narrow_driller(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
-    let mut actions = Vec::new();
     let d = s.settings;
-    egui::CentralPanel::default().show(ui, |ui| {
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            actions.extend(narrow_top_bar(ui, s));
+    narrow_column(ui, s, |ui, actions| {
+        if let Some((quiz, named)) = s.quiz {
+            actions.extend(quiz_panel(ui, quiz, named, s.lab, d.dark));
+        } else {
+            actions.extend(lesson(ui, s));
+        }
+        let w = ui.available_width();
+        views::surface_readings(ui, s.lab, d.units);
+        views::surface_trends(ui, s.lab, d.units, vec2(w, 300.0));
+        views::mud_pulse_readout(ui, s.lab, d.dark);
+        actions.extend(reveal_button(ui, s));
+        if d.revealed {
+            downhole(ui, s, w, w.min(420.0));
+        }
+        if s.quiz.is_none() {
             ui.separator();
-            if let Some((quiz, named)) = s.quiz {
-                actions.extend(quiz_panel(ui, quiz, named, s.lab, d.dark));
-            } else {
-                actions.extend(lesson(ui, s));
-            }
-            let w = ui.available_width();
-            views::surface_readings(ui, s.lab, d.units);
-            views::surface_trends(ui, s.lab, d.units, vec2(w, 300.0));
-            views::mud_pulse_readout(ui, s.lab, d.dark);
-            actions.extend(reveal_button(ui, s));
-            if d.revealed {
-                downhole(ui, s, w, w.min(420.0));
-            }
-            if s.quiz.is_none() {
-                ui.separator();
-                actions.extend(driller_controls(ui, s));
-            }
-        });
-    });
-    actions
+            actions.extend(driller_controls(ui, s));
+        }
+    })
 }

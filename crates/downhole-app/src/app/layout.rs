@@ -48,27 +48,39 @@ pub fn wide_layout(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     actions
 }
 
-/// The narrow layout: one scrolling column, the top bar first. Returns what was asked for.
-pub fn narrow_layout(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+/// A narrow screen's frame: one scrolling column, the folded top bar first, then `body`.
+/// Returns what the top bar and `body` asked for.
+pub fn narrow_column(
+    ui: &mut Ui,
+    s: &Screen<'_>,
+    body: impl FnOnce(&mut Ui, &mut Vec<Action>),
+) -> Vec<Action> {
     let mut actions = Vec::new();
-    let d = s.settings;
     egui::CentralPanel::default().show(ui, |ui| {
         egui::ScrollArea::vertical().show(ui, |ui| {
             actions.extend(narrow_top_bar(ui, s));
             ui.separator();
-            // The lesson first, then the cross-section: what a phone shows without scrolling.
-            actions.extend(crate::app::controls::lesson(ui, s));
-            let w = ui.available_width();
-            views::cross_section(ui, s.lab, &d.cross, vec2(w, w.min(420.0)));
-            actions.extend(controls(ui, s));
-            ui.separator();
-            actions.extend(portrait_header(ui, d.projection));
-            views::phase_portrait(ui, s.lab, d.projection, d.units, vec2(w, 260.0));
-            actions.extend(trace_header(ui, d.trace_window_s, d.trace_set));
-            views::torque_trace(ui, s.lab, d.units, d.trace_window_s, d.trace_set, vec2(w, 480.0));
+            body(ui, &mut actions);
         });
     });
     actions
+}
+
+/// The narrow layout: one scrolling column, the top bar first. Returns what was asked for.
+pub fn narrow_layout(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+    let d = s.settings;
+    narrow_column(ui, s, |ui, actions| {
+        // The lesson first, then the cross-section: what a phone shows without scrolling.
+        actions.extend(crate::app::controls::lesson(ui, s));
+        let w = ui.available_width();
+        views::cross_section(ui, s.lab, &d.cross, vec2(w, w.min(420.0)));
+        actions.extend(controls(ui, s));
+        ui.separator();
+        actions.extend(portrait_header(ui, d.projection));
+        views::phase_portrait(ui, s.lab, d.projection, d.units, vec2(w, 260.0));
+        actions.extend(trace_header(ui, d.trace_window_s, d.trace_set));
+        views::torque_trace(ui, s.lab, d.units, d.trace_window_s, d.trace_set, vec2(w, 480.0));
+    })
 }
 
 /// "Phase portrait" and the projection menu.
