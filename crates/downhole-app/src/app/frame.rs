@@ -26,9 +26,6 @@ pub const PHYSICS_BUDGET_S: f64 = 0.008;
 impl eframe::App for DownholeApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         let t0 = now_s();
-        if self.fixed_steps.is_none() {
-            self.live_yield.frame_start(t0);
-        }
         let ctx = ui.ctx().clone();
         self.drain_commands(&ctx);
         let keys = shortcuts(ui);

@@ -55,8 +55,8 @@ pub fn show(
         .show(ctx, |ui| {
             if let Some(fps) = slowed_fps {
                 ui.label(format!(
-                    "The live view is slowed to {fps:.1} frames/s while the map computes, so \
-                     the map's workers get the processor."
+                    "The live view draws {fps:.1} frames/s while the map computes, so the \
+                     map's workers get the processor (the simulation keeps running)."
                 ));
             }
             contents(ui, panel, live, &mut out)
