@@ -12,6 +12,7 @@ use crate::math::round;
 use crate::metrics::{LateralState, Metrics, TorsionalState};
 use crate::params::Params;
 use crate::record::Recorder;
+use crate::settle::{SettleDetector, Settled};
 use crate::simulation::Simulation;
 use crate::state::State;
 
@@ -37,8 +38,11 @@ pub struct RunSummary {
     pub torsional_state: TorsionalState,
     /// Output steps of size dt covered (duration / dt).
     pub steps: u64,
-    /// Simulated duration (s).
+    /// Simulated duration (s): the run's full length, or less when it settled.
     pub duration_s: f64,
+    /// When the run stopped early because its motion had settled ([`BatchRun::with_settle`]):
+    /// the time it stopped (s) and the settled window. `None` for a run to full length.
+    pub settled: Option<Settled>,
     /// How many steps of the whole run fell in each [`crate::MotionPhase`] (indexed by
     /// [`crate::MotionPhase::index`]); counted every metrics interval.
     pub phase_counts: [u64; 5],
@@ -76,6 +80,7 @@ pub struct BatchRun {
     half: u64,
     done: u64,
     started: bool,
+    settle: Option<SettleDetector>,
 }
 
 impl BatchRun {
@@ -121,7 +126,17 @@ impl BatchRun {
             .max((steps - half).div_ceil(MAX_WINDOW_SAMPLES));
         let window_len = ((steps - half) / metrics_every + 2) as usize;
         let recorder = Recorder::new(sim.model(), window_len);
-        Ok(Self { sim, recorder, every, metrics_every, steps, half, done: 0, started: false })
+        Ok(Self {
+            sim,
+            recorder,
+            every,
+            metrics_every,
+            steps,
+            half,
+            done: 0,
+            started: false,
+            settle: None,
+        })
     }
 
     /// A run that gives only its summary, no rows: one cell of a regime map or a sweep.
@@ -133,14 +148,37 @@ impl BatchRun {
         Self::new(params, duration_s, NO_ROWS, integrator)
     }
 
-    /// Share of the run done, 0 to 1.
-    pub fn progress(&self) -> f64 {
-        self.done as f64 / self.steps as f64
+    /// Stop the run early once its motion has settled (`on`), or always run to full length
+    /// (`off`, the default). The test is [`crate::SettleDetector`]'s, on every metrics
+    /// sample from t = 0. A settled run's summary has [`RunSummary::settled`] and the metrics
+    /// of the longer of two windows: the settled window, or the run's own second-half window
+    /// so far (when the run settles after more than a settled window past half its length:
+    /// then the summary holds whatever transient the full-length window would hold).
+    ///
+    /// Invariant: settling never changes the trajectory; up to the time it stops, a run with
+    /// it on gives the same samples and rows as the run with it off.
+    pub fn with_settle(mut self, on: bool) -> Self {
+        self.settle = on.then(|| {
+            let dt = self.sim.params().dt;
+            let interval = self.metrics_every as f64 * dt;
+            SettleDetector::new(self.sim.model(), interval, self.steps as f64 * dt)
+        });
+        self
     }
 
-    /// True when the whole duration has been integrated.
+    /// Share of the run done, 0 to 1 (1 once settled).
+    pub fn progress(&self) -> f64 {
+        if self.settled().is_some() { 1.0 } else { self.done as f64 / self.steps as f64 }
+    }
+
+    /// The settled state, once the run has settled.
+    pub fn settled(&self) -> Option<&Settled> {
+        self.settle.as_ref().and_then(SettleDetector::settled)
+    }
+
+    /// True when the whole duration has been integrated, or the run has settled.
     pub fn is_finished(&self) -> bool {
-        self.done >= self.steps
+        self.done >= self.steps || self.settled().is_some()
     }
 
     /// Integrate until the run ends or about `max_steps` more output steps of `dt` have been
@@ -157,7 +195,7 @@ impl BatchRun {
             on_row(&self.sim.sample());
         }
         let stop_at = self.done.saturating_add(max_steps.max(1));
-        while self.done < self.steps && self.done < stop_at {
+        while !self.is_finished() && self.done < stop_at {
             // Advance to the next step where something has to look at the state.
             let next_row = (self.done / self.every + 1) * self.every;
             let next_metric = (self.done / self.metrics_every + 1) * self.metrics_every;
@@ -171,6 +209,9 @@ impl BatchRun {
                 self.recorder
                     .record(&s, self.metrics_every, next >= self.half)
                     .map_err(|reason| RunError::Diverged { t: s.t, reason })?;
+                if let Some(settle) = &mut self.settle {
+                    settle.push(&s);
+                }
             }
             if next.is_multiple_of(self.every) {
                 on_row(&s);
@@ -179,14 +220,26 @@ impl BatchRun {
         if !self.is_finished() {
             return Ok(None);
         }
-        let metrics = self.recorder.metrics();
+        let settled = self.settled().copied();
+        let metrics = match &settled {
+            // The run's own window covers more than the settled one: it holds everything
+            // the full-length window would have seen so far.
+            Some(st)
+                if self.recorder.window().len() as f64 * self.metrics_every as f64 * dt
+                    <= st.window.duration_s =>
+            {
+                st.window.metrics
+            }
+            _ => self.recorder.metrics(),
+        };
         let stats = self.sim.stats();
         Ok(Some(RunSummary {
             metrics,
             lateral_state: metrics.lateral_state(),
             torsional_state: metrics.torsional_state(),
-            steps: self.steps,
-            duration_s: self.steps as f64 * dt,
+            steps: self.done,
+            duration_s: self.done as f64 * dt,
+            settled,
             phase_counts: self.recorder.phase_counts(),
             max_penetration: self.recorder.max_penetration(),
             rhs_evaluations: stats.rhs_evaluations,

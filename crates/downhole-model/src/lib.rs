@@ -74,6 +74,7 @@ mod phase;
 mod poly;
 mod presets;
 mod record;
+mod settle;
 mod simulation;
 mod state;
 mod steady_drilling;
@@ -113,6 +114,11 @@ pub use phase::{
 pub use poly::Complex;
 pub use presets::{PRESETS, Preset, preset};
 pub use record::{Recorder, WEAR_SECTORS, WallWear, health_check};
+pub use settle::{
+    CYCLE_ARM, CYCLE_TORQUE_TOL, FAN_TOL_DEG, FRACTION_TOL, MAX_CYCLE_S, ORBIT_TOL, PERIOD_TOL,
+    SPEED_TOL, STEADY_WINDOW_S, SettleDetector, SettleKind, Settled, TORQUE_FLOOR, TORQUE_TOL,
+    WHIRL_RATIO_TOL, WIND_UP_MARGIN, WindowStats, cycles_agree, windows_agree,
+};
 pub use simulation::Simulation;
 pub use state::{STATE_LEN, State};
 pub use steady_drilling::{
