@@ -73,7 +73,8 @@ fn every_state_on_screen() {
 fn map(name: &str, query: &str, axes: MapAxes) {
     let mut h = harness(query, 0);
     h.state_mut().map.open = true;
-    h.state_mut().map.spec = MapSpec { axes, resolution: Resolution::Standard, cell_s: 20.0 };
+    h.state_mut().map.spec =
+        MapSpec { axes, resolution: Resolution::Standard, cell_s: 20.0, settle: true };
     h.run_steps(2);
     let live = *h.state().lab.params();
     h.state_mut().map.start(&live);

@@ -114,6 +114,27 @@ pub struct RunArgs {
     /// Relative tolerance of the adaptive and BDF integrators, 1e-10 to 1e-2 (default 1e-6).
     #[arg(long, value_name = "R", allow_hyphen_values = true)]
     pub rtol: Option<String>,
+    /// Stop the run once its motion has settled (steady, a repeating limit cycle, or a bit
+    /// stuck until past the end); the summary then says when (`settled_at_s`) and its metrics
+    /// are those of the settled window. Off by default for `run`.
+    #[arg(long, value_enum, value_name = "ON|OFF", default_value_t = Settle::Off)]
+    pub settle: Settle,
+}
+
+/// Value of `--settle`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Settle {
+    /// Stop a run once its motion has settled.
+    On,
+    /// Always run to full length.
+    Off,
+}
+
+impl Settle {
+    /// True for [`Settle::On`].
+    pub fn is_on(self) -> bool {
+        self == Self::On
+    }
 }
 
 /// The value name of a sweep axis.
@@ -171,6 +192,11 @@ pub struct SweepArgs {
     /// Relative tolerance of the adaptive and BDF integrators, 1e-10 to 1e-2 (default 1e-6).
     #[arg(long, value_name = "R", allow_hyphen_values = true)]
     pub rtol: Option<String>,
+    /// Stop each cell once its motion has settled (the app's map does the same), or run every
+    /// cell to its full --duration. A settled cell's row has the time it stopped in
+    /// `settled_s` and the metrics of its settled window.
+    #[arg(long, value_enum, value_name = "ON|OFF", default_value_t = Settle::On)]
+    pub settle: Settle,
 }
 
 /// Value of `--start`.

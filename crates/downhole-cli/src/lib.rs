@@ -7,7 +7,7 @@
 //!
 //! - `downhole run [--alpha DEG] [--rpm RPM] [--wob KN] [--preset NAME] [--set name=value]...
 //!   [--scenario FILE] [--duration S] [--every N] [--integrator rk4|adaptive|bdf] [--rtol R]
-//!   --out FILE.csv [--summary]`: integrate one
+//!   [--settle on|off] --out FILE.csv [--summary]`: integrate one
 //!   scenario from the default initial state (default 30 s) and write the time series, one
 //!   row every `N` steps (default 10) from t = 0, with the header
 //!   `t,x,y,phi,theta,vx,vy,phi_dot,theta_dot,xi,normal_force,slip_velocity,string_torque,bit_torque,wall_torque,motor_torque`
@@ -17,7 +17,13 @@
 //!   clock of the integration, CSV writing excluded), `phase_fractions` (share of the run in
 //!   each instantaneous motion phase), `max_penetration` (m) and `params` (every parameter
 //!   by public name), plus `integrator` (`rk4`, `adaptive` or `bdf`), `rtol` (`null` for RK4),
-//!   `rhs_evaluations`, `accepted_steps` and `rejected_steps`.
+//!   `rhs_evaluations`, `accepted_steps` and `rejected_steps`, and `settled_at_s`.
+//! - `--settle on|off` (both commands; default `off` for `run`, `on` for `sweep`): stop a run
+//!   once its motion has settled ([`downhole_model::BatchRun::with_settle`]: two steady
+//!   windows or two bit cycles that agree, or a bit stuck until past the end). A settled
+//!   run reports the metrics of its settled window; `run` writes the rows up to the stop
+//!   and its summary has `settled_at_s` (`null` for a run to full length), `sweep` writes
+//!   the stop time in the last column, `settled_s` (empty for a cell run to full length).
 //! - `--integrator rk4|adaptive|bdf` (both commands; default `rk4` for `run`, `adaptive` for
 //!   `sweep`) and `--rtol R` (adaptive and bdf only, 1e-10 to 1e-2, default 1e-6): fixed-step
 //!   RK4 at `dt`, Dormand–Prince 5(4) with error control, or variable-order BDF with Newton
@@ -25,11 +31,11 @@
 //!   of both error-controlled ones gives the same row times t = k · every · dt.
 //! - `downhole sweep --x NAME=START:END:STEP --y NAME=START:END:STEP [--preset ..]
 //!   [--scenario ..] [--set ...] [--duration S] [--jobs N] [--integrator ..] [--rtol R]
-//!   [--shard K/N] --out map.csv [--png map.png]`: every cell of the
+//!   [--settle on|off] [--shard K/N] --out map.csv [--png map.png]`: every cell of the
 //!   grid (both ends inclusive) simulated in parallel (default 20 s per cell), one row per
 //!   cell, `--y` outer and `--x` inner. Columns: the two swept parameters, then
 //!   `contact_fraction, roll_fraction, fan_span_deg, fan_center_deg, whirl_revs,
-//!   bit_stick_fraction, ssi, lateral_state, torsional_state`. A diverged cell has empty
+//!   bit_stick_fraction, ssi, lateral_state, torsional_state, settled_s`. A diverged cell has empty
 //!   metrics and the state `diverged`; the sweep still exits 0 with a warning.
 //!   `--shard K/N` computes only the K-th of N contiguous blocks of those rows (same header;
 //!   `{ head -n 1 map.1.csv; for k in $(seq N); do tail -n +2 map.$k.csv; done; }` rebuilds

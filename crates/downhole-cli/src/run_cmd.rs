@@ -70,8 +70,11 @@ pub struct SummaryJson<'a> {
     pub torsional_state: &'static str,
     /// Steps integrated.
     pub steps: u64,
-    /// Simulated duration (s).
+    /// Simulated duration (s): `--duration`, or less when the run settled.
     pub duration_s: f64,
+    /// When the run stopped settled (`--settle on`), the time it stopped (s); `null` for a
+    /// run to full length.
+    pub settled_at_s: Option<f64>,
     /// Integration speed: steps over the wall-clock time of the run, CSV writing excluded.
     pub steps_per_second: f64,
     /// The integrator: `rk4`, `adaptive` or `bdf`.
@@ -110,6 +113,7 @@ impl<'a> SummaryJson<'a> {
             torsional_state: summary.torsional_state.as_str(),
             steps: summary.steps,
             duration_s: summary.duration_s,
+            settled_at_s: summary.settled.map(|st| st.t),
             steps_per_second: if secs > 0.0 { summary.steps as f64 / secs } else { 0.0 },
             integrator: integrator.name(),
             start: start.name(),
@@ -157,7 +161,8 @@ pub fn execute(args: &RunArgs) -> CliResult<()> {
         ));
     }
     let run = BatchRun::with_start(&params, args.duration, args.every, integrator, start_state)
-        .map_err(|e| CliError::Input(e.to_string()))?;
+        .map_err(|e| CliError::Input(e.to_string()))?
+        .with_settle(args.settle.is_on());
     check_dest(&args.out)?;
     let mut out = AtomicCsv::create(&args.out, &RUN_HEADER)?;
     let mut write_err: Option<CliError> = None;

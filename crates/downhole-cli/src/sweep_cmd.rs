@@ -1,6 +1,10 @@
 //! `downhole sweep`: simulate every cell of a two-parameter grid in parallel (rayon) and write
 //! one CSV row per cell.
 //!
+//! Each cell is [`downhole_map::cell_summary`], the app's map cell: with `--settle on` (the
+//! default) it stops once its motion has settled and its row says when (`settled_s`, empty
+//! for a cell run to full length).
+//!
 //! Rows are in a fixed order whatever the thread count: `--y` is the outer loop and `--x` the
 //! inner one (all x values for the first y, then for the next y, ...). A cell whose
 //! integration diverges gets empty metric fields and the state `diverged` in both state
@@ -72,7 +76,7 @@ pub fn cells(base: &Params, x: &Axis, y: &Axis, duration: f64) -> CliResult<Vec<
 pub fn header<'a>(x: &'a str, y: &'a str) -> Vec<&'a str> {
     let mut h = vec![x, y];
     h.extend(METRIC_COLUMNS);
-    h.extend(["lateral_state", "torsional_state"]);
+    h.extend(["lateral_state", "torsional_state", "settled_s"]);
     h
 }
 
@@ -84,11 +88,13 @@ pub fn row(cell: &Cell, result: &Result<RunSummary, RunError>) -> Vec<String> {
             r.extend(s.metrics.model_values().map(|v| v.to_string()));
             r.push(s.lateral_state.as_str().to_owned());
             r.push(s.torsional_state.as_str().to_owned());
+            r.push(s.settled.map(|st| st.t.to_string()).unwrap_or_default());
         }
         Err(_) => {
             r.extend(METRIC_COLUMNS.map(|_| String::new()));
             r.push(DIVERGED.to_owned());
             r.push(DIVERGED.to_owned());
+            r.push(String::new());
         }
     }
     r
@@ -170,12 +176,12 @@ pub fn execute(args: &SweepArgs) -> CliResult<()> {
         None => &all_cells[..],
     };
     let pb = progress(mine.len());
-    let duration = args.duration;
+    let (duration, settle) = (args.duration, args.settle.is_on());
     let results: Vec<Result<RunSummary, RunError>> = pool.install(|| {
         mine.par_iter()
             .map(|c| {
-                // A cell is a run without rows, as a regime-map cell.
-                let r = downhole_model::run_summary(&c.params, duration, integrator);
+                // A cell is a regime-map cell: the same set-up and settled rule as the app's.
+                let r = downhole_map::cell_summary(&c.params, duration, integrator, settle);
                 pb.inc(1);
                 r
             })

@@ -57,6 +57,11 @@ fn bad_options() {
     rejects(&["run", "--every", "0", "--out", "o.csv"], &["--every"]);
     rejects(&["run", "--every", "-3", "--out", "o.csv"], &["--every"]);
     rejects(&["run", "--bogus", "--out", "o.csv"], &["--bogus"]);
+    rejects(&["run", "--settle", "maybe", "--out", "o.csv"], &["--settle", "'maybe'", "on, off"]);
+    rejects(
+        &["sweep", "--map", "alpha_rpm", "--settle", "yes", "--out", "m.csv"],
+        &["--settle", "'yes'", "on, off"],
+    );
     rejects(&["frobnicate"], &["frobnicate"]);
     rejects(&["run", "--duration", "1"], &["--out"]);
     rejects(&["run", "--out", "no/such/dir/o.csv"], &["no/such/dir"]);

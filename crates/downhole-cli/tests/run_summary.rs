@@ -31,6 +31,7 @@ fn default_30s_summary() {
     assert_eq!(obj["lateral_state"], "stick-slip");
     assert_eq!(obj["torsional_state"], "bit stick-slip");
     assert_eq!(obj["steps"], 300_000);
+    assert!(obj["settled_at_s"].is_null(), "run does not settle by default");
     assert!(obj["steps_per_second"].as_f64().unwrap() > 0.0);
     let params = obj["params"].as_object().unwrap();
     assert_eq!(params.len(), 33);
@@ -42,4 +43,28 @@ fn default_30s_summary() {
     assert_eq!(keys, ["creeping", "impact", "off the wall", "sliding", "slipping back"]);
     let total: f64 = phases.values().map(|x| x.as_f64().unwrap()).sum();
     assert!((total - 1.0).abs() < 1e-9, "{total}");
+}
+
+/// `run --settle on` stops once settled: fewer rows and steps, `settled_at_s` set, the states
+/// of the full run (a still collar at 0 rpm).
+#[test]
+fn settled_run_stops_early_and_says_when() {
+    let dir = tempfile::tempdir().unwrap();
+    let summary = |settle: &str| {
+        let args = ["run", "--rpm", "0", "--integrator", "adaptive", "--duration", "30"];
+        let extra = ["--every", "1000", "--settle", settle, "--out", "r.csv", "--summary"];
+        let o = downhole(dir.path(), &[&args[..], &extra[..]].concat());
+        assert!(o.status.success(), "{}", stderr(&o));
+        let rows = std::fs::read_to_string(dir.path().join("r.csv")).unwrap().lines().count();
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        (v, rows)
+    };
+    let (off, off_rows) = summary("off");
+    let (on, on_rows) = summary("on");
+    let t = on["settled_at_s"].as_f64().expect("settled");
+    assert!(t < 10.0 && on["duration_s"].as_f64().unwrap() < 10.0, "{on}");
+    assert!(off["settled_at_s"].is_null() && off["duration_s"] == 30.0, "{off}");
+    assert!(on_rows < off_rows / 3, "{on_rows} rows, {off_rows} at full length");
+    assert_eq!(on["lateral_state"], off["lateral_state"]);
+    assert_eq!(on["torsional_state"], off["torsional_state"]);
 }

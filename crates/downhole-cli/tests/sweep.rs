@@ -5,7 +5,7 @@
 mod common;
 use common::{downhole, entries, read_csv, stderr};
 
-const HEADER: [&str; 9] = [
+const HEADER: [&str; 10] = [
     "contact_fraction",
     "roll_fraction",
     "fan_span_deg",
@@ -15,6 +15,7 @@ const HEADER: [&str; 9] = [
     "ssi",
     "lateral_state",
     "torsional_state",
+    "settled_s",
 ];
 
 #[test]
@@ -125,4 +126,34 @@ fn the_apps_map_grids_by_name() {
         assert!(stderr(&o).contains(want), "{bad:?}: {}", stderr(&o));
     }
     assert!(!dir.path().join("bad.csv").exists());
+}
+
+/// `--settle on` (the default) stops a cell once settled and writes when in `settled_s`;
+/// `--settle off` runs every cell to full length with `settled_s` empty. Both give the same
+/// states here: a still collar (0 rpm) and the default stick-slip limit cycle (80 rpm).
+#[test]
+fn settled_cells_say_when_they_stopped() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = ["sweep", "--x", "rpm=0:80:80", "--y", "alpha_deg=90:90:1", "--duration", "20"];
+    let read = |settle: Option<&str>, out: &str| {
+        let mut a = args.to_vec();
+        if let Some(v) = settle {
+            a.extend(["--settle", v]);
+        }
+        a.extend(["--out", out]);
+        let o = downhole(dir.path(), &a);
+        assert!(o.status.success(), "{}", stderr(&o));
+        read_csv(&dir.path().join(out)).1
+    };
+    let on = read(None, "on.csv");
+    assert_eq!(on, read(Some("on"), "on2.csv"), "on is the default");
+    let off = read(Some("off"), "off.csv");
+    let stop = |row: &[String]| row[11].parse::<f64>().unwrap();
+    assert!(stop(&on[0]) < 10.0, "{:?}", on[0]);
+    assert!(stop(&on[1]) < 20.0, "{:?}", on[1]);
+    for (a, b) in on.iter().zip(&off) {
+        assert_eq!(a[9..11], b[9..11], "same states: {a:?} {b:?}");
+        assert_eq!(b[11], "", "run to full length: {b:?}");
+    }
+    assert_eq!((on[1][9].as_str(), on[1][10].as_str()), ("stick-slip", "bit stick-slip"));
 }

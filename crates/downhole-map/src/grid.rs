@@ -153,11 +153,18 @@ pub struct MapSpec {
     pub resolution: Resolution,
     /// Simulated time per cell (s).
     pub cell_s: f64,
+    /// Stop each cell once its motion has settled (on by default, like `downhole sweep`).
+    pub settle: bool,
 }
 
 impl Default for MapSpec {
     fn default() -> Self {
-        Self { axes: MapAxes::AlphaRpm, resolution: Resolution::Standard, cell_s: DEFAULT_CELL_S }
+        Self {
+            axes: MapAxes::AlphaRpm,
+            resolution: Resolution::Standard,
+            cell_s: DEFAULT_CELL_S,
+            settle: true,
+        }
     }
 }
 
@@ -257,7 +264,12 @@ mod tests {
         let s = MapSpec::from_names(Some("coarse"), Some(4.0), Some("wob_rpm")).expect("valid");
         assert_eq!(
             s,
-            MapSpec { axes: MapAxes::WobRpm, resolution: Resolution::Coarse, cell_s: 4.0 }
+            MapSpec {
+                axes: MapAxes::WobRpm,
+                resolution: Resolution::Coarse,
+                cell_s: 4.0,
+                settle: true
+            }
         );
         let e = MapSpec::from_names(Some("huge"), None, None).unwrap_err();
         assert_eq!(e, "map resolution 'huge' is not one of coarse, standard, fine");

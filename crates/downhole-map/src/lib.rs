@@ -12,14 +12,18 @@
 //! [`CellJob`] at a time with one [`CellReply`]:
 //!
 //! - on start the worker posts the text [`READY`];
-//! - a job is a `Float64Array`: `[generation, cell, cell_s, rtol, value_1, …, value_n]`, the
+//! - a job is a `Float64Array`: `[generation, cell, cell_s, rtol, settle, value_1, …,
+//!   value_n]` (`settle` 1 to stop the cell once settled, 0 to run it to full length), the
 //!   parameter values in the order of [`downhole_model::PARAM_SPECS`] (exact, no text);
-//! - a reply is text: `ok <generation> <cell> <lateral> <torsional>` (indices into
-//!   [`downhole_model::LateralState::ALL`] and [`downhole_model::TorsionalState::ALL`]) or `err <generation> <cell> <message>`.
+//! - a reply is text: `ok <generation> <cell> <lateral> <torsional> <settled>` (indices into
+//!   [`downhole_model::LateralState::ALL`] and [`downhole_model::TorsionalState::ALL`]; the
+//!   time the cell settled in seconds, or `-` for a cell run to full length) or
+//!   `err <generation> <cell> <message>`.
 //!
 //! The generation lets the app drop replies for a map it has since cancelled or replaced.
 //! A cell is classified exactly like a row of `downhole sweep`: one adaptive run of `cell_s`
-//! simulated seconds, metrics over its second half.
+//! simulated seconds, metrics over its second half, stopped early once settled when the
+//! job says so (both default to settling on).
 //!
 //! [`downhole-app`]: https://example.invalid/downhole
 
@@ -32,7 +36,7 @@ pub mod grid;
 pub mod palette;
 pub mod protocol;
 
-pub use cell::{CellOutcome, CellRun, classify_cell};
+pub use cell::{CellOutcome, CellRun, CellStates, cell_run, cell_summary, classify_cell};
 pub use grid::{Axis, CELL_TIMES_S, DEFAULT_CELL_S, MAP_RTOL, MapAxes, MapSpec, Resolution};
 pub use palette::{FAILED_COLOR, LATERAL_COLORS, Rgb, lateral_color, marker_color};
 pub use protocol::{CellJob, CellReply, READY};

@@ -312,7 +312,8 @@ impl SettleDetector {
         if !(stuck(prev) && stuck(last) && lateral_agree(&prev.metrics, &last.metrics)) {
             return None;
         }
-        if s.t > 0.5 * self.end_s || self.omega.abs() < SET_SPEED_STOPPED {
+        // Half a sample of slack: t is a sum of steps and may land a rounding past half.
+        if s.t > 0.5 * (self.end_s + self.interval_s) || self.omega.abs() < SET_SPEED_STOPPED {
             return None;
         }
         let measured = (last.mean_string_torque - prev.mean_string_torque).abs() / last.duration_s;

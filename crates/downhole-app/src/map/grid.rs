@@ -62,7 +62,7 @@ pub fn draw_map(
             CellResult::Failed(_) => {
                 painter.rect_filled(r, 0.0, state_color(None));
             }
-            CellResult::Done { lateral, torsional } => {
+            CellResult::Done { lateral, torsional, .. } => {
                 let fill = state_color(Some(*lateral));
                 painter.rect_filled(r, 0.0, fill);
                 torsional_mark(&painter, r, *torsional, marker_color(fill));
@@ -164,9 +164,13 @@ pub fn draw_map(
             match &c.result {
                 CellResult::Pending => ui.label("not computed yet"),
                 CellResult::Failed(e) => ui.label(format!("failed: {e}")),
-                CellResult::Done { lateral, torsional } => {
+                CellResult::Done { lateral, torsional, settled_s } => {
                     ui.label(format!("lateral: {}", lateral.as_str()));
-                    ui.label(format!("bit: {}", torsional.as_str()))
+                    ui.label(format!("bit: {}", torsional.as_str()));
+                    match settled_s {
+                        Some(t) => ui.label(format!("settled at t = {t:.1} s")),
+                        None => ui.label("ran the full cell time"),
+                    }
                 }
             };
             ui.label(RichText::new("click to load into the live simulation").small());

@@ -6,7 +6,8 @@
 //!
 //! The standard map is the CLI's `downhole sweep --x alpha_deg=0:90:5 --y rpm=0:160:10` with
 //! 20 s cells: 19 × 17 cells. Cells are classified like the CLI's sweep (second-half
-//! metrics of the run).
+//! metrics of the run) and, like it, stop once settled ([`MapSpec::settle`], on by default;
+//! the rule is the model's, `downhole_model::SettleDetector`).
 
 pub use downhole_map::{
     Axis, CELL_TIMES_S, DEFAULT_CELL_S, MAP_RTOL, MapAxes, MapSpec, Resolution,
@@ -22,12 +23,15 @@ pub const SLICE_S: f64 = 0.1;
 pub enum CellResult {
     /// Not computed yet.
     Pending,
-    /// Classified over the second half of the run.
+    /// Classified over the second half of the run (or its settled window).
     Done {
         /// Lateral state.
         lateral: LateralState,
         /// Torsional state.
         torsional: TorsionalState,
+        /// When the cell stopped because its motion had settled (s); `None` when it ran
+        /// the full cell time.
+        settled_s: Option<f64>,
     },
     /// The integration failed (or the parameters were rejected): the model's text.
     Failed(String),
@@ -102,7 +106,9 @@ fn critical_line(base: &Params, x: &Axis, y: &Axis) -> Vec<[f64; 2]> {
 impl From<CellOutcome> for CellResult {
     fn from(outcome: CellOutcome) -> Self {
         match outcome {
-            Ok((lateral, torsional)) => Self::Done { lateral, torsional },
+            Ok(c) => {
+                Self::Done { lateral: c.lateral, torsional: c.torsional, settled_s: c.settled_s }
+            }
             Err(e) => Self::Failed(e),
         }
     }
@@ -276,11 +282,12 @@ impl RegimeMap {
     }
 
     /// [`RegimeMap::next_job`] as the job a Web Worker or a thread computes: this map's
-    /// generation, the cell's index and parameters, the cell time and [`MAP_RTOL`].
+    /// generation, the cell's index and parameters, the cell time, [`MAP_RTOL`] and whether
+    /// cells stop once settled.
     pub fn next_cell_job(&mut self) -> Option<CellJob> {
         let (k, params) = self.next_job()?;
-        let (generation, cell_s) = (self.generation, self.spec.cell_s);
-        Some(CellJob { generation, cell: k as u32, cell_s, rtol: MAP_RTOL, params })
+        let (generation, cell_s, settle) = (self.generation, self.spec.cell_s, self.spec.settle);
+        Some(CellJob { generation, cell: k as u32, cell_s, rtol: MAP_RTOL, settle, params })
     }
 
     /// [`RegimeMap::finish`] with a worker's or thread's reply.
@@ -344,7 +351,7 @@ impl RegimeMap {
         loop {
             if self.current.is_none() {
                 let Some((k, p)) = self.next_job() else { break };
-                match CellRun::new(&p, self.spec.cell_s, MAP_RTOL) {
+                match CellRun::new(&p, self.spec.cell_s, MAP_RTOL, self.spec.settle) {
                     Ok(run) => self.current = Some((k, run)),
                     Err(e) => {
                         self.finish(self.generation, k, CellResult::Failed(e));
@@ -532,6 +539,7 @@ mod tests {
         let done = CellResult::Done {
             lateral: LateralState::PureRotation,
             torsional: TorsionalState::Smooth,
+            settled_s: None,
         };
         assert!(m.finish(g, b, done.clone()));
         assert!(!m.finish(g, b, done.clone()), "a cell is finished once");
