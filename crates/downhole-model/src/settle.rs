@@ -168,46 +168,141 @@ pub fn cycles_agree(a: &WindowStats, b: &WindowStats) -> bool {
         && (a.mean_string_torque - b.mean_string_torque).abs() <= torque_tol
 }
 
-/// A window being filled: the metrics window and the pipe torque's sum.
-#[derive(Clone, Debug)]
-struct Filling {
-    window: MetricsWindow,
+/// What a window holds that is cheap to keep as samples arrive: the bit speed's sum and
+/// extremes, the pipe torque's sum, the times of the first and last samples. The settled
+/// tests compare these first and summarise the windows' metrics (a sort of the contact
+/// angles) only for pairs that pass: the comparisons are the same as in [`windows_agree`]
+/// and [`cycles_agree`], so this changes no verdict, only the cost.
+#[derive(Clone, Copy, Debug)]
+struct Quick {
+    n: usize,
+    sum_w: f64,
+    min_w: f64,
+    max_w: f64,
     torque_sum: f64,
     first_t: f64,
     last_t: f64,
 }
 
-impl Filling {
-    fn new(capacity: usize, clearance: f64, omega: f64) -> Self {
-        let mut window = MetricsWindow::new(capacity);
-        window.set_scales(clearance, omega);
-        Self { window, torque_sum: 0.0, first_t: 0.0, last_t: 0.0 }
-    }
+impl Quick {
+    const EMPTY: Self = Self {
+        n: 0,
+        sum_w: 0.0,
+        min_w: f64::INFINITY,
+        max_w: f64::NEG_INFINITY,
+        torque_sum: 0.0,
+        first_t: 0.0,
+        last_t: 0.0,
+    };
 
     fn push(&mut self, s: &Sample) {
-        if self.window.is_empty() {
+        if self.n == 0 {
             self.first_t = s.t;
         }
+        self.n += 1;
         self.last_t = s.t;
-        self.window.push(s);
+        let w = s.state.phi_dot;
+        self.sum_w += w;
+        self.min_w = self.min_w.min(w);
+        self.max_w = self.max_w.max(w);
         self.torque_sum += s.string_torque;
     }
 
-    fn is_full(&self) -> bool {
-        self.window.len() == self.window.capacity()
+    fn mean_torque(&self) -> f64 {
+        self.torque_sum / self.n.max(1) as f64
     }
 
-    /// The stats of the samples held, and an empty window again.
-    fn take(&mut self, interval_s: f64) -> WindowStats {
-        let n = self.window.len().max(1) as f64;
-        let stats = WindowStats {
-            metrics: self.window.metrics(),
-            mean_string_torque: self.torque_sum / n,
-            duration_s: self.last_t - self.first_t + interval_s,
-        };
-        self.window.clear();
-        self.torque_sum = 0.0;
-        stats
+    fn duration_s(&self, interval_s: f64) -> f64 {
+        self.last_t - self.first_t + interval_s
+    }
+
+    /// The bit stuck throughout (|φ̇| below [`BIT_STICK_THRESHOLD`]).
+    fn stuck(&self) -> bool {
+        self.n > 0
+            && self.max_w.abs() < BIT_STICK_THRESHOLD
+            && self.min_w.abs() < BIT_STICK_THRESHOLD
+    }
+}
+
+/// The speed and torque comparisons of [`windows_agree`].
+fn quick_agree(a: &Quick, b: &Quick, speed_scale: f64) -> bool {
+    let speed = SPEED_TOL * speed_scale;
+    let (ta, tb) = (a.mean_torque(), b.mean_torque());
+    let torque_tol = TORQUE_TOL * ta.abs().max(tb.abs()).max(TORQUE_FLOOR);
+    let na = a.n.max(1) as f64;
+    let nb = b.n.max(1) as f64;
+    (a.sum_w / na - b.sum_w / nb).abs() <= speed
+        && (a.min_w - b.min_w).abs() <= speed
+        && (a.max_w - b.max_w).abs() <= speed
+        && (ta - tb).abs() <= torque_tol
+}
+
+/// The period and torque comparisons of the cycle test.
+fn quick_cycles_agree(a: &Quick, b: &Quick, interval_s: f64) -> bool {
+    let (pa, pb) = (a.duration_s(interval_s), b.duration_s(interval_s));
+    let (ta, tb) = (a.mean_torque(), b.mean_torque());
+    (pa - pb).abs() <= PERIOD_TOL * pa.max(pb)
+        && (ta - tb).abs() <= CYCLE_TORQUE_TOL * ta.abs().max(tb.abs()).max(TORQUE_FLOOR)
+}
+
+/// Back-to-back windows being filled: the window filling now and the one before it (kept
+/// until this one is complete, so that a pair that passes the quick test can be summarised).
+#[derive(Clone, Debug)]
+struct Filling {
+    current: MetricsWindow,
+    quick: Quick,
+    previous: MetricsWindow,
+    previous_quick: Option<Quick>,
+}
+
+impl Filling {
+    fn new(capacity: usize, clearance: f64, omega: f64) -> Self {
+        let mut current = MetricsWindow::new(capacity);
+        current.set_scales(clearance, omega);
+        let previous = current.clone();
+        Self { current, quick: Quick::EMPTY, previous, previous_quick: None }
+    }
+
+    fn push(&mut self, s: &Sample) {
+        self.current.push(s);
+        self.quick.push(s);
+    }
+
+    fn is_full(&self) -> bool {
+        self.current.len() == self.current.capacity()
+    }
+
+    fn stats(window: &MetricsWindow, quick: &Quick, interval_s: f64) -> WindowStats {
+        WindowStats {
+            metrics: window.metrics(),
+            mean_string_torque: quick.mean_torque(),
+            duration_s: quick.duration_s(interval_s),
+        }
+    }
+
+    /// The stats of the window before and of the current one.
+    fn pair(&self, interval_s: f64) -> Option<(WindowStats, WindowStats)> {
+        let pq = self.previous_quick.as_ref()?;
+        Some((
+            Self::stats(&self.previous, pq, interval_s),
+            Self::stats(&self.current, &self.quick, interval_s),
+        ))
+    }
+
+    /// The current window becomes the one before; a new one starts.
+    fn rotate(&mut self) {
+        core::mem::swap(&mut self.current, &mut self.previous);
+        self.current.clear();
+        self.previous_quick = Some(self.quick);
+        self.quick = Quick::EMPTY;
+    }
+
+    /// Forget both windows.
+    fn reset(&mut self) {
+        self.current.clear();
+        self.previous.clear();
+        self.quick = Quick::EMPTY;
+        self.previous_quick = None;
     }
 }
 
@@ -225,9 +320,7 @@ pub struct SettleDetector {
     speed_scale: f64,
     interval_s: f64,
     steady: Filling,
-    steady_prev: Option<WindowStats>,
     cycle: Filling,
-    cycle_prev: Option<WindowStats>,
     /// A cycle is being filled (one upward crossing seen).
     in_cycle: bool,
     /// φ̇ has been below [`CYCLE_ARM`] · Ω since the cycle started.
@@ -255,9 +348,7 @@ impl SettleDetector {
             speed_scale: omega.abs().max(1.0),
             interval_s,
             steady: Filling::new(samples(STEADY_WINDOW_S), clearance, omega),
-            steady_prev: None,
             cycle: Filling::new(samples(MAX_CYCLE_S), clearance, omega),
-            cycle_prev: None,
             in_cycle: false,
             armed: false,
             settled: None,
@@ -286,16 +377,22 @@ impl SettleDetector {
         if !self.steady.is_full() {
             return;
         }
-        let stats = self.steady.take(self.interval_s);
-        if let Some(prev) = &self.steady_prev {
-            if windows_agree(prev, &stats, self.speed_scale) {
-                self.settled = Some(Settled { t: s.t, kind: SettleKind::Steady, window: stats });
-            } else if let Some(breakout_after_s) = self.stuck_to_end(prev, &stats, s) {
-                let kind = SettleKind::StuckToEnd { breakout_after_s };
-                self.settled = Some(Settled { t: s.t, kind, window: stats });
+        if let Some(pq) = self.steady.previous_quick {
+            let q = self.steady.quick;
+            let steady = quick_agree(&pq, &q, self.speed_scale);
+            if (steady || (pq.stuck() && q.stuck()))
+                && let Some((prev, last)) = self.steady.pair(self.interval_s)
+            {
+                if steady && windows_agree(&prev, &last, self.speed_scale) {
+                    let kind = SettleKind::Steady;
+                    self.settled = Some(Settled { t: s.t, kind, window: last });
+                } else if let Some(breakout_after_s) = self.stuck_to_end(&prev, &last, s) {
+                    let kind = SettleKind::StuckToEnd { breakout_after_s };
+                    self.settled = Some(Settled { t: s.t, kind, window: last });
+                }
             }
         }
-        self.steady_prev = Some(stats);
+        self.steady.rotate();
     }
 
     /// The earliest time the stuck bit could break free, when it is past the run's end:
@@ -331,17 +428,20 @@ impl SettleDetector {
         if self.armed && w >= omega {
             // An upward crossing: the cycle filled so far (if any) ends before this sample.
             if self.in_cycle {
-                let stats = self.cycle.take(self.interval_s);
-                if let Some(prev) = &self.cycle_prev
-                    && (stats.duration_s - prev.duration_s).abs()
-                        <= PERIOD_TOL * stats.duration_s.max(prev.duration_s)
-                    && cycles_agree(prev, &stats)
+                let passes = self
+                    .cycle
+                    .previous_quick
+                    .is_some_and(|pq| quick_cycles_agree(&pq, &self.cycle.quick, self.interval_s));
+                if passes
+                    && let Some((prev, last)) = self.cycle.pair(self.interval_s)
+                    && cycles_agree(&prev, &last)
                 {
-                    let kind = SettleKind::Periodic { period_s: stats.duration_s };
-                    self.settled = Some(Settled { t: self.cycle.last_t, kind, window: stats });
+                    let kind = SettleKind::Periodic { period_s: last.duration_s };
+                    let t = self.cycle.quick.last_t;
+                    self.settled = Some(Settled { t, kind, window: last });
                     return;
                 }
-                self.cycle_prev = Some(stats);
+                self.cycle.rotate();
             }
             self.in_cycle = true;
             self.armed = false;
@@ -349,8 +449,7 @@ impl SettleDetector {
         if self.in_cycle {
             if self.cycle.is_full() {
                 // Longer than any cycle followed: forget it and wait for the next crossing.
-                self.cycle.take(self.interval_s);
-                self.cycle_prev = None;
+                self.cycle.reset();
                 self.in_cycle = false;
                 return;
             }
