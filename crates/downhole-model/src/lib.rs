@@ -117,7 +117,7 @@ pub use record::{Recorder, WEAR_SECTORS, WallWear, health_check};
 pub use settle::{
     CYCLE_ARM, CYCLE_TORQUE_TOL, FAN_TOL_DEG, FRACTION_TOL, MAX_CYCLE_S, ORBIT_TOL, PERIOD_TOL,
     SPEED_TOL, STEADY_WINDOW_S, SettleDetector, SettleKind, Settled, TORQUE_FLOOR, TORQUE_TOL,
-    WHIRL_RATIO_TOL, WIND_UP_MARGIN, WindowStats, cycles_agree, windows_agree,
+    WHIRL_RATIO_TOL, WIND_UP_MARGIN, WindowStats, cycles_agree, no_drift_across, windows_agree,
 };
 pub use simulation::Simulation;
 pub use state::{STATE_LEN, State};

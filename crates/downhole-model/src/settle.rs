@@ -7,19 +7,24 @@
 //! - **steady windows** of [`STEADY_WINDOW_S`], back to back;
 //! - **cycles** of the bit's rotation: from one upward crossing of the set speed Ω by the bit
 //!   speed φ̇ to the next, re-armed only once φ̇ has dropped below [`CYCLE_ARM`] · Ω (so a
-//!   small wobble around Ω is not a cycle). This is the stick-slip limit cycle, and any
-//!   torsional oscillation large enough to matter to the classifier.
+//!   small wobble around Ω is not a cycle), at most [`MAX_CYCLE_S`] long. This is the
+//!   stick-slip limit cycle, and any torsional oscillation large enough to matter.
 //!
-//! The run is **settled** when the bit is stuck and cannot break free before the run ends
-//! ([`SettleKind::StuckToEnd`]: two consecutive steady windows with the bit stuck and the
-//! collar still, before half the run, and the pipe torque that far below the bit's breakout
-//! torque that even a wind-up [`WIND_UP_MARGIN`] faster than `k_tors · Ω` cannot reach it
-//! before the end), or when two consecutive windows of the same kind *agree*
-//! ([`windows_agree`]): every section-5 metric the classifier reads within its tolerance,
-//! the same lateral and torsional state, and the mean pipe torque within [`TORQUE_TOL`] (a
-//! bit stuck while the pipe winds up looks still, but its torque grows). For cycles, the two
-//! periods must also agree within [`PERIOD_TOL`]: a limit cycle repeating itself. The
-//! settled window is the later of the two; its metrics are what the run reports (see
+//! The run is **settled** ([`SettleKind`]) at the first of:
+//!
+//! - **steady**: three steady windows in a row, each agreeing with the one before
+//!   ([`windows_agree`]: every section-5 metric the classifier reads within its tolerance,
+//!   the same states, the mean pipe torque within [`TORQUE_TOL`], since a bit stuck while the
+//!   pipe winds up looks still but its torque grows, and no drift that would cross a threshold
+//!   before the end, [`no_drift_across`]). Three, not two, so that a pattern two or three
+//!   windows long is not taken for a steady state;
+//! - **periodic**: two consecutive cycles agree ([`cycles_agree`], periods within
+//!   [`PERIOD_TOL`]): a limit cycle repeating itself;
+//! - **stuck to the end**: two steady windows with the bit stuck and the collar still, before
+//!   half the run, and the pipe torque so far below the bit's breakout torque that even a
+//!   wind-up [`WIND_UP_MARGIN`] faster than `k_tors · Ω` cannot reach it before the end.
+//!
+//! The settled window is the last one; its metrics are what the run reports (see
 //! [`crate::BatchRun::with_settle`] for how they are combined with the run's own window).
 //!
 //! Invariant: the detector only reads samples; it never changes the trajectory. A run with
@@ -101,8 +106,9 @@ pub struct Settled {
 }
 
 /// True when two consecutive windows agree within the tolerances of this module (see the
-/// module docs). `speed_scale` is Ω, at least 1 rad/s.
-pub fn windows_agree(a: &WindowStats, b: &WindowStats, speed_scale: f64) -> bool {
+/// module docs) and no classifier metric drifts toward a threshold fast enough to reach it
+/// in `steps` more windows ([`no_drift_across`]). `speed_scale` is Ω, at least 1 rad/s.
+pub fn windows_agree(a: &WindowStats, b: &WindowStats, speed_scale: f64, steps: f64) -> bool {
     let (m, n) = (&a.metrics, &b.metrics);
     let close = |x: f64, y: f64, tol: f64| (x - y).abs() <= tol;
     let speed = SPEED_TOL * speed_scale;
@@ -123,6 +129,51 @@ pub fn windows_agree(a: &WindowStats, b: &WindowStats, speed_scale: f64) -> bool
         && close(a.mean_string_torque, b.mean_string_torque, torque_tol)
         && m.lateral_state() == n.lateral_state()
         && m.torsional_state() == n.torsional_state()
+        && no_drift_across(m, n, steps)
+}
+
+/// True when every metric the classifier reads (contact, roll, fan span, orbit, |mean φ̇|,
+/// SSI, whirl ratio) changed from `m` to the later `n` by less than `n`'s margin to that
+/// metric's nearest threshold divided by `steps` (at least 1): carried on at the same rate
+/// for `steps` more windows, the change would still not cross a threshold. A slow drift (an
+/// orbit growing by 0.005 clearances a second, 30 s before the end) is no settled state even
+/// when each step is within tolerance. The whirl ratio counts only where it is defined, and
+/// for an orbit off the wall its sign is a threshold too (it names the orbit's direction).
+pub fn no_drift_across(m: &Metrics, n: &Metrics, steps: f64) -> bool {
+    use crate::metrics::{
+        AT_REST_SPEED, CONTACT_FULL, CONTACT_NONE, FAN_TUMBLING_DEG, ORBIT_THRESHOLD, ROLL_SLIDING,
+        SSI_SMOOTH,
+    };
+    let steps = if steps.is_finite() { steps.max(1.0) } else { 1.0 };
+    let margin = |x: f64, thresholds: &[f64]| {
+        thresholds.iter().map(|t| (x - t).abs()).fold(f64::INFINITY, f64::min)
+    };
+    let within = |x: f64, y: f64, thresholds: &[f64]| (x - y).abs() * steps < margin(y, thresholds);
+    within(m.contact_fraction, n.contact_fraction, &[CONTACT_NONE, CONTACT_FULL])
+        && within(m.roll_fraction, n.roll_fraction, &[ROLL_SLIDING])
+        && within(m.fan_span_deg, n.fan_span_deg, &[FAN_TUMBLING_DEG])
+        && within(m.orbit_mean, n.orbit_mean, &[ORBIT_THRESHOLD])
+        && within(m.mean_phi_dot.abs(), n.mean_phi_dot.abs(), &[AT_REST_SPEED])
+        && within(m.ssi, n.ssi, &[SSI_SMOOTH])
+        && (!whirl_defined(m, n) || within(m.whirl_ratio, n.whirl_ratio, whirl_thresholds(n)))
+}
+
+/// The whirl ratio is defined in both windows (the collar turns at least
+/// [`crate::MIN_SPIN_REVS`] in each; otherwise the classifier reads it as 0).
+fn whirl_defined(m: &Metrics, n: &Metrics) -> bool {
+    use crate::metrics::MIN_SPIN_REVS;
+    m.spin_revs.abs() >= MIN_SPIN_REVS && n.spin_revs.abs() >= MIN_SPIN_REVS
+}
+
+/// The whirl-ratio thresholds the classifier applies to `n`: ±0.2, and the sign (0) too for
+/// an orbit off the wall, whose direction alone names the whirl.
+fn whirl_thresholds(n: &Metrics) -> &'static [f64] {
+    use crate::metrics::{CONTACT_NONE, ORBIT_THRESHOLD, WHIRL_RATIO_THRESHOLD};
+    if n.contact_fraction < CONTACT_NONE && n.orbit_mean >= ORBIT_THRESHOLD {
+        &[-WHIRL_RATIO_THRESHOLD, 0.0, WHIRL_RATIO_THRESHOLD]
+    } else {
+        &[-WHIRL_RATIO_THRESHOLD, WHIRL_RATIO_THRESHOLD]
+    }
 }
 
 /// True when two consecutive windows agree on the lateral metrics (contact, roll, fan,
@@ -139,32 +190,17 @@ fn lateral_agree(m: &Metrics, n: &Metrics) -> bool {
 }
 
 /// True when two consecutive cycles agree for the classifier: the same lateral and torsional
-/// state, the mean pipe torque within [`CYCLE_TORQUE_TOL`], and every metric the classifier
-/// reads changed by less than the later cycle's margin to the nearest threshold of that
-/// metric (so that one more change as large could not cross it). The whirl ratio's margin
-/// counts only when the collar turns enough for it to be defined ([`crate::MIN_SPIN_REVS`]).
-pub fn cycles_agree(a: &WindowStats, b: &WindowStats) -> bool {
-    use crate::metrics::{
-        AT_REST_SPEED, CONTACT_FULL, CONTACT_NONE, FAN_TUMBLING_DEG, ORBIT_THRESHOLD, ROLL_SLIDING,
-        SSI_SMOOTH, WHIRL_RATIO_THRESHOLD,
-    };
+/// state, the bit stuck in both or in neither, the mean pipe torque within
+/// [`CYCLE_TORQUE_TOL`], and no classifier metric drifting across a threshold within `steps`
+/// more cycles ([`no_drift_across`]).
+pub fn cycles_agree(a: &WindowStats, b: &WindowStats, steps: f64) -> bool {
     let (m, n) = (&a.metrics, &b.metrics);
-    let margin = |x: f64, thresholds: &[f64]| {
-        thresholds.iter().map(|t| (x - t).abs()).fold(f64::INFINITY, f64::min)
-    };
-    let within = |x: f64, y: f64, thresholds: &[f64]| (x - y).abs() < margin(y, thresholds);
     let torque_tol = CYCLE_TORQUE_TOL
         * a.mean_string_torque.abs().max(b.mean_string_torque.abs()).max(TORQUE_FLOOR);
     m.lateral_state() == n.lateral_state()
         && m.torsional_state() == n.torsional_state()
         && (m.bit_stick_fraction > 0.0) == (n.bit_stick_fraction > 0.0)
-        && within(m.contact_fraction, n.contact_fraction, &[CONTACT_NONE, CONTACT_FULL])
-        && within(m.roll_fraction, n.roll_fraction, &[ROLL_SLIDING])
-        && within(m.fan_span_deg, n.fan_span_deg, &[FAN_TUMBLING_DEG])
-        && within(m.orbit_mean, n.orbit_mean, &[ORBIT_THRESHOLD])
-        && within(m.mean_phi_dot.abs(), n.mean_phi_dot.abs(), &[AT_REST_SPEED])
-        && within(m.ssi, n.ssi, &[SSI_SMOOTH])
-        && within(m.whirl_ratio, n.whirl_ratio, &[WHIRL_RATIO_THRESHOLD, -WHIRL_RATIO_THRESHOLD])
+        && no_drift_across(m, n, steps)
         && (a.mean_string_torque - b.mean_string_torque).abs() <= torque_tol
 }
 
@@ -320,6 +356,8 @@ pub struct SettleDetector {
     speed_scale: f64,
     interval_s: f64,
     steady: Filling,
+    /// The last two steady windows agreed.
+    steady_pair_agreed: bool,
     cycle: Filling,
     /// A cycle is being filled (one upward crossing seen).
     in_cycle: bool,
@@ -348,6 +386,7 @@ impl SettleDetector {
             speed_scale: omega.abs().max(1.0),
             interval_s,
             steady: Filling::new(samples(STEADY_WINDOW_S), clearance, omega),
+            steady_pair_agreed: false,
             cycle: Filling::new(samples(MAX_CYCLE_S), clearance, omega),
             in_cycle: false,
             armed: false,
@@ -377,13 +416,16 @@ impl SettleDetector {
         if !self.steady.is_full() {
             return;
         }
+        let mut agreed = false;
         if let Some(pq) = self.steady.previous_quick {
             let q = self.steady.quick;
             let steady = quick_agree(&pq, &q, self.speed_scale);
             if (steady || (pq.stuck() && q.stuck()))
                 && let Some((prev, last)) = self.steady.pair(self.interval_s)
             {
-                if steady && windows_agree(&prev, &last, self.speed_scale) {
+                let steps = (self.end_s - s.t) / last.duration_s;
+                agreed = steady && windows_agree(&prev, &last, self.speed_scale, steps);
+                if agreed && self.steady_pair_agreed {
                     let kind = SettleKind::Steady;
                     self.settled = Some(Settled { t: s.t, kind, window: last });
                 } else if let Some(breakout_after_s) = self.stuck_to_end(&prev, &last, s) {
@@ -392,6 +434,7 @@ impl SettleDetector {
                 }
             }
         }
+        self.steady_pair_agreed = agreed;
         self.steady.rotate();
     }
 
@@ -434,7 +477,7 @@ impl SettleDetector {
                     .is_some_and(|pq| quick_cycles_agree(&pq, &self.cycle.quick, self.interval_s));
                 if passes
                     && let Some((prev, last)) = self.cycle.pair(self.interval_s)
-                    && cycles_agree(&prev, &last)
+                    && cycles_agree(&prev, &last, (self.end_s - s.t) / last.duration_s)
                 {
                     let kind = SettleKind::Periodic { period_s: last.duration_s };
                     let t = self.cycle.quick.last_t;

@@ -135,14 +135,33 @@ fn window(contact: f64, torque: f64) -> WindowStats {
 #[test]
 fn windows_disagree_beyond_their_tolerances() {
     let a = window(1.0, 6000.0);
-    assert!(windows_agree(&a, &a, 6.0) && cycles_agree(&a, &a));
+    assert!(windows_agree(&a, &a, 6.0, 1.0) && cycles_agree(&a, &a, 1.0));
     let contact = window(0.97, 6000.0);
-    assert!(!windows_agree(&a, &contact, 6.0), "contact 0.03 apart");
-    assert!(windows_agree(&a, &window(0.99, 6000.0), 6.0), "contact 0.01 apart");
-    assert!(!windows_agree(&a, &window(1.0, 6100.0), 6.0), "torque 1.7 % apart");
-    assert!(!cycles_agree(&a, &window(1.0, 6300.0)), "torque 5 % apart");
-    assert!(cycles_agree(&a, &window(1.0, 6100.0)), "torque 1.7 % apart, a cycle");
+    assert!(!windows_agree(&a, &contact, 6.0, 1.0), "contact 0.03 apart");
+    assert!(windows_agree(&a, &window(0.99, 6000.0), 6.0, 1.0), "contact 0.01 apart");
+    assert!(!windows_agree(&a, &window(1.0, 6100.0), 6.0, 1.0), "torque 1.7 % apart");
+    assert!(!cycles_agree(&a, &window(1.0, 6300.0), 1.0), "torque 5 % apart");
+    assert!(cycles_agree(&a, &window(1.0, 6100.0), 1.0), "torque 1.7 % apart, a cycle");
     // A cycle whose contact moves by more than its margin to the 0.9 threshold.
-    assert!(!cycles_agree(&window(0.99, 6000.0), &window(0.93, 6000.0)));
-    assert!(cycles_agree(&window(0.99, 6000.0), &window(0.97, 6000.0)));
+    assert!(!cycles_agree(&window(0.99, 6000.0), &window(0.93, 6000.0), 1.0));
+    assert!(cycles_agree(&window(0.99, 6000.0), &window(0.97, 6000.0), 1.0));
+    // The same step, with 5 more cycles to go: 5 x 0.02 crosses the 0.07 margin.
+    assert!(!cycles_agree(&window(0.99, 6000.0), &window(0.97, 6000.0), 5.0));
+    // A steady pair 0.01 apart in contact, 0.1 above the threshold, 20 windows before the end.
+    assert!(!windows_agree(&window(1.0, 6000.0), &window(0.99, 6000.0), 6.0, 20.0));
+    assert!(windows_agree(&window(1.0, 6000.0), &window(0.99, 6000.0), 6.0, 5.0));
+}
+
+/// A slow pattern is no steady state: at 10°, 100 rpm the collar orbits off the wall at just
+/// over 0.3 clearances and the whirl ratio of 1 s windows repeats −0.10, −0.09, +0.19. Two
+/// of those agree, three in a row do not, and the sign of the ratio names the orbit's
+/// direction: a 60 s run keeps the full run's forward whirl (it once stopped at 43 s as a
+/// backward whirl).
+#[test]
+fn a_pattern_of_windows_is_no_steady_state() {
+    let p = [("alpha_deg", 10.0), ("rpm", 100.0)];
+    let full = summary(&p, 60.0, false);
+    let settled = summary(&p, 60.0, true);
+    assert_eq!(full.lateral_state, LateralState::ForwardWhirl);
+    assert_eq!(states(&settled), states(&full), "{:?}", settled.settled);
 }
