@@ -44,9 +44,10 @@ pub struct RunSummary {
     /// the time it stopped (s) and the settled window. `None` for a run to full length.
     pub settled: Option<Settled>,
     /// How many steps of the whole run fell in each [`crate::MotionPhase`] (indexed by
-    /// [`crate::MotionPhase::index`]); counted every metrics interval.
+    /// [`crate::MotionPhase::index`]); counted every metrics interval, up to the stop of a
+    /// settled run.
     pub phase_counts: [u64; 5],
-    /// Largest penetration into the wall over the run (m).
+    /// Largest penetration into the wall over the run, up to the stop of a settled run (m).
     pub max_penetration: f64,
     /// Right-hand-side evaluations (4 per RK4 step).
     pub rhs_evaluations: u64,
