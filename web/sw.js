@@ -38,6 +38,21 @@ self.addEventListener('fetch', (event) => {
     );
     return;
   }
+  // Files without a content hash in their name (the map worker's loader, script and wasm,
+  // the manifest, the icon) could be a previous build's: network first, the cache offline,
+  // so a new app never talks to an old worker.
+  if (!/-[0-9a-f]{16}(_bg)?\.(js|wasm)$/.test(new URL(req.url).pathname)) {
+    event.respondWith(
+      fetch(req).then((resp) => {
+        if (resp.ok) {
+          const copy = resp.clone();
+          caches.open(CACHE).then((c) => c.put(req, copy));
+        }
+        return resp;
+      }).catch(() => caches.match(req, { ignoreSearch: true }))
+    );
+    return;
+  }
   // Hashed assets: cache first.
   event.respondWith(
     caches.match(req, { ignoreSearch: true }).then((hit) => hit || fetch(req).then((resp) => {

@@ -35,10 +35,11 @@ test('under the default flags the live view yields while the coarse map runs on 
   const idle = await h.status(page);
   assert.equal(idle.yielding, false, 'no map, no yielding');
   assert.equal(await page.evaluate(() => window.downhole.map_start('coarse')), '');
+  const frames0 = idle.frames;
   const t0 = Date.now();
   let sawYielding = false;
   let last;
-  const fps = [];
+  let framesAtEnd = 0;
   for (;;) {
     await page.waitForTimeout(500);
     const s = await h.status(page);
@@ -46,8 +47,8 @@ test('under the default flags the live view yields while the coarse map runs on 
     if (last.running) {
       if (s.yielding && !sawYielding) await h.screenshot(page, 'map-yielding');
       sawYielding ||= s.yielding;
-      fps.push(s.fps);
     }
+    framesAtEnd = s.frames;
     if (last.progress === 1 || Date.now() - t0 > TEST_TIMEOUT_MS - 60_000) break;
   }
   const wall = (Date.now() - t0) / 1000;
@@ -58,7 +59,7 @@ test('under the default flags the live view yields while the coarse map runs on 
   const shot = await h.screenshot(page, 'map-yielding-done');
   // After the map the live view runs at full rate again.
   await h.waitForStatus(page, (s) => s.yielding === false, 'yielding ends with the map', 30_000);
-  const mean = fps.length ? fps.reduce((a, b) => a + b, 0) / fps.length : NaN;
+  const framesWhileMapping = framesAtEnd - frames0;
   const figures = {
     renderer,
     cells: last.cells,
@@ -68,7 +69,7 @@ test('under the default flags the live view yields while the coarse map runs on 
     // Every cell on a worker (the UI thread computed none: compute_s is 0, asserted above).
     cells_on_workers: last.cells,
     ui_thread_compute_s: last.compute_s,
-    live_fps_while_mapping: Number(mean.toFixed(2)),
+    live_frames_while_mapping: framesWhileMapping,
   };
   t.diagnostic(`map under default flags: ${JSON.stringify(figures)}`);
   console.log(`map under default flags: ${JSON.stringify(figures)}`);
