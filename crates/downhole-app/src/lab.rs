@@ -11,6 +11,11 @@ use downhole_model::{
     Recorder, Sample, Simulation, Start, State, TorsionalState, critical_speed, health_check,
 };
 
+/// The states are named once the metrics window covers this much simulated time (s); until
+/// then the screen says the run is starting (a window of a few samples at rest would read
+/// "bit stick-slip" at t = 0).
+pub const STATES_NAMED_AFTER_S: f64 = 1.0;
+
 /// Simulated time between two recorded samples (s).
 pub const RECORD_INTERVAL_S: f64 = 1e-3;
 /// Length of the metrics window (s of simulated time), MODEL.md's default for the app.
@@ -262,6 +267,17 @@ impl Lab {
     /// Samples in the trace buffer and its capacity.
     pub fn trace_len_capacity(&self) -> (usize, usize) {
         (self.trace.len(), self.trace.capacity())
+    }
+
+    /// Simulated time the metrics window covers now (s): [`METRICS_WINDOW_S`] once the run
+    /// is that long, less just after a start, a reset or a parameter change that restarts it.
+    pub fn window_covered_s(&self) -> f64 {
+        self.recorder.window().len() as f64 * self.record_steps() as f64 * self.sim.params().dt
+    }
+
+    /// Whether the window covers enough to name the states ([`STATES_NAMED_AFTER_S`]).
+    pub fn states_named(&self) -> bool {
+        self.window_covered_s() >= STATES_NAMED_AFTER_S - 1e-9
     }
 
     /// Capacity of the metrics window ring (samples).
@@ -633,6 +649,20 @@ mod tests {
         let why = lab.failure().expect("a failure is reported");
         assert!(why.contains("non-finite") && why.contains("dt"), "{why}");
         assert!(lab.latest().state.is_finite(), "the last drawn sample stays finite");
+    }
+
+    /// The states are named only once the window covers STATES_NAMED_AFTER_S: at 0.5 s
+    /// it does not, at 1.2 s it does, and a reset starts the count again.
+    #[test]
+    fn states_are_named_after_a_second_of_motion() {
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.advance_steps(5_000);
+        assert!((lab.window_covered_s() - 0.5).abs() < 0.01, "{}", lab.window_covered_s());
+        assert!(!lab.states_named());
+        lab.advance_steps(7_000);
+        assert!(lab.states_named());
+        lab.reset();
+        assert!(!lab.states_named(), "a reset starts the window again");
     }
 
     /// Golden run of the live lab (the invariant: a refactor changes no bit of what the

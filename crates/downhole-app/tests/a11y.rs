@@ -84,6 +84,15 @@ fn tab_and_enter_alone_pause_play_and_move_a_slider() {
 fn the_views_and_the_state_are_in_the_accessibility_tree() {
     let mut h = harness();
     h.run_steps(30);
+    // Before a second of motion the label says the run is starting, then it names the state.
+    assert!(!h.state().lab.states_named());
+    let starting = h
+        .query_by(|n| n.role() == Role::Label && n.value().is_some_and(|v| v.starts_with("STATE")));
+    assert_eq!(starting.and_then(|n| n.value()).as_deref(), Some("STATE: starting"));
+    while !h.state().lab.states_named() {
+        h.run_steps(10);
+    }
+    h.run_steps(2);
     let lat = h.state().lab.lateral_state().as_str().to_owned();
     let state = format!("STATE: {lat}");
     let found = h

@@ -5,7 +5,7 @@
 use egui::{RichText, Ui};
 
 use crate::colors;
-use crate::lab::{Lab, METRICS_WINDOW_S};
+use crate::lab::{Lab, METRICS_WINDOW_S, STATES_NAMED_AFTER_S};
 use crate::teaching;
 use crate::units::Units;
 
@@ -13,9 +13,12 @@ use crate::units::Units;
 pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
     let lat = lab.lateral_state();
     let tor = lab.torsional_state();
-    ui.label(RichText::new(format!("STATE: {}", lat.as_str())).size(22.0).strong());
+    let named = lab.states_named();
+    let (lat_name, tor_name) =
+        if named { (lat.as_str(), tor.as_str()) } else { ("starting", "starting") };
+    ui.label(RichText::new(format!("STATE: {lat_name}")).size(22.0).strong());
     ui.label(
-        RichText::new(format!("bit: {}", tor.as_str()))
+        RichText::new(format!("bit: {tor_name}"))
             .size(18.0)
             .strong()
             .color(colors::text(colors::BIT, dark)),
@@ -93,6 +96,14 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
         units,
     };
     ui.add_space(4.0);
+    if !named {
+        ui.label(format!(
+            "The states are named from the last {METRICS_WINDOW_S} s of motion: {:.1} s \
+             recorded so far. They appear after {STATES_NAMED_AFTER_S} s.",
+            lab.window_covered_s()
+        ));
+        return;
+    }
     ui.label(teaching::lateral(lat, &context));
     ui.add_space(2.0);
     ui.label(teaching::torsional(tor, &context));
