@@ -114,9 +114,12 @@ pub static PRESETS: &[Preset] = &[
     Preset {
         id: "near_buckling",
         title: "High WOB near buckling",
-        description: "WOB close to the span's Euler load: the lateral stiffness collapses and \
-                      the collar is pressed hard into the wall.",
-        overrides: &[("alpha_deg", 90.0), ("rpm", 60.0), ("wob_kn", 380.0)],
+        description: "A 15 m span at 315 kN, 97 % of its Euler load (324 kN): the lateral \
+                      stiffness collapses to its floor and the collar is pressed hard into the \
+                      wall.",
+        // P_cr = π² EI / L² scales as 1/L²: 507 kN for the default 12 m span, out of the WOB
+        // range (at most 400 kN) at 0.95 P_cr = 481 kN; 324 kN at 15 m.
+        overrides: &[("alpha_deg", 90.0), ("rpm", 60.0), ("wob_kn", 315.0), ("span", 15.0)],
     },
 ];
 

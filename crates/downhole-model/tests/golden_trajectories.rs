@@ -48,9 +48,9 @@ const GOLDEN: &[(&str, &str, u64)] = &[
     ("soft_torque", "rk4", 0x611c4e94fd90cf42),
     ("soft_torque", "adaptive", 0x499e53628a34115b),
     ("soft_torque", "bdf", 0x8805d5be7c07fa74),
-    ("near_buckling", "rk4", 0x46af988bd5c36ebc),
-    ("near_buckling", "adaptive", 0x9d5ff8cd5daf74c7),
-    ("near_buckling", "bdf", 0x9eb0c9b095a7b498),
+    ("near_buckling", "rk4", 0xc00c431cd3448c4d),
+    ("near_buckling", "adaptive", 0xeb8be50778115fa9),
+    ("near_buckling", "bdf", 0x77050f8637f96caf),
 ];
 
 /// FNV-1a, 64 bit.

@@ -30,11 +30,24 @@ fn smooth_preset_is_smooth_and_vertical_preset_is_centred() {
     assert_eq!(v.lateral_state, LateralState::PureRotation);
 }
 
+/// The near-buckling preset's WOB is at least 0.95 of its span's Euler load and below it, so
+/// the flag is raised and the lateral stiffness sits on its floor of 0.05 k0 (MODEL.md
+/// section 2: `k_eff = k0 · max(0.05, 1 − WOB / P_cr)`, flag `WOB ≥ 0.95 P_cr`); the collar
+/// lies on the wall.
 #[test]
 fn near_buckling_preset_is_flagged_and_pressed_into_the_wall() {
     let p = preset("near_buckling").unwrap().params();
     let m = downhole_model::Model::new(&p);
-    assert!(m.derived.k_eff < 0.3 * m.derived.k0);
+    let d = m.derived;
+    let wob = p.wob_kn * 1e3;
+    assert!(
+        wob >= 0.95 * d.euler_load && wob < d.euler_load,
+        "WOB {wob} N, P_cr {} N",
+        d.euler_load
+    );
+    assert!(d.near_buckling, "{d:?}");
+    assert_eq!(d.k_eff, 0.05 * d.k0, "k_eff on its floor");
+    assert!(d.k_eff < 0.3 * d.k0);
     let s = run(&p, 10.0, 1000, |_| {}).unwrap();
     assert!(s.metrics.contact_fraction > 0.99);
 }
