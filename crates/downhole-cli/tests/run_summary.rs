@@ -1,5 +1,6 @@
 //! `downhole run --summary` prints one JSON object with the MODEL.md metrics, the state labels
-//! (default 30 s run: `stick-slip` and `bit stick-slip`), all parameters and the speed.
+//! (default 30 s run: `stick-slip` and `bit stick-slip`), all parameters, the speed and the
+//! integrator's counters (for RK4: steps = duration / dt, 4 evaluations a step).
 
 mod common;
 use common::{downhole, stderr, stdout};
@@ -30,8 +31,15 @@ fn default_30s_summary() {
     }
     assert_eq!(obj["lateral_state"], "stick-slip");
     assert_eq!(obj["torsional_state"], "bit stick-slip");
+    // RK4 at the default dt = 1e-4 s: 30 s is 300 000 steps of 4 right-hand-side evaluations,
+    // all accepted, none rejected (a wall-clock speed cannot be checked; these counts can).
     assert_eq!(obj["steps"], 300_000);
-    assert!(obj["steps_per_second"].as_f64().unwrap() > 0.0);
+    assert_eq!(obj["duration_s"].as_f64().unwrap(), 30.0);
+    assert_eq!(obj["integrator"], "rk4");
+    assert_eq!(obj["rtol"], serde_json::Value::Null);
+    assert_eq!(obj["rhs_evaluations"], 4 * 300_000);
+    assert_eq!(obj["accepted_steps"], 300_000);
+    assert_eq!(obj["rejected_steps"], 0);
     let params = obj["params"].as_object().unwrap();
     assert_eq!(params.len(), 33);
     assert_eq!(params["alpha_deg"], 90.0);

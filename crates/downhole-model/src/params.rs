@@ -510,15 +510,47 @@ impl Params {
 mod tests {
     use super::*;
 
+    /// The parameter table of MODEL.md section 2 (`| name | default | meaning |` rows), read
+    /// from `$DOWNHOLE_MODEL_MD` or else `../shared/MODEL.md` beside the repository: (name,
+    /// default) in table order.
+    fn model_md_parameter_table() -> Vec<(String, f64)> {
+        let path = std::env::var("DOWNHOLE_MODEL_MD").unwrap_or_else(|_| {
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/MODEL.md").into()
+        });
+        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+            panic!("cannot read MODEL.md at {path} ({e}); set DOWNHOLE_MODEL_MD to its path")
+        });
+        let start = text.find("\n## 2.").expect("MODEL.md has a section 2");
+        let section = &text[start + 1..];
+        let section = &section[..section.find("\n## ").unwrap_or(section.len())];
+        section
+            .lines()
+            .filter_map(|line| {
+                let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+                // "| `name` | default | meaning |" splits into ["", name, default, meaning, ""].
+                let name = cells.get(1)?.strip_prefix('`')?.strip_suffix('`')?;
+                let default = cells.get(2)?.parse::<f64>().ok()?;
+                Some((name.into(), default))
+            })
+            .collect()
+    }
+
+    /// Every parameter of MODEL.md section 2 exists under its name, in the table's order,
+    /// with the table's default; there is no other; the defaults are in range and valid.
     #[test]
-    fn defaults_are_valid_and_match_table() {
+    fn defaults_are_valid_and_match_the_model_md_table() {
+        let table = model_md_parameter_table();
+        assert_eq!(table.len(), 33, "rows read from MODEL.md section 2: {table:?}");
+        let names: Vec<&str> = PARAM_SPECS.iter().map(|s| s.name).collect();
+        let md_names: Vec<&str> = table.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(names, md_names, "parameter names and order");
         let p = Params::default();
-        p.validate().expect("defaults valid");
-        for s in PARAM_SPECS {
-            assert_eq!(s.get(&p), s.default, "{}", s.name);
-            assert!(s.min <= s.default && s.default <= s.max, "{}", s.name);
+        for (s, (name, default)) in PARAM_SPECS.iter().zip(&table) {
+            assert_eq!(s.default, *default, "{name}: spec default vs MODEL.md");
+            assert_eq!(s.get(&p), *default, "{name}: Params::default() vs MODEL.md");
+            assert!(s.min <= s.default && s.default <= s.max, "{name} default out of its range");
         }
-        assert_eq!(PARAM_SPECS.len(), 33);
+        p.validate().expect("defaults valid");
     }
 
     #[test]
