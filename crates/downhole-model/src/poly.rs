@@ -159,4 +159,134 @@ mod tests {
         let stable3 = [1.0, 1.1, 4.1, 4.0, 0.0]; // (s² + 0.1 s + 4)(s + 1)
         assert!(hurwitz_stable(&stable3, 3));
     }
+
+    /// Determinant by cofactor expansion, independent of Faddeev–LeVerrier.
+    fn det(a: &[Vec<f64>]) -> f64 {
+        match a.len() {
+            0 => 1.0,
+            1 => a[0][0],
+            n => (0..n)
+                .map(|j| {
+                    let minor: Vec<Vec<f64>> =
+                        a[1..].iter().map(|row| [&row[..j], &row[j + 1..]].concat()).collect();
+                    let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
+                    sign * a[0][j] * det(&minor)
+                })
+                .sum(),
+        }
+    }
+
+    /// The characteristic polynomial's coefficients are the sums of principal minors:
+    /// `det(sI − A) = Σ (−1)^k e_k s^(n−k)`, e_k the sum of the k × k principal minors.
+    #[test]
+    #[allow(clippy::needless_range_loop)] // c[k] against the k-th minor sum
+    fn characteristic_coefficients_are_signed_sums_of_principal_minors() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 20.0 - 10.0
+        };
+        for n in 1..=MAX_N {
+            for _ in 0..50 {
+                let mut a = [[0.0; MAX_N]; MAX_N];
+                for row in a.iter_mut().take(n) {
+                    for x in row.iter_mut().take(n) {
+                        *x = next();
+                    }
+                }
+                // Entries outside the leading block must not matter.
+                a[MAX_N - 1][0] += if n < MAX_N { 1e3 } else { 0.0 };
+                let c = characteristic(&a, n);
+                assert_eq!(c[0], 1.0);
+                for k in 1..=n {
+                    let mut e = 0.0;
+                    for mask in 0u32..1 << n {
+                        if mask.count_ones() as usize != k {
+                            continue;
+                        }
+                        let idx: Vec<usize> = (0..n).filter(|i| mask & (1 << i) != 0).collect();
+                        let sub: Vec<Vec<f64>> =
+                            idx.iter().map(|&i| idx.iter().map(|&j| a[i][j]).collect()).collect();
+                        e += det(&sub);
+                    }
+                    let want = if k % 2 == 0 { e } else { -e };
+                    assert!(
+                        (c[k] - want).abs() <= 1e-9 * (1.0 + want.abs()) * 10f64.powi(k as i32),
+                        "n {n}, c[{k}] = {} vs {want}",
+                        c[k]
+                    );
+                }
+                for ck in &c[n + 1..] {
+                    assert_eq!(*ck, 0.0);
+                }
+            }
+        }
+    }
+
+    /// The monic polynomial with the given roots.
+    fn from_roots(r: &[Complex]) -> [f64; MAX_N + 1] {
+        let mut p = [Complex::default(); MAX_N + 1];
+        p[0] = Complex { re: 1.0, im: 0.0 };
+        for (k, z) in r.iter().enumerate() {
+            for i in (1..=k + 1).rev() {
+                p[i] = p[i].sub(p[i - 1].mul(*z));
+            }
+        }
+        core::array::from_fn(|i| p[i].re)
+    }
+
+    /// Roots come back from their polynomial (to 1e-9), real ones exactly real; and
+    /// Routh–Hurwitz says "stable" exactly when every root has a negative real part.
+    #[test]
+    fn roots_are_recovered_and_hurwitz_agrees_with_them() {
+        let c = |re: f64, im: f64| Complex { re, im };
+        let cases: [&[Complex]; 10] = [
+            &[c(-1.0, 0.0), c(-3.0, 0.0)],
+            &[c(0.5, 2.0), c(0.5, -2.0)],
+            &[c(-0.2, 1.5), c(-0.2, -1.5), c(-4.0, 0.0)],
+            &[c(-0.2, 1.5), c(-0.2, -1.5), c(0.1, 0.0)],
+            &[c(0.05, 3.0), c(0.05, -3.0), c(-1.0, 0.0)],
+            &[c(-0.5, 7.0), c(-0.5, -7.0), c(-0.01, 0.3), c(-0.01, -0.3)],
+            &[c(-0.5, 7.0), c(-0.5, -7.0), c(0.01, 0.3), c(0.01, -0.3)],
+            &[c(0.02, 7.0), c(0.02, -7.0), c(-2.0, 0.3), c(-2.0, -0.3)],
+            &[c(-1.0, 0.0), c(-2.0, 0.0), c(-3.0, 0.0), c(-40.0, 0.0)],
+            &[c(-1.0, 0.0), c(-2.0, 0.0), c(5.0, 0.0), c(-40.0, 0.0)],
+        ];
+        for r in cases {
+            let n = r.len();
+            let poly = from_roots(r);
+            let got = roots(&poly, n);
+            for want in r {
+                let best =
+                    got[..n].iter().map(|z| z.sub(*want).abs()).fold(f64::INFINITY, f64::min);
+                assert!(best <= 1e-9 * (1.0 + want.abs()), "{want:?} not among {got:?}");
+                if want.im == 0.0 {
+                    assert!(
+                        got[..n].iter().any(|z| z.im == 0.0
+                            && (z.re - want.re).abs() < 1e-9 * (1.0 + want.re.abs())),
+                        "{want:?} not exactly real in {got:?}"
+                    );
+                }
+            }
+            let stable = r.iter().all(|z| z.re < 0.0);
+            assert_eq!(hurwitz_stable(&poly, n), stable, "roots {r:?}, polynomial {poly:?}");
+        }
+        // A zero or negative coefficient is never stable (roots at 0 or pairs on the axis).
+        assert!(!hurwitz_stable(&[1.0, 0.0, 4.0, 0.0, 0.0], 2));
+        assert!(!hurwitz_stable(&[1.0, 2.0, 0.0, 0.0, 0.0], 2));
+        assert!(hurwitz_stable(&[1.0, 2.0, 1.0, 0.0, 0.0], 2));
+    }
+
+    #[test]
+    fn complex_arithmetic() {
+        let (a, b) = (Complex { re: 1.0, im: 2.0 }, Complex { re: 3.0, im: -1.0 });
+        assert_eq!(a.add(b), Complex { re: 4.0, im: 1.0 });
+        assert_eq!(a.sub(b), Complex { re: -2.0, im: 3.0 });
+        assert_eq!(a.mul(b), Complex { re: 5.0, im: 5.0 });
+        let q = Complex { re: 5.0, im: 5.0 }.div(b);
+        assert!((q.re - 1.0).abs() < 1e-15 && (q.im - 2.0).abs() < 1e-15, "{q:?}");
+        assert_eq!(Complex { re: 3.0, im: -4.0 }.abs(), 5.0);
+    }
 }
