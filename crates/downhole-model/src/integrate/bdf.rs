@@ -607,4 +607,194 @@ mod tests {
         assert!(worst < 1e-5, "error {worst}");
         assert!(b.stats().accepted < 1000, "{:?}", b.stats());
     }
+
+    fn control(rtol: f64, atol: f64, h_max: f64) -> ErrorControl {
+        ErrorControl { rtol, atol: [atol; N], h_max }
+    }
+
+    #[track_caller]
+    fn close(what: &str, got: f64, want: f64) {
+        assert!((got - want).abs() <= 1e-14 * want.abs().max(1.0), "{what}: {got} vs {want}");
+    }
+
+    /// The method's constants are those of Shampine & Reichelt (1997), Table 1: the NDF
+    /// coefficients κ, γ_k = Σ_{j≤k} 1/j, α_k = (1 − κ_k) γ_k, and the error constants
+    /// κ_k γ_k + 1/(k + 1), by hand.
+    #[test]
+    fn the_ndf_constants_are_shampine_and_reichelts() {
+        let kappa = [0.0, -0.1850, -1.0 / 9.0, -0.0823, -0.0415, 0.0];
+        let gamma = [0.0, 1.0, 1.5, 11.0 / 6.0, 25.0 / 12.0, 137.0 / 60.0];
+        for k in 0..=MAX_ORDER {
+            close("kappa", KAPPA[k], kappa[k]);
+            close("gamma", GAMMA[k], gamma[k]);
+            close("alpha", ALPHA[k], (1.0 - kappa[k]) * gamma[k]);
+            close("error constant", ERROR_CONST[k], kappa[k] * gamma[k] + 1.0 / (k as f64 + 1.0));
+        }
+        // By hand: order 1, 0.5 − 0.185 = 0.315; order 2, 1/3 − 1.5/9 = 1/6; order 5, 1/6.
+        close("C_1", ERROR_CONST[1], 0.315);
+        close("C_2", ERROR_CONST[2], 1.0 / 6.0);
+        close("C_5", ERROR_CONST[5], 1.0 / 6.0);
+        close("C_6", ERROR_CONST[MAX_ORDER + 1], 1.0 / 7.0);
+        close("alpha_1", ALPHA[1], 1.185);
+        close("alpha_5", ALPHA[5], 137.0 / 60.0);
+        assert_eq!((MAX_ORDER, NEWTON_MAXITER), (5, 4));
+        // The safety factor falls with the Newton iterations: 0.9 · 9/(8 + n).
+        close("safety 1", newton_safety(1), 0.9);
+        close("safety 4", newton_safety(4), 0.9 * 9.0 / 12.0);
+    }
+
+    /// x' = A x with A the 9×9 matrix below: the finite-difference Jacobian is A.
+    #[test]
+    fn the_jacobian_of_a_linear_system_is_its_matrix() {
+        let a: Matrix = core::array::from_fn(|i| {
+            core::array::from_fn(|j| {
+                ((i * 7 + j * 3) % 5) as f64 - 2.0 + if i == j { -10.0 } else { 0.0 }
+            })
+        });
+        let f = move |s: &State| {
+            let y = s.to_array();
+            State::from_array(core::array::from_fn(|i| (0..N).map(|j| a[i][j] * y[j]).sum()))
+        };
+        let y0 =
+            State::from_array(core::array::from_fn(
+                |i| if i % 2 == 0 { 0.0 } else { 1.0 + i as f64 },
+            ));
+        let mut b = Bdf::new(&f, 0.0, y0, &control(1e-6, 1e-8, 1.0));
+        assert_eq!(b.stats.jacobians, 1);
+        assert_eq!(
+            b.stats.rhs_evaluations,
+            3 + N as u64,
+            "f0, the initial-step probe, the Jacobian"
+        );
+        for i in 0..N {
+            for j in 0..N {
+                assert!(
+                    (b.jac[i][j] - a[i][j]).abs() < 1e-4 * (1.0 + a[i][j].abs()),
+                    "J[{i}][{j}] = {}",
+                    b.jac[i][j]
+                );
+            }
+        }
+        // A linear system converges in one Newton iteration with the exact Jacobian: the
+        // Jacobian is never re-evaluated.
+        for _ in 0..50 {
+            b.step(&f).unwrap();
+        }
+        assert_eq!(b.stats.jacobians, 1, "{:?}", b.stats);
+    }
+
+    #[test]
+    fn a_singular_newton_matrix_is_reported() {
+        // I − c J with J = I / c is zero.
+        let mut jac = [[0.0; N]; N];
+        for (i, row) in jac.iter_mut().enumerate() {
+            row[i] = 4.0;
+        }
+        assert!(factorize(&jac, 0.25).is_none());
+        assert!(factorize(&jac, 0.2).is_some());
+        // A NaN entry is not factorised either.
+        jac[3][3] = f64::NAN;
+        assert!(factorize(&jac, 0.2).is_none());
+    }
+
+    /// The harmonic oscillator x'' = −x: the global error follows the tolerance, the order
+    /// climbs to the top on a smooth problem, no step exceeds h_max, and the dense output
+    /// passes through the current state and the previous one.
+    #[test]
+    fn a_smooth_problem_is_solved_to_tolerance_at_high_order() {
+        let f = |s: &State| State { x: s.vx, vx: -s.x, ..State::default() };
+        let y0 = State { x: 1.0, ..State::default() };
+        let run = |rtol: f64| {
+            let mut b = Bdf::new(&f, 0.0, y0, &control(rtol, rtol, 0.5));
+            let mut top = 0;
+            let mut worst: f64 = 0.0;
+            let (mut t_prev, mut y_prev) = (0.0, y0);
+            while b.time() < 20.0 {
+                b.step(&f).unwrap();
+                assert!((1..=MAX_ORDER).contains(&b.order));
+                assert!(b.time() - t_prev <= 0.5 * (1.0 + 1e-12), "step {}", b.time() - t_prev);
+                top = top.max(b.order);
+                let (sin_t, cos_t) = crate::math::sin_cos(b.time());
+                worst = worst.max((b.state().x - cos_t).abs()).max((b.state().vx + sin_t).abs());
+                assert_eq!(b.state_at(b.time()), b.state());
+                let back = b.state_at(t_prev);
+                assert!(
+                    (back.x - y_prev.x).abs() < 1e-3 * rtol.sqrt() + 1e-12,
+                    "dense at the previous step: {} vs {}",
+                    back.x,
+                    y_prev.x
+                );
+                (t_prev, y_prev) = (b.time(), b.state());
+            }
+            (worst, top, b.stats)
+        };
+        let (loose, _, s_loose) = run(1e-4);
+        let (tight, top, s_tight) = run(1e-10);
+        assert!(tight < 1e-6 && loose < 0.1 && tight < 1e-3 * loose, "{loose:e} {tight:e}");
+        assert_eq!(top, MAX_ORDER, "a smooth problem at a tight tolerance reaches order 5");
+        assert!(s_tight.accepted > 3 * s_loose.accepted, "{s_loose:?} {s_tight:?}");
+        assert!(s_tight.rejected * 5 <= s_tight.accepted, "{s_tight:?}");
+    }
+
+    /// BDF is stable whatever the stiffness: x' = λ (x − cos t) − sin t has the smooth
+    /// solution cos t, and λ = −1e3 and −1e6 take about the same number of steps (an explicit
+    /// method would need a thousand times more for the second).
+    #[test]
+    fn the_step_count_does_not_grow_with_the_stiffness() {
+        let count = |lambda: f64| {
+            let f = move |s: &State| {
+                let (sin_t, cos_t) = crate::math::sin_cos(s.xi);
+                State { x: lambda * (s.x - cos_t) - sin_t, xi: 1.0, ..State::default() }
+            };
+            let mut b =
+                Bdf::new(&f, 0.0, State { x: 1.0, ..State::default() }, &control(1e-6, 1e-8, 1.0));
+            while b.time() < 10.0 {
+                b.step(&f).unwrap();
+            }
+            let err = (b.state().x - crate::math::sin_cos(b.time()).1).abs();
+            assert!(err < 1e-4, "λ {lambda}: error {err}");
+            b.stats.accepted
+        };
+        let (mild, stiff) = (count(-1e3), count(-1e6));
+        assert!(stiff < 2 * mild && mild < 2 * stiff && stiff < 2000, "{mild} vs {stiff} steps");
+    }
+
+    /// A right-hand side that is never finite cannot be stepped: Newton fails at every step
+    /// size down to the smallest, and the step reports it.
+    #[test]
+    fn an_impossible_step_underflows() {
+        let bad =
+            |s: &State| State { x: if s.x == 1.0 { 1.0 } else { f64::NAN }, ..State::default() };
+        let mut b =
+            Bdf::new(&bad, 0.0, State { x: 1.0, ..State::default() }, &control(1e-6, 1e-6, 1e-3));
+        assert_eq!(b.step(&bad), Err(StepError::NewtonUnderflow));
+        assert_eq!(b.stats.accepted, 0);
+        assert!(b.stats.rejected > 10, "{:?}", b.stats);
+    }
+
+    /// The first step: for a state at rest it is small but not zero, and never longer than
+    /// a hundred times the crude guess.
+    #[test]
+    fn the_initial_step_is_bounded_by_the_first_guess() {
+        let zero = |_: &State| State::default();
+        let y0 = [1.0; N];
+        let h = initial_step(&zero, &y0, &[0.0; N], 1e-6, &[1e-6; N]);
+        // d1 = d2 = 0: max(h0 · 1e-3, 1e-6) with h0 = 1e-6: 1e-6.
+        assert_eq!(h, 1e-6);
+        let f = |s: &State| State { x: -s.x, ..State::default() };
+        let y = State { x: 1.0, ..State::default() }.to_array();
+        let f0 = f(&State::from_array(y)).to_array();
+        let g = first_step_guess(&y, &f0, 1e-6, &[1e-6; N]);
+        let h = initial_step(&f, &y, &f0, 1e-6, &[1e-6; N]);
+        assert!(h > 0.0 && h <= 100.0 * g.h0 + 1e-300, "{h} vs h0 {}", g.h0);
+        // sqrt(0.01 / max(d1, d2)): the step of a first-order method with a 1 % error.
+        let d2 = {
+            let mut y1 = y;
+            add_assign(&mut y1, g.h0, &f0);
+            let f1 = f(&State::from_array(y1)).to_array();
+            let diff: Vector = core::array::from_fn(|i| f1[i] - f0[i]);
+            rms(&diff, &g.scale) / g.h0
+        };
+        close("h", h, (100.0 * g.h0).min((0.01 / g.d1.max(d2)).sqrt()));
+    }
 }

@@ -270,4 +270,135 @@ mod tests {
     fn libm_cos(x: f64) -> f64 {
         crate::math::sin_cos(x).1
     }
+
+    fn control(rtol: f64, atol: f64, h_max: f64) -> ErrorControl {
+        ErrorControl { rtol, atol: [atol; STATE_LEN], h_max }
+    }
+
+    /// One accepted step on x' = λx multiplies x by the stability function of
+    /// Dormand–Prince 5(4), R(z) = 1 + z + z²/2 + z³/6 + z⁴/24 + z⁵/120 + z⁶/600, at
+    /// z = λh, whatever step the controller chose.
+    #[test]
+    fn one_step_multiplies_by_the_stability_function() {
+        let f = |s: &State| State { x: -2.0 * s.x, ..State::default() };
+        let mut d =
+            Dopri5::new(&f, 0.0, State { x: 1.0, ..State::default() }, &control(1e-3, 1e-6, 1.0));
+        for _ in 0..5 {
+            let (t0, x0) = (d.time(), d.state().x);
+            d.step(&f).unwrap_or_else(|e| panic!("{e}"));
+            let z = -2.0 * (d.time() - t0);
+            let r = 1.0
+                + z
+                + z * z / 2.0
+                + z.powi(3) / 6.0
+                + z.powi(4) / 24.0
+                + z.powi(5) / 120.0
+                + z.powi(6) / 600.0;
+            assert!((d.state().x - r * x0).abs() < 1e-15, "{} vs {}", d.state().x, r * x0);
+        }
+    }
+
+    /// x' = 5 ξ⁴, ξ' = 1 (x = ξ⁵) is integrated exactly by the fifth-order solution, and
+    /// x' = 4 ξ³ (x = ξ⁴) exactly by the fourth-order dense output anywhere in the step.
+    #[test]
+    fn polynomial_solutions_up_to_the_order_are_exact() {
+        let quintic = |s: &State| State { x: 5.0 * s.xi.powi(4), xi: 1.0, ..State::default() };
+        let quartic = |s: &State| State { x: 4.0 * s.xi.powi(3), xi: 1.0, ..State::default() };
+        let start = |p: i32| State { x: 0.5f64.powi(p), xi: 0.5, ..State::default() };
+        let mut d = Dopri5::new(&quintic, 0.5, start(5), &control(1e-3, 1e-3, 0.2));
+        let mut e = Dopri5::new(&quartic, 0.5, start(4), &control(1e-3, 1e-3, 0.2));
+        for _ in 0..6 {
+            d.step(&quintic).unwrap_or_else(|e| panic!("{e}"));
+            e.step(&quartic).unwrap_or_else(|e| panic!("{e}"));
+            let t = d.time();
+            assert!((d.state().x - t.powi(5)).abs() < 1e-13, "x({t}) = {}", d.state().x);
+            let t1 = e.time();
+            let h = e.seg_h;
+            assert!(h > 0.0 && h <= 0.2);
+            for th in [0.0, 0.2, 0.5, 0.9] {
+                let t = t1 - h + th * h;
+                let x = e.state_at(t).x;
+                assert!((x - t.powi(4)).abs() < 1e-13, "dense x({t}) = {x} vs {}", t.powi(4));
+            }
+            assert_eq!(e.state_at(t1 + 1.0), e.state(), "past the step: the current state");
+        }
+    }
+
+    /// The step size follows the error: a 5(4) pair's steps scale as tol^(−1/5), so 1e5
+    /// times tighter is 10 times more steps (within 30 %); no step is longer than h_max;
+    /// every attempt costs 6 evaluations (FSAL), plus 1 at the start.
+    #[test]
+    fn steps_scale_as_the_fifth_root_of_the_tolerance() {
+        let f = |s: &State| State { x: s.vx, vx: -s.x, ..State::default() };
+        let y0 = State { x: 1.0, ..State::default() };
+        let run = |rtol: f64, h_max: f64| {
+            let mut d = Dopri5::new(&f, 0.0, y0, &control(rtol, rtol, h_max));
+            let mut longest: f64 = 0.0;
+            while d.time() < 20.0 {
+                let t0 = d.time();
+                d.step(&f).unwrap_or_else(|e| panic!("{e}"));
+                longest = longest.max(d.time() - t0);
+            }
+            let err = (d.state().x - crate::math::sin_cos(d.time()).1).abs();
+            (d.stats(), longest, err)
+        };
+        let (loose, _, err_loose) = run(1e-5, 10.0);
+        let (tight, _, err_tight) = run(1e-10, 10.0);
+        let ratio = tight.accepted as f64 / loose.accepted as f64;
+        assert!(
+            (7.0..13.0).contains(&ratio),
+            "{} → {} steps: ratio {ratio}",
+            loose.accepted,
+            tight.accepted
+        );
+        assert!(
+            err_tight < 1e-7 && err_loose < 1e-2 && err_tight < 1e-3 * err_loose,
+            "{err_loose} {err_tight}"
+        );
+        for s in [loose, tight] {
+            assert_eq!(s.rhs_evaluations, 1 + 6 * (s.accepted + s.rejected), "{s:?}");
+            assert!(s.rejected * 10 <= s.accepted, "a smooth problem rarely rejects: {s:?}");
+        }
+        let (capped, longest, _) = run(1e-5, 0.05);
+        assert!(longest <= 0.05 * (1.0 + 1e-12), "longest step {longest}");
+        assert!(capped.accepted >= 400, "{capped:?}");
+    }
+
+    /// A right-hand side that is never finite cannot be stepped: the step shrinks by the
+    /// smallest factor at every rejection until it underflows, and the state stays put.
+    #[test]
+    fn an_impossible_step_underflows_and_leaves_the_state() {
+        let bad =
+            |s: &State| State { x: if s.x == 1.0 { 1.0 } else { f64::NAN }, ..State::default() };
+        let y0 = State { x: 1.0, ..State::default() };
+        let mut d = Dopri5::new(&bad, 0.0, y0, &control(1e-6, 1e-6, 1e-3));
+        assert_eq!(d.step(&bad), Err(StepError::ErrorControlUnderflow));
+        assert_eq!((d.state(), d.time()), (y0, 0.0));
+        // From 1e-3 down to 1e-14 by factors of 5: 16 rejections.
+        let s = d.stats();
+        assert_eq!((s.accepted, s.rejected), (0, 16), "{s:?}");
+    }
+
+    /// After a rejected attempt the accepted step does not let the next one grow.
+    #[test]
+    fn a_rejection_stops_the_step_from_growing() {
+        // x' = 0 far from t = 1, a bump 0.05 wide there: the steps grow up to h_max before
+        // it, the bump forces rejections, and the step after a rejected-then-accepted one is
+        // no longer.
+        let f = |s: &State| {
+            let u = (s.xi - 1.0) / 0.05;
+            State { x: 1e3 * crate::math::exp(-u * u), xi: 1.0, ..State::default() }
+        };
+        let mut d = Dopri5::new(&f, 0.0, State::default(), &control(1e-8, 1e-8, 0.1));
+        let mut saw = false;
+        while d.time() < 2.0 {
+            let (rejected, h_before) = (d.stats().rejected, d.h);
+            d.step(&f).unwrap_or_else(|e| panic!("{e}"));
+            if d.stats().rejected > rejected {
+                saw = true;
+                assert!(d.h <= h_before, "grew after a rejection: {h_before} → {}", d.h);
+            }
+        }
+        assert!(saw, "the pulse must force a rejection");
+    }
 }

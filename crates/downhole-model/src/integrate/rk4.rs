@@ -116,4 +116,78 @@ mod tests {
         assert_eq!(rk.state_at(1.95).x, 3.0, "before the first step: the start state");
         assert_eq!((rk.time(), rk.stats().rhs_evaluations), (2.0, 0));
     }
+
+    /// x' = vx, vx' = −x (a rotation) and theta' = λ theta: one RK4 step multiplies the
+    /// state by the degree-4 Taylor polynomial of the exact flow, Σ_{k≤4} (hA)^k / k!.
+    fn linear(s: &State) -> State {
+        State { x: s.vx, vx: -s.x, theta: -3.0 * s.theta, ..State::default() }
+    }
+
+    #[test]
+    fn one_step_is_the_fourth_order_taylor_polynomial_of_the_flow() {
+        let h = 0.3;
+        let y0 = State { x: 0.7, vx: -0.2, theta: 1.5, ..State::default() };
+        let mut rk = Rk4::new(0.0, y0, h);
+        rk.step(&linear).unwrap_or_default();
+        let y = rk.state();
+        // theta: 1 + z + z²/2 + z³/6 + z⁴/24 at z = −0.9.
+        let z = -3.0 * h;
+        let r = 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0;
+        assert!((y.theta - 1.5 * r).abs() < 1e-15, "{} vs {}", y.theta, 1.5 * r);
+        // The rotation: (hA)² = −h² I, so the polynomial is (1 − h²/2 + h⁴/24) I + (h − h³/6) A.
+        let (c, s) = (1.0 - h * h / 2.0 + h.powi(4) / 24.0, h - h.powi(3) / 6.0);
+        assert!((y.x - (c * 0.7 + s * -0.2)).abs() < 1e-15, "x {}", y.x);
+        assert!((y.vx - (c * -0.2 - s * 0.7)).abs() < 1e-15, "vx {}", y.vx);
+        assert_eq!(
+            (y.y, y.phi, y.vy, y.phi_dot, y.theta_dot, y.xi),
+            (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        );
+    }
+
+    /// x' = 3 ξ², ξ' = 1: x = ξ³, a cubic. RK4 integrates it exactly, and its third-order
+    /// continuous extension reproduces it exactly anywhere inside the step.
+    #[test]
+    fn a_cubic_solution_is_exact_at_the_steps_and_in_between() {
+        let f = |s: &State| State { x: 3.0 * s.xi * s.xi, xi: 1.0, ..State::default() };
+        let (t0, h) = (0.5, 0.25);
+        let mut rk = Rk4::new(t0, State { x: t0 * t0 * t0, xi: t0, ..State::default() }, h);
+        for n in 1..=4 {
+            rk.step(&f).unwrap_or_default();
+            let t1 = t0 + f64::from(n) * h;
+            assert_eq!(rk.time(), t1);
+            assert!((rk.state().x - t1 * t1 * t1).abs() < 1e-14, "x({t1}) = {}", rk.state().x);
+            for th in [0.1, 0.25, 0.5, 0.8] {
+                let t = t1 - h + th * h;
+                let s = rk.state_at(t);
+                assert!((s.x - t * t * t).abs() < 1e-14, "dense x({t}) = {} vs {}", s.x, t * t * t);
+                assert!((s.xi - t).abs() < 1e-14, "dense clock {} at {t}", s.xi);
+            }
+        }
+    }
+
+    #[test]
+    fn n_steps_at_once_are_n_steps_and_are_counted() {
+        let y0 = State { x: 0.7, vx: -0.2, theta: 1.5, ..State::default() };
+        let mut one = Rk4::new(1.0, y0, 0.01);
+        let mut many = Rk4::new(1.0, y0, 0.01);
+        for _ in 0..37 {
+            one.step(&linear).unwrap_or_default();
+        }
+        many.step_n(&linear, 37);
+        assert_eq!(one.state(), many.state());
+        assert_eq!(
+            one.state_at(1.365),
+            many.state_at(1.365),
+            "same last step for the dense output"
+        );
+        assert_eq!(many.time(), 1.0 + 37.0 * 0.01);
+        assert_eq!(many.step_size(), 0.01);
+        assert_eq!(
+            many.stats(),
+            StepStats { accepted: 37, rejected: 0, rhs_evaluations: 148, ..StepStats::default() }
+        );
+        many.step_n(&linear, 0);
+        assert_eq!(many.stats().accepted, 37, "zero steps do nothing");
+        assert_eq!(many.state(), one.state());
+    }
 }
