@@ -3,6 +3,8 @@
 #   install-deps, cargo fmt, clippy (host and wasm32), cargo test (unit, integration, property,
 #   kittest snapshots), cargo doc with warnings as errors (broken intra-doc links fail), the no_std build for x86_64-unknown-none, native vs wasm, the cargo-fuzz
 #   targets, trunk build --release, and the headless-Chromium end-to-end tests in tests/e2e.
+#   Mutation testing of the force laws (scripts/mutants.sh --ci, cargo-mutants 27.1.0, which
+#   it installs when missing; docs/TESTING.md).
 # Prints a header and the elapsed seconds for every section and a summary at the end.
 # Usage: bash scripts/check.sh
 set -euo pipefail
@@ -64,21 +66,28 @@ native_vs_wasm() {
 # inputs on every machine, so a CI result can be reproduced. Longer runs: fuzz/README.md.
 # cargo-fuzz passes -Z flags to rustc; this machine has only stable Rust, where
 # RUSTC_BOOTSTRAP=1 lets rustc take them (a nightly toolchain is used instead if present).
+# -max_total_time is only a safety cap against a hang: a target that stops there has not done
+# its runs, and that fails the check (libFuzzer's "Done N runs" line says how many it did).
 FUZZ_RUNS=(scenario_text=300000 integrate_params=60000)
 fuzz() {
   local cargo_cmd=(env RUSTC_BOOTSTRAP=1 cargo)
   if cargo +nightly --version >/dev/null 2>&1; then cargo_cmd=(cargo +nightly); fi
-  local entry target runs corpus rc=0
+  local entry target runs corpus log done_runs rc=0
   for entry in "${FUZZ_RUNS[@]}"; do
     target="${entry%%=*}" runs="${entry#*=}"
     # New corpus entries go to a scratch folder; the committed seeds stay as they are.
-    corpus="$(mktemp -d)"
+    corpus="$(mktemp -d)" log="$(mktemp)"
     (cd "$ROOT/fuzz" && "${cargo_cmd[@]}" fuzz run "$target" "$corpus" "regressions/$target" -- \
-      -seed=1 -runs="$runs" -max_total_time="${FUZZ_MAX_SECONDS:-300}") || rc=$?
-    rm -rf "$corpus"
+      -seed=1 -runs="$runs" -max_total_time="${FUZZ_MAX_SECONDS:-900}") 2>&1 | tee "$log" || rc=$?
+    done_runs="$(sed -n 's/^Done \([0-9]*\) runs in .*/\1/p' "$log" | tail -n 1)"
+    rm -rf "$corpus" "$log"
     if [ "$rc" -ne 0 ]; then
       echo "fuzz target $target failed: the crash input is in fuzz/artifacts/$target (see fuzz/README.md)" >&2
       return "$rc"
+    fi
+    if [ "${done_runs:-0}" -lt "$runs" ]; then
+      echo "fuzz target $target did ${done_runs:-no} runs of $runs: it hit the ${FUZZ_MAX_SECONDS:-900} s safety cap" >&2
+      return 1
     fi
   done
 }
@@ -95,6 +104,8 @@ section "cargo fmt --check"                    cargo fmt --all --check
 section "clippy (host, all targets)"           cargo clippy --workspace --all-targets -- -D warnings
 section "clippy (app, map worker, wasm bench; wasm32)" cargo clippy -p downhole-app -p downhole-map -p downhole-wasm-bench --target wasm32-unknown-unknown -- -D warnings
 section "cargo test (workspace)"               cargo test --workspace
+# Mutation testing of the force laws (contact, bit, fluid, top drive): any missed mutant fails.
+section "mutation testing (force laws)"        bash "$ROOT/scripts/mutants.sh" --ci
 section "cargo doc (warnings are errors)"       env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
 section "no_std build (x86_64-unknown-none)"   cargo build -p downhole-model -p downhole-map --lib --no-default-features --features downhole-model/libm,downhole-model/bdf --target x86_64-unknown-none
 section "native vs wasm (bit-identical, speed)" native_vs_wasm

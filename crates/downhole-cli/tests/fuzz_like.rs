@@ -48,8 +48,16 @@ proptest! {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
+    /// 264 bytes of parameters, then the integrator (RK4, Dormand–Prince, BDF) and its
+    /// tolerance ([`fuzz_bodies::decode_run`]).
     #[test]
-    fn integrator_survives_random_valid_parameter_sets(data in prop::collection::vec(any::<u8>(), 264)) {
+    fn integrator_survives_random_valid_parameter_sets(
+        data in prop::collection::vec(any::<u8>(), 264),
+        integrator in 0..3u8,
+        rtol in any::<u8>(),
+    ) {
+        let mut data = data;
+        data.extend([integrator, rtol]);
         fuzz_bodies::integrate_params(&data);
     }
 }
