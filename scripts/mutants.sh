@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# Mutation testing of downhole-model with cargo-mutants 27.1.0 (docs/TESTING.md).
+#
+# Usage:
+#   bash scripts/mutants.sh [--list] [FILE...]   FILEs under crates/downhole-model/src (e.g.
+#                                                 contact.rs integrate/bdf.rs); default: the
+#                                                 covered set (force laws, dynamics, derived
+#                                                 quantities, integrators, recorder, steady
+#                                                 drilling, polynomials)
+#   bash scripts/mutants.sh --ci                 the force-law files (contact.rs, bit.rs,
+#                                                 fluid.rs, top_drive.rs) against the fast
+#                                                 force-law tests; fails on any missed mutant
+#
+# Every mutant must be caught by a test or listed as equivalent, with its reason, in
+# .cargo/mutants.toml (exclude_re). Exit status: 0 when every mutant tried was caught (or
+# unviable), cargo-mutants' own status otherwise (2: some mutant missed, 3: some timed out,
+# 4: the unmutated tests fail).
+#
+# Environment: MUTANTS_JOBS (mutants built and tested at a time; default 2 with --ci, 1
+# otherwise: the development machines are shared),
+# MUTANTS_OUT (output folder, default target/mutants; cargo-mutants writes mutants.out there),
+# MUTANTS_NO_FAIL_FAST=1 (run every test binary on every mutant, not just up to the first
+# that fails: slower, but each mutant's log then says which tests catch it),
+# MUTANTS_ITERATE=1 (re-test only the mutants not caught in the last run in MUTANTS_OUT).
+# cargo-mutants is installed (cargo install --locked, about 2 minutes) when `cargo mutants
+# --version` does not print 27.1.0.
+set -euo pipefail
+LOG_TAG=mutants
+# shellcheck source=scripts/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+cd "$ROOT"
+
+MUTANTS_VERSION="27.1.0"
+SRC="crates/downhole-model/src"
+
+# The covered set: everything with physics or numerics in it. metrics.rs and phase.rs follow
+# once the classifier rewrite has landed.
+COVERED=(
+  contact.rs bit.rs fluid.rs top_drive.rs
+  dynamics.rs derived.rs
+  integrate/mod.rs integrate/rk4.rs integrate/dopri5.rs integrate/bdf.rs integrate/step_control.rs
+  record.rs steady_drilling.rs poly.rs
+)
+# What CI runs: the force laws.
+CI_FILES=(contact.rs bit.rs fluid.rs top_drive.rs)
+
+# The tests every mutant is run against. Skipped: the doctests (usage examples, rebuilt for
+# every mutant) and the golden-trajectory hashes (a snapshot of current output: it "catches"
+# any change of any bit and so says nothing about which behaviour a test guards).
+FULL_TEST_ARGS=(--lib --tests -- --skip every_preset_and_integrator_reproduces_its_pinned_hash)
+# CI: the closed-form and invariant tests of the force laws only (tests/force_laws). They
+# alone catch every mutant of CI_FILES that is not excluded. Passed as cargo arguments (not
+# test arguments) so that each mutant builds only that test binary, and the model at
+# opt-level 1 (the tests take milliseconds either way; the build is what costs): a few
+# seconds per mutant. Two mutants at a time unless MUTANTS_JOBS says otherwise.
+CI_CARGO_ARGS=(--test force_laws
+  --config 'profile.test.package.downhole-model.opt-level=1'
+  --config 'profile.dev.package.downhole-model.opt-level=1')
+
+ci=0 list=0 files=() cargo_args=()
+for arg in "$@"; do
+  case "$arg" in
+    --ci) ci=1 ;;
+    --list) list=1 ;;
+    -h | --help) sed -n '2,22p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -*) die "unknown option $arg (see --help)" ;;
+    *) files+=("${arg#"$SRC"/}") ;;
+  esac
+done
+if [ "$ci" = 1 ]; then
+  [ "${#files[@]}" -eq 0 ] || die "--ci takes no FILE: it runs ${CI_FILES[*]}"
+  files=("${CI_FILES[@]}")
+  test_args=()
+  jobs="${MUTANTS_JOBS:-2}"
+  for a in "${CI_CARGO_ARGS[@]}"; do cargo_args+=("--cargo-arg=$a"); done
+else
+  [ "${#files[@]}" -gt 0 ] || files=("${COVERED[@]}")
+  test_args=("${FULL_TEST_ARGS[@]}")
+  jobs="${MUTANTS_JOBS:-1}"
+fi
+if [ "${MUTANTS_NO_FAIL_FAST:-0}" = 1 ]; then test_args=(--no-fail-fast "${test_args[@]}"); fi
+extra=()
+if [ "${MUTANTS_ITERATE:-0}" = 1 ]; then extra+=(--iterate); fi
+file_args=()
+for f in "${files[@]}"; do
+  [ -f "$SRC/$f" ] || die "no such file: $SRC/$f"
+  file_args+=(-f "$SRC/$f")
+done
+
+# ---- cargo-mutants 27.1.0, installed only when missing ----------------------------------------
+have="$(cargo mutants --version 2>/dev/null || true)"
+if [ "$have" != "cargo-mutants $MUTANTS_VERSION" ]; then
+  log "installing cargo-mutants $MUTANTS_VERSION (found: ${have:-none}); about 2 minutes on 2 cores"
+  run cargo install cargo-mutants --version "$MUTANTS_VERSION" --locked --force
+fi
+
+if [ "$list" = 1 ]; then
+  exec cargo mutants -p downhole-model "${file_args[@]}" --list
+fi
+
+# The mutants are built and tested in a copy of the tree under /tmp, where ../shared (beside the
+# clone) is not: point the parameter-table test at MODEL.md explicitly.
+if [ -z "${DOWNHOLE_MODEL_MD:-}" ] && [ -f "$ROOT/../shared/MODEL.md" ]; then
+  export DOWNHOLE_MODEL_MD="$ROOT/../shared/MODEL.md"
+fi
+
+out="${MUTANTS_OUT:-$ROOT/target/mutants}"
+mkdir -p "$out"
+log "files: ${files[*]}"
+log "tests: cargo test ${cargo_args[*]} ${test_args[*]}"
+rc=0
+cargo mutants -p downhole-model "${file_args[@]}" --jobs "$jobs" \
+  --output "$out" --no-shuffle "${extra[@]}" "${cargo_args[@]}" -- "${test_args[@]}" || rc=$?
+results="$out/mutants.out"
+for kind in missed timeout; do
+  if [ -s "$results/$kind.txt" ]; then
+    printf '\n%s mutants (%s):\n' "$kind" "$results/$kind.txt"
+    cat "$results/$kind.txt"
+  fi
+done
+case "$rc" in
+  0) log "every mutant was caught (or unviable)" ;;
+  2) log "FAILED: some mutants were missed: kill each with a test that states the behaviour, or, if it cannot change behaviour, exclude it in .cargo/mutants.toml with the reason" ;;
+  3) log "FAILED: some mutants timed out (listed above)" ;;
+  4) log "FAILED: the tests fail on the unmutated tree" ;;
+  *) log "FAILED: cargo mutants exited with status $rc" ;;
+esac
+exit "$rc"
