@@ -39,6 +39,10 @@ fn radius_whirl_angle_and_angle_from_the_low_side() {
         assert_eq!(o.beta_deg(), o.beta.to_degrees());
         assert_eq!((o.t, o.state), (2.5, s));
     }
+    // Exactly on the high side (x = 0, y > 0: ψ = 90° exactly), β is +180°, not −180°.
+    let top = m.observe(0.0, &State { y: 0.01, ..State::default() });
+    assert_eq!(top.psi, PI / 2.0);
+    assert_eq!(top.beta, PI, "β at the high side is in (−180°, 180°]");
 }
 
 #[test]
