@@ -1,14 +1,14 @@
 //! The running experiment behind the screen: the model's [`Simulation`], its [`Recorder`]
-//! (health check, motion phase, the 5-second metrics window, wall wear) and a bounded trace
-//! of recorded samples. No drawing here, and no physics either: everything shown comes from
+//! (health check, motion phase, the 5-second metrics window, wall wear), the mud-pulse
+//! telemetry the driller's view reads ([`MudPulse`]) and a bounded trace of recorded samples. No drawing here, and no physics either: everything shown comes from
 //! the model.
 
 use std::collections::VecDeque;
 
 pub use downhole_model::WEAR_SECTORS;
 use downhole_model::{
-    Integrator, LateralState, Metrics, MotionPhase, Params, Recorder, Sample, Simulation, State,
-    TorsionalState, health_check,
+    CriticalSpeed, DriveTuning, Integrator, LateralState, Metrics, MotionPhase, MudPulse, Params,
+    Recorder, Sample, Simulation, Start, State, TorsionalState, critical_speed, health_check,
 };
 
 /// Simulated time between two recorded samples (s).
@@ -58,6 +58,15 @@ pub struct Lab {
     pub speed: f64,
     /// Numerical failure that stopped the run (the model's text naming the likely cause).
     failure: Option<String>,
+    /// The critical speed of steady drilling at the current parameters, and with the stiff
+    /// and the soft-torque tuning of the drive.
+    critical: [CriticalSpeed; 3],
+    /// Where [`Lab::reset`] starts the run.
+    start: Start,
+    /// The downhole tool and the mud column.
+    telemetry: MudPulse,
+    /// Simulated time at which running stops and the lab pauses (an exercise's fixed time).
+    stop_at: Option<f64>,
 }
 
 /// Model steps between two recorded samples: [`RECORD_INTERVAL_S`] rounded to whole steps.
@@ -95,7 +104,12 @@ impl Lab {
             paused: false,
             speed: 1.0,
             failure: None,
+            critical: [CriticalSpeed::Never; 3],
+            start: Start::Rest,
+            telemetry: MudPulse::default(),
+            stop_at: None,
         };
+        lab.critical = critical_speeds(lab.sim.params());
         let _ = lab.record(); // the initial state is at rest: healthy
         (lab, err)
     }
@@ -113,6 +127,34 @@ impl Lab {
     /// Simulated time (s).
     pub fn time(&self) -> f64 {
         self.sim.time()
+    }
+
+    /// The critical speed of steady drilling at the current parameters (MODEL.md section 7):
+    /// below it any disturbance grows into stick-slip.
+    pub fn critical_speed(&self) -> CriticalSpeed {
+        self.critical[0]
+    }
+
+    /// The critical speed at the current parameters with the drive tuned `tuning`.
+    pub fn critical_speed_with(&self, tuning: DriveTuning) -> CriticalSpeed {
+        match tuning {
+            DriveTuning::Stiff => self.critical[1],
+            DriveTuning::SoftTorque => self.critical[2],
+        }
+    }
+
+    /// Where a reset starts the run.
+    pub fn start(&self) -> Start {
+        self.start
+    }
+
+    /// Start runs from `start` from now on, and reset to it. On error (no steady drilling at
+    /// these parameters) nothing changes and the model's text is returned.
+    pub fn set_start(&mut self, start: Start) -> Result<(), String> {
+        start.state(self.params()).map_err(|e| e.to_string())?;
+        self.start = start;
+        self.reset();
+        Ok(())
     }
 
     /// Metrics over the last [`METRICS_WINDOW_S`].
@@ -163,6 +205,48 @@ impl Lab {
         self.failure.as_deref()
     }
 
+    /// The mud-pulse telemetry: the frames that have reached the surface.
+    pub fn telemetry(&self) -> &MudPulse {
+        &self.telemetry
+    }
+
+    /// Stop running at simulated time `t` (and pause there), or never (`None`). Frame
+    /// advances, [`Lab::advance_steps`] and [`Lab::single_step`] never step past it, so what
+    /// happens at `t` does not depend on the frame rate or on when someone clicks.
+    pub fn set_stop_at(&mut self, t: Option<f64>) {
+        self.stop_at = t;
+    }
+
+    /// The time set by [`Lab::set_stop_at`].
+    pub fn stop_at(&self) -> Option<f64> {
+        self.stop_at
+    }
+
+    /// True when the lab stands at its stop time.
+    pub fn at_stop(&self) -> bool {
+        self.stop_at.is_some_and(|t| self.steps_to(t) == 0)
+    }
+
+    /// Pause when standing at the stop time.
+    fn pause_at_stop(&mut self) {
+        if self.at_stop() {
+            self.paused = true;
+            self.debt = 0.0;
+        }
+    }
+
+    /// Whole model steps from now to simulated time `t` (0 when `t` is not ahead).
+    fn steps_to(&self, t: f64) -> u64 {
+        let ahead = (t - self.sim.time()) / self.sim.params().dt;
+        // Half a step of slack: time is a sum of steps and carries rounding.
+        if ahead > 0.5 { (ahead + 0.5).floor() as u64 } else { 0 }
+    }
+
+    /// `n` steps, fewer when the stop time comes first.
+    fn capped(&self, n: u64) -> u64 {
+        self.stop_at.map_or(n, |t| n.min(self.steps_to(t)))
+    }
+
     /// Replace the simulation state (the time carries on): for tests and the failure
     /// paths, e.g. a state pushed deep into the wall.
     pub fn set_state(&mut self, state: State) {
@@ -203,6 +287,7 @@ impl Lab {
     fn record(&mut self) -> Result<(), &'static str> {
         let s = self.sim.sample();
         let result = self.recorder.record(&s, 1, true);
+        self.telemetry.push(self.sim.model(), &s);
         if s.state.is_finite() {
             if self.trace.len() >= self.trace_cap {
                 self.trace.pop_front();
@@ -264,10 +349,12 @@ impl Lab {
         }
         let dt = self.sim.params().dt;
         self.debt += self.speed * wall_dt.clamp(0.0, MAX_FRAME_S);
-        let n = (self.debt / dt).floor().max(0.0) as u64;
+        let wanted = (self.debt / dt).floor().max(0.0) as u64;
+        let n = self.capped(wanted);
         let t0 = self.sim.time();
         let (steps, hit) = self.run_steps(n, Some(over_budget));
         self.debt = if hit { 0.0 } else { (self.debt - steps as f64 * dt).max(0.0) };
+        self.pause_at_stop();
         self.refresh_metrics();
         Advance { steps, sim_s: self.sim.time() - t0, budget_hit: hit }
     }
@@ -275,7 +362,9 @@ impl Lab {
     /// Advance exactly `n` model steps, whatever the clock says (tests, single step).
     pub fn advance_steps(&mut self, n: u64) -> Advance {
         let t0 = self.sim.time();
+        let n = self.capped(n);
         let (steps, _) = self.run_steps(n, None);
+        self.pause_at_stop();
         self.refresh_metrics();
         Advance { steps, sim_s: self.sim.time() - t0, budget_hit: false }
     }
@@ -320,6 +409,7 @@ impl Lab {
     /// metrics window starts afresh; the trace keeps its newest samples).
     fn after_params_change(&mut self, old_dt: f64) {
         self.recorder.set_model(self.sim.model());
+        self.critical = critical_speeds(self.sim.params());
         if self.params().dt != old_dt {
             let (window_cap, trace_cap) = buffer_caps(self.sim.params());
             self.recorder.resize_window(window_cap);
@@ -333,14 +423,26 @@ impl Lab {
     /// Back to t = 0 and the initial state, keeping the parameters; clears the trace, the
     /// metrics window and the wall-wear histogram. Clears a numerical failure too (the lab
     /// then stays paused, so the parameters can be changed before pressing Play).
-    pub fn reset(&mut self) {
+    /// Starts from [`Lab::start`]; when there is no steady drilling at the parameters any
+    /// more, from rest, and the returned note says so.
+    pub fn reset(&mut self) -> Option<String> {
         self.failure = None;
         self.sim.reset();
+        let mut note = None;
+        match self.start.state(self.sim.params()) {
+            Ok(s) => self.sim.set_state(s),
+            Err(e) => {
+                note = Some(format!("reset from rest: {e}"));
+                self.start = Start::Rest;
+            }
+        }
         self.recorder.reset();
+        self.telemetry.reset();
         self.trace.clear();
         self.debt = 0.0;
-        let _ = self.record(); // the initial state is at rest: healthy
+        let _ = self.record(); // the initial state (rest or steady drilling) is healthy
         self.refresh_metrics();
+        note
     }
 
     /// The recorded trace as CSV, the CLI's columns.
@@ -358,6 +460,15 @@ impl Lab {
     }
 }
 
+/// The critical speed of `p` as it is, with the stiff and with the soft-torque drive.
+fn critical_speeds(p: &Params) -> [CriticalSpeed; 3] {
+    let with = |t: DriveTuning| {
+        let (kp, ki) = t.gains(p);
+        critical_speed(&Params { kp, ki, ..*p })
+    };
+    [critical_speed(p), with(DriveTuning::Stiff), with(DriveTuning::SoftTorque)]
+}
+
 /// The defaults are valid (the model crate tests this); never reached.
 fn unreachable_default() -> Simulation {
     match Simulation::new(Params::default()) {
@@ -366,78 +477,9 @@ fn unreachable_default() -> Simulation {
     }
 }
 
-/// Min/max decimation for plotting: the points `(t, v)` (in time order) between `t0` and
-/// `t1` are bucketed into `columns` equal time columns, and each column keeps its minimum
-/// and its maximum, in the order they occurred. Long traces then draw as fast as short ones
-/// and no peak is lost.
-pub fn decimate(
-    points: impl Iterator<Item = (f64, f64)>,
-    t0: f64,
-    t1: f64,
-    columns: usize,
-) -> Vec<[f64; 2]> {
-    let columns = columns.max(1);
-    let width = (t1 - t0).max(1e-12);
-    let mut out = Vec::with_capacity(2 * columns + 2);
-    // (column, (t, min), (t, max)) of the column being filled.
-    type Column = (usize, (f64, f64), (f64, f64));
-    let mut cur: Option<Column> = None;
-    let flush = |out: &mut Vec<[f64; 2]>, lo: (f64, f64), hi: (f64, f64)| {
-        if lo == hi {
-            out.push([lo.0, lo.1]);
-        } else if lo.0 <= hi.0 {
-            out.push([lo.0, lo.1]);
-            out.push([hi.0, hi.1]);
-        } else {
-            out.push([hi.0, hi.1]);
-            out.push([lo.0, lo.1]);
-        }
-    };
-    for (t, v) in points {
-        if t < t0 || t > t1 || !v.is_finite() {
-            continue;
-        }
-        let col = (((t - t0) / width) * columns as f64) as usize;
-        match &mut cur {
-            Some((c, lo, hi)) if *c == col => {
-                if v < lo.1 {
-                    *lo = (t, v);
-                }
-                if v > hi.1 {
-                    *hi = (t, v);
-                }
-            }
-            _ => {
-                if let Some((_, lo, hi)) = cur.take() {
-                    flush(&mut out, lo, hi);
-                }
-                cur = Some((col, (t, v), (t, v)));
-            }
-        }
-    }
-    if let Some((_, lo, hi)) = cur {
-        flush(&mut out, lo, hi);
-    }
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn decimation_keeps_extremes_and_bounds_size() {
-        let pts: Vec<(f64, f64)> =
-            (0..100_000).map(|i| (i as f64 * 1e-4, (i as f64 * 0.01).sin())).collect();
-        let d = decimate(pts.iter().copied(), 0.0, 10.0, 500);
-        assert!(d.len() <= 1000, "{}", d.len());
-        let max = d.iter().map(|p| p[1]).fold(f64::MIN, f64::max);
-        let min = d.iter().map(|p| p[1]).fold(f64::MAX, f64::min);
-        assert!(max > 0.9999 && min < -0.9999);
-        assert!(d.windows(2).all(|w| w[0][0] <= w[1][0]), "time order kept");
-        let few = decimate([(1.0, 2.0), (2.0, f64::NAN), (20.0, 1.0)].into_iter(), 0.0, 10.0, 5);
-        assert_eq!(few, vec![[1.0, 2.0]]);
-    }
 
     #[test]
     fn stepping_records_on_a_fixed_grid_and_reset_clears() {
@@ -472,6 +514,47 @@ mod tests {
         let tr = lab.trace();
         let covered = tr[tr.len() - 1].s.t - tr[0].s.t;
         assert!((covered - TRACE_S).abs() < 0.01, "trace spans {covered} s after the change");
+    }
+
+    #[test]
+    fn a_stop_time_is_reached_exactly_whatever_the_frames_and_pauses_the_lab() {
+        // Invariant: where the run stands at the stop time does not depend on how the time
+        // was cut into frames (an exercise's action lands at a fixed simulated time).
+        let end = |frames: &[f64]| {
+            let (mut lab, _) = Lab::new(Params::default());
+            lab.speed = 4.0;
+            lab.set_stop_at(Some(0.5));
+            for &f in frames.iter().cycle().take(200) {
+                lab.advance(f, &|| false);
+            }
+            (lab.time(), lab.paused, lab.at_stop(), *lab.sim().state())
+        };
+        let a = end(&[1.0 / 60.0]);
+        let b = end(&[0.013, 0.2, 0.05]);
+        assert!((a.0 - 0.5).abs() < 1e-9, "stopped at {}", a.0);
+        assert!(a.1 && a.2, "paused at the stop");
+        assert_eq!(a, b, "same state at the stop time, whatever the frame lengths");
+        // Stepping by hand does not pass it either; lifting the stop lets time run on.
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.set_stop_at(Some(0.02));
+        lab.advance_steps(1000);
+        assert!((lab.time() - 0.02).abs() < 1e-9);
+        lab.set_stop_at(None);
+        lab.advance_steps(100);
+        assert!((lab.time() - 0.03).abs() < 1e-9);
+    }
+
+    #[test]
+    fn telemetry_reaches_the_lab_late_and_reset_clears_it() {
+        let (mut lab, _) = Lab::new(Params::default());
+        lab.advance_steps(139_000); // 13.9 s: the first frame (0–10 s) is still on its way
+        assert!(lab.telemetry().latest().is_none());
+        lab.advance_steps(2_000);
+        let f = lab.telemetry().latest().expect("the 0–10 s frame arrives at 14 s");
+        assert_eq!(f.measured_to_s, 10.0);
+        assert_eq!(f.stick_slip_level, Some(downhole_model::Severity::High), "{f:?}");
+        lab.reset();
+        assert!(lab.telemetry().latest().is_none());
     }
 
     #[test]
@@ -582,7 +665,7 @@ mod tests {
         let horizontal = hash(downhole_model::preset("horizontal").unwrap().params());
         let vertical = hash(downhole_model::preset("vertical").unwrap().params());
         println!("golden live lab: horizontal 0x{horizontal:016x}, vertical 0x{vertical:016x}");
-        assert_eq!((horizontal, vertical), (0x959a_a87e_8a6c_aa8a, 0xa1d7_3dd9_d159_9dce));
+        assert_eq!((horizontal, vertical), (0x9dd0_36d6_64f1_302c, 0x8fc5_5fdf_0ad7_6fcd));
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! click a cell and check that the live simulation took that cell's parameters. Writes a
 //! picture of the window to `$CARGO_TARGET_TMPDIR/map_window.png` for a look (not compared).
 
-use downhole_app::regime_map::{MapSpec, RegimeMap, Resolution};
+use downhole_app::map::model::{MapSpec, RegimeMap, Resolution};
 use downhole_app::{AppOptions, DownholeApp};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -104,7 +104,7 @@ fn cancel_stops_the_map_and_changing_the_axes_restarts_it() {
     h.get_by_label("Start").click();
     h.run_steps(5);
     assert!(h.state().map.progress().is_some_and(|q| q > p), "Start resumes");
-    h.state_mut().map.spec.axes = downhole_app::regime_map::MapAxes::WobRpm;
+    h.state_mut().map.spec.axes = downhole_app::map::model::MapAxes::WobRpm;
     h.run_steps(1);
     let m = h.state().map.map.as_ref().expect("map");
     assert_eq!(m.x_axis().name, "wob_kn", "new axes");
@@ -114,4 +114,32 @@ fn cancel_stops_the_map_and_changing_the_axes_restarts_it() {
         m.cells_done() < m.cells().len() / 2 && m.is_running(),
         "restarted from the first cell"
     );
+}
+
+#[test]
+fn map_start_from_the_js_api_opens_the_window_and_publishes_the_map_status() {
+    use downhole_app::state::status::map_status_json;
+    let mut h = app();
+    h.run_steps(2);
+    let shared = h.state().shared();
+    assert_eq!(map_status_json(shared.borrow().map_status.as_ref()), "{\"progress\":null}");
+    let spec = MapSpec::from_names(Some("coarse"), Some(4.0), None).expect("valid names");
+    shared.borrow_mut().map_start(spec);
+    h.run_steps(2);
+    assert!(h.state().map.open, "map_start opens the window");
+    assert_eq!(h.state().map.spec, spec);
+    let json = map_status_json(shared.borrow().map_status.as_ref());
+    assert!(json.starts_with("{\"progress\":"), "{json}");
+    assert!(json.contains("\"cells\":90,") && json.contains("\"running\":true,"), "{json}");
+    assert!(json.contains("\"x\":\"alpha_deg\",\"y\":\"rpm\",\"columns\":10,"), "{json}");
+    assert!(json.ends_with("\"]}") && json.contains("\"lateral\":[\""), "{json}");
+}
+
+#[test]
+#[should_panic(expected = "test hook: window.downhole.test_panic() was called")]
+fn the_test_panic_hook_panics_inside_the_next_frame() {
+    let mut h = app();
+    h.run_steps(1);
+    h.state().shared().borrow_mut().test_panic();
+    h.run_steps(1);
 }

@@ -5,7 +5,7 @@ use downhole_app::units::Units;
 use downhole_app::{AppOptions, DownholeApp};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 
 /// Model steps per frame in test mode: 10 ms of simulated time at the default dt.
 const STEPS: u64 = 100;
@@ -89,17 +89,17 @@ fn the_help_window_lists_the_shortcuts_and_tab_walks_the_controls() {
     h.run_steps(2);
     h.get_by_label("?").click();
     h.run_steps(2);
-    assert!(h.state().show_help);
+    assert!(h.state().settings.show_help);
     assert!(h.query_by_label_contains("Tab / Shift+Tab").is_some(), "shortcuts listed");
     h.key_press(egui::Key::Escape);
     h.run_steps(2);
-    assert!(!h.state().show_help, "Esc closes the help");
+    assert!(!h.state().settings.show_help, "Esc closes the help");
     h.key_press(egui::Key::F1);
     h.run_steps(2);
-    assert!(h.state().show_help, "F1 opens it");
+    assert!(h.state().settings.show_help, "F1 opens it");
     h.key_press(egui::Key::F1);
     h.run_steps(2);
-    assert!(!h.state().show_help);
+    assert!(!h.state().settings.show_help);
     // Tab moves the keyboard focus from control to control.
     let mut seen = std::collections::HashSet::new();
     for _ in 0..16 {
@@ -123,7 +123,7 @@ fn a_preset_loads_its_parameters() {
     let p = *h.state().lab.params();
     assert_eq!(p, downhole_model::preset("vertical").unwrap().params());
     assert_eq!(p.alpha_deg, 0.0);
-    assert_eq!(h.state().preset, Some("vertical"));
+    assert_eq!(h.state().session.preset, Some("vertical"));
 }
 
 #[test]
@@ -132,19 +132,26 @@ fn the_unit_switch_converts_the_display_not_the_physics() {
     h.run_steps(20);
     let before = *h.state().lab.params();
     assert!(h.query_by_label_contains("hole 215.9 mm").is_some(), "SI geometry shown");
-    assert!(h.query_by_label_contains(" kN·m").is_some(), "SI torque in the readout");
+    assert!(h.query_all_by_label_contains(" kN·m").next().is_some(), "SI torque in the readout");
     h.get_by_label("Field").click();
     h.run_steps(2);
-    assert_eq!(h.state().units, Units::Field);
+    assert_eq!(h.state().settings.units, Units::Field);
     assert_eq!(*h.state().lab.params(), before, "physics unchanged");
     // The geometry now reads in inches: the 8.5 in hole of the defaults.
     assert!(h.query_by_label_contains("hole 8.50 in").is_some(), "geometry shown in inches");
     assert!(h.query_by_label_contains("clearance 1.00 in").is_some());
     assert!(h.query_by_label_contains("hole 215.9 mm").is_none());
     // The metrics readout: forces in klbf, torques in kft·lbf, nothing left in SI.
-    assert!(h.query_by_label_contains(" klbf").is_some(), "force readout in klbf");
-    assert!(h.query_by_label_contains(" kft·lbf").is_some(), "torque readout in kft·lbf");
-    assert!(h.query_by_label_contains(" kN·m").is_none());
+    // (The traces' text alternative names klbf too: look for the readout's label.)
+    assert!(
+        h.query_all_by_label_contains(" klbf").any(|n| n.accesskit_node().role() != Role::Image),
+        "force readout in klbf"
+    );
+    assert!(
+        h.query_all_by_label_contains(" kft·lbf").next().is_some(),
+        "torque readout in kft·lbf"
+    );
+    assert!(h.query_all_by_label_contains(" kN·m").next().is_none());
     // The plot axes follow (egui_plot paints its axis labels, so ask the views' labels).
     assert_eq!(downhole_app::views::torque_axis_label(Units::Field), "torque (kft·lbf)");
     let (x, y) = downhole_app::views::portrait_axis_labels(
@@ -165,14 +172,14 @@ fn url_notices_are_shown_and_the_app_keeps_running() {
     h.run_steps(3);
     assert_eq!(h.state().lab.params().alpha_deg, 60.0);
     assert_eq!(h.state().lab.params().rpm, 60.0);
-    assert_eq!(h.state().notices.len(), 1);
+    assert_eq!(h.state().session.notices.len(), 1);
     assert!(h.query_by_label_contains("'abc'").is_some(), "notice visible");
     assert!(h.state().lab.time() > 0.0);
     let status = h.state().shared().borrow().status.to_json();
     assert!(status.contains("\"notices\":[\"URL: parameter 'rpm' = 'abc'"), "{status}");
     h.get_by_label("Dismiss").click();
     h.run_steps(1);
-    assert!(h.state().notices.is_empty());
+    assert!(h.state().session.notices.is_empty());
 }
 
 #[test]
@@ -227,12 +234,12 @@ fn snapshot_vertical_preset() {
 
 #[test]
 fn snapshot_projector_mode() {
-    snapshot_with("?preset=horizontal", "projector", 6.0, |app| app.projector = true);
+    snapshot_with("?preset=horizontal", "projector", 6.0, |app| app.settings.projector = true);
 }
 
 #[test]
 fn snapshot_light_theme() {
-    snapshot_with("?preset=horizontal", "light", 6.0, |app| app.dark = false);
+    snapshot_with("?preset=horizontal", "light", 6.0, |app| app.settings.dark = false);
 }
 
 #[test]
@@ -323,4 +330,31 @@ fn frame_time_figures() {
         median(phys),
         median(ui)
     );
+}
+
+#[test]
+fn the_drive_and_start_controls_cure_and_restart() {
+    let mut h = harness("");
+    h.run_steps(2);
+    // Soft torque: the derived gains of the model, at the same WOB and speed.
+    h.get_by_label("soft torque").click();
+    h.run_steps(2);
+    let p = *h.state().lab.params();
+    let (kp, ki) = downhole_model::DriveTuning::SoftTorque.gains(&p);
+    assert_eq!((p.kp, p.ki), (kp, ki));
+    assert_eq!((p.wob_kn, p.rpm), (100.0, 60.0), "WOB and speed untouched");
+    assert!(h.query_by_label_contains("steady drilling stable above 34 rpm").is_some());
+    // Reset to steady drilling: t = 0 with the bit at the set speed and the pipe twisted.
+    h.get_by_label("steady drilling").click();
+    h.run_steps(1);
+    let lab = &h.state().lab;
+    assert_eq!(lab.start(), downhole_model::Start::SteadyDrilling);
+    let first = lab.trace()[0].s;
+    assert_eq!(first.t, 0.0);
+    assert!((first.state.phi_dot - 60.0 * std::f64::consts::TAU / 60.0).abs() < 1e-9);
+    assert!(first.state.theta - first.state.phi > 1.0, "the pipe starts twisted");
+    // Back to the stiff drive.
+    h.get_by_label("stiff").click();
+    h.run_steps(2);
+    assert_eq!(h.state().lab.params().kp, 5000.0);
 }

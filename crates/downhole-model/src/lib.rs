@@ -63,6 +63,7 @@ mod bit;
 mod contact;
 mod derived;
 mod dynamics;
+mod dysfunction;
 mod error;
 mod fluid;
 mod integrate;
@@ -78,6 +79,7 @@ mod state;
 mod steady_drilling;
 mod step_limit;
 mod sweep;
+mod telemetry;
 mod top_drive;
 
 pub use batch::{
@@ -87,6 +89,7 @@ pub use bit::BitLaw;
 pub use contact::{WallContact, WallLaw};
 pub use derived::{Derived, G};
 pub use dynamics::{Model, Sample, TRACE_COLUMNS};
+pub use dysfunction::Dysfunction;
 pub use error::RunError;
 pub use fluid::FluidLaw;
 pub use integrate::{
@@ -96,7 +99,9 @@ pub use integrate::{
 #[cfg(feature = "bdf")]
 pub use integrate::{BDF_MAX_STEP_S, Bdf};
 pub use metrics::{
-    BIT_STICK_THRESHOLD, LateralState, Metrics, MetricsWindow, ROLL_SLIP_THRESHOLD, TorsionalState,
+    AT_REST_SPEED, BIT_STICK_THRESHOLD, CONTACT_FULL, CONTACT_NONE, FAN_TUMBLING_DEG, LateralState,
+    MIN_SPIN_REVS, Metrics, MetricsWindow, ORBIT_THRESHOLD, ROLL_SLIDING, ROLL_SLIP_THRESHOLD,
+    SET_SPEED_STOPPED, SSI_SMOOTH, TorsionalState, WHIRL_RATIO_THRESHOLD,
 };
 pub use params::{
     NameBuf, Num, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, RangeText, spec,
@@ -115,6 +120,10 @@ pub use steady_drilling::{
 };
 pub use step_limit::{MAX_RATE_TIMES_DT, StepLimit, step_limit};
 pub use sweep::{inclusive_count, inclusive_values};
+pub use telemetry::{
+    LATERAL_HIGH_G, LATERAL_MEDIUM_G, MudPulse, Severity, TELEMETRY_DELAY_S, TELEMETRY_FRAME_S,
+    TELEMETRY_HISTORY, TelemetryFrame,
+};
 pub use top_drive::{DriveTuning, PIPE_INERTIA, STICK_SLIP_FREQUENCY, TopDrive};
 
 /// Wrap an angle in degrees into (−180°, 180°].

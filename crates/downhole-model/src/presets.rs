@@ -65,8 +65,9 @@ pub static PRESETS: &[Preset] = &[
     Preset {
         id: "swirl_whirl",
         title: "Forward whirl (fluid swirl)",
-        description: "Vertical well with a swirling mud flow: the cross-coupled fluid force \
-                      feeds a forward whirl that throws the collar around the hole.",
+        description: "Vertical well near the span's lateral resonance, with a swirling mud \
+                      flow: the unbalance drives a forward whirl, and the swirl, cancelling part \
+                      of the damping, grows it until the collar rubs round the wall.",
         overrides: &[
             ("alpha_deg", 0.0),
             ("rpm", 120.0),
@@ -75,6 +76,9 @@ pub static PRESETS: &[Preset] = &[
             ("zeta_lat", 0.02),
             ("mu_s", 0.1),
             ("mu_k", 0.05),
+            // MODEL.md's default unbalance: with the 2 mm of this code's default the orbit
+            // stays off the wall (docs/MODEL-NOTES.md, "Fan span").
+            ("ecc", 0.003),
         ],
     },
     Preset {

@@ -1,0 +1,241 @@
+//! The frame loop: every frame the app applies the outside commands and the keyboard,
+//! saves a screenshot that arrived, steps the physics within [`PHYSICS_BUDGET_S`], draws the
+//! top bar, banners, layout, map window and help, applies what they returned, and publishes
+//! its status, saved settings and page address.
+
+use egui::Ui;
+
+use crate::app::DownholeApp;
+use crate::app::action::Action;
+use crate::app::banners::{failure_banner, notices_banner};
+use crate::app::help::help_window;
+use crate::app::keyboard::shortcuts;
+use crate::app::layout::{NARROW_WIDTH, narrow_layout, wide_layout};
+use crate::app::screen::Screen;
+use crate::app::settings::ViewMode;
+use crate::app::top_bar::top_bar;
+use crate::map::window as map_window;
+use crate::platform::{self, now_s};
+use crate::state::saved::Saved;
+use crate::state::shared::Command;
+
+/// Physics time budget per frame (s): past it the simulation slows down instead of
+/// freezing the page.
+pub const PHYSICS_BUDGET_S: f64 = 0.008;
+
+impl eframe::App for DownholeApp {
+    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
+        let t0 = now_s();
+        let ctx = ui.ctx().clone();
+        self.drain_commands(&ctx);
+        let keys = shortcuts(ui);
+        self.apply(&ctx, keys);
+        if let Some(note) = self.exports.save_screenshot() {
+            self.session.action_note = note;
+        }
+        self.step_physics();
+        self.update_lesson();
+        self.update_quiz();
+        let t_ui = now_s();
+        let touch_screen = ui.input(|i| i.has_touch_screen());
+        self.settings.touch = touch_screen || ui.available_width() < NARROW_WIDTH;
+        self.theme.apply(&ctx, &self.settings);
+
+        let actions = self.panels(ui);
+        self.apply(&ctx, actions);
+        self.save_settings();
+        self.map_window(ui);
+        if self.settings.show_help {
+            let closed = help_window(&ctx);
+            self.apply(&ctx, closed);
+        }
+
+        self.stats.frames += 1;
+        if self.fixed_steps.is_none() && t0 > 0.0 {
+            let a = 0.1;
+            self.stats.ui_ms += a * ((now_s() - t_ui) * 1e3 - self.stats.ui_ms);
+        }
+        self.publish_status();
+        // The downhole states are announced only where the screen shows them: not in the
+        // driller's view before "Reveal downhole" (a quiz's answer would be read out).
+        if self.settings.view == ViewMode::Lab || self.settings.revealed {
+            let (lat, tor) = (self.lab.lateral_state(), self.lab.torsional_state());
+            platform::a11y::announce_states(&ctx, self.lab.time(), lat.as_str(), tor.as_str());
+        }
+        let q = self.page_query();
+        if q != self.last_query {
+            platform::replace_url_query(&q);
+            self.last_query = q;
+        }
+        if !self.lab.paused {
+            ctx.request_repaint();
+        }
+    }
+}
+
+impl DownholeApp {
+    /// The top bar, the banners and the layout; returns what was asked for.
+    fn panels(&self, ui: &mut Ui) -> Vec<Action> {
+        let vars = self.lesson.as_ref().map(|_| crate::lessons::vars::Vars::of_lab(&self.lab));
+        let screen = Screen {
+            lab: &self.lab,
+            settings: &self.settings,
+            session: &self.session,
+            stats: self.fixed_steps.is_none().then_some(&self.stats),
+            map_open: self.map.open,
+            lesson: self.lesson.as_ref().zip(vars.as_ref()),
+            progress: &self.progress,
+            keeping: self.keeping,
+            quiz: self.quiz.as_ref().map(|q| (q, self.quiz_named)),
+        };
+        let mut actions = Vec::new();
+        // On a narrow screen the top bar wraps onto several rows: it scrolls with the single
+        // column there (a top panel would keep the height of its first, shorter layout and
+        // clip the last row).
+        let narrow = ui.available_width() < NARROW_WIDTH;
+        if !narrow {
+            egui::Panel::top("top_bar").show(ui, |ui| {
+                ui.add_space(2.0);
+                actions.extend(top_bar(ui, &screen));
+                ui.add_space(2.0);
+            });
+        }
+        if let Some(why) = self.lab.failure() {
+            actions.extend(failure_banner(ui, why, self.lab.time()));
+        }
+        if !self.session.notices.is_empty() {
+            actions.extend(notices_banner(ui, &self.session.notices, self.settings.dark));
+        }
+        actions.extend(match (self.settings.view, narrow) {
+            (ViewMode::Lab, false) => wide_layout(ui, &screen),
+            (ViewMode::Lab, true) => narrow_layout(ui, &screen),
+            (ViewMode::Driller, false) => crate::app::driller::wide_driller(ui, &screen),
+            (ViewMode::Driller, true) => crate::app::driller::narrow_driller(ui, &screen),
+        });
+        actions
+    }
+
+    /// The map's part of the frame: advance it, draw its window when open, apply what the
+    /// window returned.
+    fn map_window(&mut self, ui: &Ui) {
+        let live = *self.lab.params();
+        self.map.advance(&live);
+        if self.map.is_running() {
+            ui.ctx().request_repaint();
+        }
+        let out = map_window::show(ui.ctx(), &self.map, &live);
+        self.map.grid_rect = out.grid_rect;
+        self.apply(ui.ctx(), out.actions.into_iter().map(Action::Map));
+    }
+
+    /// Drain the outside command queue.
+    ///
+    /// Panics on purpose when the test hook asked for it (`window.downhole.test_panic()`).
+    fn drain_commands(&mut self, ctx: &egui::Context) {
+        let cmds = std::mem::take(&mut self.shared.borrow_mut().commands);
+        for c in cmds {
+            match c {
+                Command::Set(..) | Command::Reset if self.quiz.is_some() => {
+                    self.session.notices.push(
+                        "set()/reset() refused: a quiz is running (its questions run as drawn)"
+                            .to_owned(),
+                    );
+                }
+                Command::Set(name, v) => {
+                    if let Err(e) = self.lab.set_param(&name, v) {
+                        self.session.notices.push(e);
+                    }
+                }
+                Command::Pause => self.lab.paused = true,
+                Command::Play => self.lab.paused = false,
+                Command::Reset => self.reset(),
+                Command::MapStart(spec) => {
+                    self.map.open = true;
+                    self.map.spec = spec;
+                    let live = *self.lab.params();
+                    self.map.start(&live);
+                }
+                Command::LessonStart(id) if self.quiz.is_none() => self.start_lesson(id),
+                Command::LessonStart(_) => self
+                    .session
+                    .notices
+                    .push("lesson_start refused: a quiz is running (close it first)".to_owned()),
+                Command::View(v) => self.settings.set_view(v),
+                Command::LessonAnswer(i) => self.apply(ctx, [Action::AnswerPrediction(i)]),
+                Command::LessonNext => self.apply(ctx, [Action::LessonNext]),
+                Command::Reveal(on) => self.apply(ctx, [Action::SetRevealed(on)]),
+                Command::Speed(x) => self.lab.speed = x,
+                Command::QuizNext => self.quiz_next(),
+                Command::QuizStart(seed) => self.start_quiz(Some(seed)),
+                Command::QuizAnswer(named, action) => {
+                    if let Err(e) = self.quiz_answer(named, action) {
+                        self.session.notices.push(e);
+                    }
+                }
+                Command::TestPanic => panic!("test hook: window.downhole.test_panic() was called"),
+            }
+        }
+    }
+
+    /// Run one frame's physics.
+    fn step_physics(&mut self) {
+        let t_start = now_s();
+        let wall_dt = self.last_frame.map(|t| t_start - t).unwrap_or(0.0);
+        self.last_frame = Some(t_start);
+        let adv = match self.fixed_steps {
+            Some(n) if !self.lab.paused => self.lab.advance_steps(n),
+            Some(_) => Default::default(),
+            None => self.lab.advance(wall_dt, &|| now_s() - t_start > PHYSICS_BUDGET_S),
+        };
+        let phys = now_s() - t_start;
+        let f = &mut self.stats;
+        if self.fixed_steps.is_none() && wall_dt > 0.0 {
+            let a = (wall_dt / 0.5).min(1.0);
+            f.fps += a * (1.0 / wall_dt - f.fps);
+            f.realtime_factor += a * (adv.sim_s / wall_dt - f.realtime_factor);
+            f.physics_ms += a * (phys * 1e3 - f.physics_ms);
+        }
+    }
+
+    /// Write the saved settings when they changed (browser storage; nothing natively).
+    fn save_settings(&mut self) {
+        let now = Saved { params: *self.lab.params(), prefs: self.settings.prefs() };
+        if self.last_saved != Some(now) {
+            platform::store_settings(&now);
+            self.last_saved = Some(now);
+        }
+    }
+
+    /// Write the status of the live run and of the map for the outside world.
+    pub(crate) fn publish_status(&self) {
+        let mut sh = self.shared.borrow_mut();
+        let status = &mut sh.status;
+        status.t = self.lab.time();
+        status.params = *self.lab.params();
+        status.lateral_state = self.lab.lateral_state().as_str().to_owned();
+        status.torsional_state = self.lab.torsional_state().as_str().to_owned();
+        status.motion_phase = self.lab.phase().as_str().to_owned();
+        status.fps = self.stats.fps;
+        status.realtime_factor = self.stats.realtime_factor;
+        status.paused = self.lab.paused;
+        status.notices.clone_from(&self.session.notices);
+        status.physics_ms = self.stats.physics_ms;
+        status.ui_ms = self.stats.ui_ms;
+        status.frames = self.stats.frames;
+        status.failure = self.lab.failure().map(str::to_owned);
+        status.view = self.settings.view.id();
+        status.revealed = self.settings.view == ViewMode::Lab || self.settings.revealed;
+        sh.map_status = self.map.status();
+        sh.lesson_status = match &self.lesson {
+            Some(run) => serde_json::to_string(&run.status()).unwrap_or_else(|_| "null".into()),
+            None => "null".to_owned(),
+        };
+        sh.quiz_status = match &self.quiz {
+            Some(q) => serde_json::to_string(&q.status()).unwrap_or_else(|_| "null".into()),
+            None => "null".to_owned(),
+        };
+        sh.quiz_stage = self.quiz.as_ref().map(crate::quiz::QuizRun::stage);
+        sh.lessons = crate::lessons::catalogue_json(&self.progress);
+        sh.lesson_choices = self.lesson.as_ref().map(|l| l.lesson().prediction.choices.len());
+    }
+}

@@ -1,0 +1,163 @@
+//! The app's small groups of state besides the lab and the map: how things are shown
+//! ([`DisplaySettings`]), what this session has to tell the user ([`Session`]) and how fast
+//! the frames run ([`FrameStats`]).
+
+use std::collections::BTreeMap;
+
+use crate::state::saved::Prefs;
+use crate::units::Units;
+use crate::views::{CrossOptions, Projection};
+
+/// Which screen is shown.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ViewMode {
+    /// The lab: the downhole views, the traces and every control.
+    #[default]
+    Lab,
+    /// The driller's view: what the rig floor shows (surface trends, mud-pulse telemetry),
+    /// the downhole views behind "Reveal downhole".
+    Driller,
+}
+
+impl ViewMode {
+    /// Every view.
+    pub const ALL: [ViewMode; 2] = [Self::Lab, Self::Driller];
+
+    /// The machine name (`?view=`, the JS API's `view(name)`).
+    pub const fn id(self) -> &'static str {
+        match self {
+            Self::Lab => "lab",
+            Self::Driller => "driller",
+        }
+    }
+
+    /// The label of its button.
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::Lab => "Lab view",
+            Self::Driller => "Driller's view",
+        }
+    }
+
+    /// The view with this id.
+    pub fn from_id(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|v| v.id() == id)
+    }
+}
+
+/// How things are shown: nothing here changes the physics.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DisplaySettings {
+    /// Display units.
+    pub units: Units,
+    /// Dark theme.
+    pub dark: bool,
+    /// Projector mode (larger zoom).
+    pub projector: bool,
+    /// Touch-sized controls (a touch screen was used, or the screen is narrow).
+    pub touch: bool,
+    /// Projection of the phase portrait.
+    pub projection: Projection,
+    /// Cross-section options.
+    pub cross: CrossOptions,
+    /// Trace window (s).
+    pub trace_window_s: f64,
+    /// Which traces are drawn.
+    pub trace_set: crate::views::TraceSet,
+    /// The help window (shortcuts) is open.
+    pub show_help: bool,
+    /// Which screen is shown.
+    pub view: ViewMode,
+    /// In the driller's view: the downhole views are shown.
+    pub revealed: bool,
+    /// The units of the lab view, kept while the driller's view shows oilfield units.
+    pub lab_units: Option<Units>,
+    /// The frame timings (fps, physics and UI ms) are shown in the top bar.
+    pub show_timings: bool,
+    /// On a narrow screen: the top bar's menu is open.
+    pub menu_open: bool,
+}
+
+impl Default for DisplaySettings {
+    fn default() -> Self {
+        Self {
+            units: Units::Si,
+            dark: true,
+            projector: false,
+            touch: false,
+            projection: Projection::Orbit,
+            cross: CrossOptions::default(),
+            trace_window_s: 10.0,
+            trace_set: crate::views::TraceSet::All,
+            show_help: false,
+            view: ViewMode::Lab,
+            revealed: false,
+            lab_units: None,
+            show_timings: false,
+            menu_open: false,
+        }
+    }
+}
+
+impl DisplaySettings {
+    /// The preferences kept with the saved settings.
+    pub fn prefs(&self) -> Prefs {
+        Prefs { units: self.units, dark: self.dark, projector: self.projector }
+    }
+
+    /// Switch to `view`: the driller's view starts with the downhole hidden and in oilfield
+    /// units (the lab view's units come back when leaving it).
+    pub fn set_view(&mut self, view: ViewMode) {
+        if view == self.view {
+            return;
+        }
+        match view {
+            ViewMode::Driller => {
+                self.lab_units = Some(self.units);
+                self.units = Units::Field;
+                self.revealed = false;
+            }
+            ViewMode::Lab => {
+                if let Some(u) = self.lab_units.take() {
+                    self.units = u;
+                }
+            }
+        }
+        self.view = view;
+    }
+
+    /// Take the saved preferences.
+    pub fn set_prefs(&mut self, p: Prefs) {
+        self.units = p.units;
+        self.dark = p.dark;
+        self.projector = p.projector;
+    }
+}
+
+/// What this session has to tell the user, and the preset it started from.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Session {
+    /// Selected preset (kept after the user changed parameters off it: shown as changed).
+    pub preset: Option<&'static str>,
+    /// Notices shown in the banner (URL and parameter problems).
+    pub notices: Vec<String>,
+    /// Last error per parameter from the advanced panel or the sliders.
+    pub param_errors: BTreeMap<&'static str, String>,
+    /// Last status line of an action (export, share).
+    pub action_note: String,
+}
+
+/// Frame timing, smoothed (wall-clock figures stay 0 in test mode).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FrameStats {
+    /// Frames rendered.
+    pub frames: u64,
+    /// Smoothed frames per second.
+    pub fps: f64,
+    /// Smoothed real-time factor.
+    pub realtime_factor: f64,
+    /// Smoothed physics time per frame (ms).
+    pub physics_ms: f64,
+    /// Smoothed UI time per frame (ms), without rendering.
+    pub ui_ms: f64,
+}

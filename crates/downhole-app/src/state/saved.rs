@@ -1,0 +1,329 @@
+//! Settings saved in the browser (`localStorage["downhole.v1"]`): every parameter plus the
+//! display preferences, as one JSON object. Pure functions, tested natively; the browser
+//! storage itself is in `crate::platform` (web), and the app writes the settings back when
+//! they change.
+//!
+//! Format (version 1):
+//! `{"version":1,"params":{"alpha_deg":90,...},"prefs":{"units":"SI","dark":true,"projector":false}}`
+//!
+//! Reading is strict: anything that is not exactly this shape (not JSON, a wrong type, an
+//! unknown or missing parameter, a value out of range or contradicting another) rejects the
+//! whole entry, with the reason; the caller then uses the defaults and says so. Values go
+//! through the model's one parsing path ([`downhole_model::ParamSpec::parse`]) and the set
+//! through [`Params::validate`].
+
+use downhole_model::{PARAM_SPECS, Params, spec};
+
+use crate::units::Units;
+
+/// The `localStorage` key.
+pub const STORAGE_KEY: &str = "downhole.v1";
+/// The format version written and accepted.
+pub const VERSION: u32 = 1;
+/// The notice shown when the stored entry cannot be used (followed by the reason).
+pub const UNREADABLE_NOTICE: &str =
+    "saved settings were unreadable and were ignored; defaults used";
+/// Longest stored text accepted (bytes): a real entry is about 1 kB.
+pub const MAX_LEN: usize = 64 * 1024;
+
+/// Display preferences kept with the parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Prefs {
+    /// Display units.
+    pub units: Units,
+    /// Dark theme.
+    pub dark: bool,
+    /// Projector mode (larger text).
+    pub projector: bool,
+}
+
+impl Default for Prefs {
+    fn default() -> Self {
+        Self { units: Units::Si, dark: true, projector: false }
+    }
+}
+
+/// What was saved.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Saved {
+    /// Every parameter (validated).
+    pub params: Params,
+    /// Display preferences.
+    pub prefs: Prefs,
+}
+
+fn units_name(u: Units) -> &'static str {
+    match u {
+        Units::Si => "SI",
+        Units::Field => "Field",
+    }
+}
+
+/// The JSON text to store for these settings (every parameter, so a later change of a
+/// default does not change a saved set).
+pub fn to_json(saved: &Saved) -> String {
+    let params: Vec<String> =
+        PARAM_SPECS.iter().map(|s| format!("\"{}\":{}", s.name, s.get(&saved.params))).collect();
+    format!(
+        "{{\"version\":{VERSION},\"params\":{{{}}},\"prefs\":{{\"units\":\"{}\",\"dark\":{},\
+         \"projector\":{}}}}}",
+        params.join(","),
+        units_name(saved.prefs.units),
+        saved.prefs.dark,
+        saved.prefs.projector
+    )
+}
+
+/// Read a stored entry. `Err` carries the reason in plain words (for the notice).
+pub fn parse(text: &str) -> Result<Saved, String> {
+    if text.len() > MAX_LEN {
+        return Err(format!("the entry is {} bytes long", text.len()));
+    }
+    let obj = json::parse_object(text)?;
+    for (k, _) in obj.iter() {
+        if !matches!(k, "version" | "params" | "prefs") {
+            return Err(format!("unknown key '{}'", clip(k)));
+        }
+    }
+    match obj.get("version") {
+        Some(json::Value::Number(n)) if n == VERSION.to_string() => {}
+        Some(json::Value::Number(n)) => return Err(format!("unknown version {}", clip(&n))),
+        Some(_) => return Err("'version' is not a number".into()),
+        None => return Err("no 'version'".into()),
+    }
+    let pobj = match obj.get("params") {
+        Some(json::Value::Object(p)) => p,
+        Some(_) => return Err("'params' is not an object".into()),
+        None => return Err("no 'params'".into()),
+    };
+    let mut params = Params::default();
+    let mut seen = Vec::new();
+    for (name, value) in pobj.iter() {
+        let s = spec(name).ok_or_else(|| format!("unknown parameter '{}'", clip(name)))?;
+        let json::Value::Number(text) = value else {
+            return Err(format!("parameter '{}' is not a number", s.name));
+        };
+        let v = s.parse(&text).map_err(|e| e.to_string())?;
+        params.set_unchecked_relations(s.name, v).map_err(|e| e.to_string())?;
+        if seen.contains(&s.name) {
+            return Err(format!("parameter '{}' appears twice", s.name));
+        }
+        seen.push(s.name);
+    }
+    if let Some(missing) = PARAM_SPECS.iter().find(|s| !seen.contains(&s.name)) {
+        return Err(format!("parameter '{}' is missing", missing.name));
+    }
+    params.validate().map_err(|e| e.to_string())?;
+
+    let mut prefs = Prefs::default();
+    if let Some(p) = obj.get("prefs") {
+        let json::Value::Object(p) = p else {
+            return Err("'prefs' is not an object".into());
+        };
+        for (k, v) in p.iter() {
+            match (k, v) {
+                ("units", json::Value::String(u)) if u == "SI" => prefs.units = Units::Si,
+                ("units", json::Value::String(u)) if u == "Field" => prefs.units = Units::Field,
+                ("units", _) => return Err("'units' is not \"SI\" or \"Field\"".into()),
+                ("dark", json::Value::Bool(b)) => prefs.dark = b,
+                ("projector", json::Value::Bool(b)) => prefs.projector = b,
+                ("dark" | "projector", _) => return Err(format!("'{k}' is not true or false")),
+                _ => return Err(format!("unknown preference '{}'", clip(k))),
+            }
+        }
+    }
+    Ok(Saved { params, prefs })
+}
+
+/// The notice for an unusable entry.
+pub fn notice(reason: &str) -> String {
+    format!("{UNREADABLE_NOTICE} ({reason})")
+}
+
+/// Shorten stored text quoted in a notice (the same rule as for URL text).
+use crate::state::url::clip;
+
+/// Strict JSON reading on `serde_json`: objects as their members in document order with
+/// duplicates kept (so a repeated parameter is reported, not silently overwritten), each
+/// value kept as its JSON text, so numbers reach the model's own parser as written.
+mod json {
+    use serde::de::{Deserialize, Deserializer, MapAccess, Visitor};
+    use serde_json::value::RawValue;
+    use std::fmt;
+
+    /// A JSON value, one level deep: nested objects are read on demand.
+    #[derive(Debug)]
+    pub enum Value {
+        Null,
+        Bool(bool),
+        /// The number's text as written.
+        Number(String),
+        String(String),
+        /// An array (its elements are never needed).
+        Array,
+        /// Members in order (duplicates kept), values unread.
+        Object(Members),
+    }
+
+    /// An object's members in document order, each value as its raw JSON text.
+    #[derive(Debug)]
+    pub struct Members(Vec<(String, Box<RawValue>)>);
+
+    impl Members {
+        /// The members, in order.
+        pub fn iter(&self) -> impl Iterator<Item = (&str, Value)> {
+            self.0.iter().map(|(k, v)| (k.as_str(), classify(v)))
+        }
+
+        /// The first member called `key`.
+        pub fn get(&self, key: &str) -> Option<Value> {
+            self.0.iter().find(|(k, _)| k == key).map(|(_, v)| classify(v))
+        }
+    }
+
+    impl<'de> Deserialize<'de> for Members {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            struct MembersVisitor;
+            impl<'de> Visitor<'de> for MembersVisitor {
+                type Value = Members;
+                fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                    f.write_str("a JSON object")
+                }
+                fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Members, A::Error> {
+                    let mut members = Vec::new();
+                    while let Some(member) = map.next_entry::<String, Box<RawValue>>()? {
+                        members.push(member);
+                    }
+                    Ok(Members(members))
+                }
+            }
+            d.deserialize_map(MembersVisitor)
+        }
+    }
+
+    /// Read `text` as one JSON object. `Err` says whether it is not JSON at all or JSON of
+    /// another kind.
+    pub fn parse_object(text: &str) -> Result<Members, String> {
+        serde_json::from_str::<Members>(text).map_err(|e| {
+            if e.is_data() { "not a JSON object".to_owned() } else { format!("not JSON: {e}") }
+        })
+    }
+
+    /// What kind of value a raw (already validated) JSON text is.
+    fn classify(raw: &RawValue) -> Value {
+        let text = raw.get();
+        match text.as_bytes().first() {
+            Some(b'{') => serde_json::from_str(text).map_or(Value::Null, Value::Object),
+            Some(b'[') => Value::Array,
+            Some(b'"') => serde_json::from_str(text).map_or(Value::Null, Value::String),
+            Some(b't') => Value::Bool(true),
+            Some(b'f') => Value::Bool(false),
+            Some(b'-' | b'0'..=b'9') => Value::Number(text.to_owned()),
+            _ => Value::Null,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn valid() -> Saved {
+        let mut params = Params::default();
+        params.set("rpm", 123.5).unwrap();
+        params.set("k_wall", 3.5e8).unwrap();
+        params.set("dt", 2.5e-5).unwrap();
+        Saved { params, prefs: Prefs { units: Units::Field, dark: false, projector: true } }
+    }
+
+    #[test]
+    fn valid_entries_round_trip_exactly() {
+        let s = valid();
+        let text = to_json(&s);
+        assert!(text.starts_with("{\"version\":1,\"params\":{\"alpha_deg\":90,"), "{text}");
+        assert_eq!(parse(&text), Ok(s));
+        let d = Saved { params: Params::default(), prefs: Prefs::default() };
+        assert_eq!(parse(&to_json(&d)), Ok(d));
+        // White space and missing prefs are fine.
+        let spaced = to_json(&d).replace(',', " ,\n ").replace(",\n  \"prefs\"", "");
+        assert!(parse(&spaced).is_ok(), "{spaced}: {:?}", parse(&spaced));
+    }
+
+    #[test]
+    fn garbage_is_rejected_with_a_reason() {
+        for text in [
+            "",
+            "{not json",
+            "null",
+            "[]",
+            "42",
+            "\"x\"",
+            "{",
+            "{}}",
+            "{\"version\":1,}",
+            "\u{0}\u{1}",
+            "{\"version\":1",
+            "{'version':1}",
+            "{\"a\":01}",
+        ] {
+            let e = parse(text).unwrap_err();
+            assert!(!e.is_empty(), "{text:?}");
+        }
+        assert!(parse("{not json").unwrap_err().starts_with("not JSON"));
+        let deep = "[".repeat(10_000);
+        assert_eq!(parse(&deep).unwrap_err(), "not a JSON object");
+        // Deep but balanced nesting inside the object is skipped without recursion and then
+        // rejected by its type; unbalanced, it is not JSON.
+        let nested = format!("{{\"version\":{}{}}}", "[".repeat(20_000), "]".repeat(20_000));
+        assert_eq!(parse(&nested).unwrap_err(), "'version' is not a number");
+        let open = format!("{{\"version\":{}", "[".repeat(20_000));
+        assert!(parse(&open).unwrap_err().starts_with("not JSON: "));
+        assert!(parse(&" ".repeat(MAX_LEN + 1)).is_err());
+        let text = to_json(&valid());
+        for cut in [1, text.len() / 2, text.len() - 1] {
+            assert!(parse(&text[..cut]).is_err(), "truncated at {cut}");
+        }
+    }
+
+    #[test]
+    fn wrong_types_are_rejected() {
+        let good = to_json(&valid());
+        let cases = [
+            (good.replace("\"rpm\":123.5", "\"rpm\":\"123.5\""), "'rpm' is not a number"),
+            (good.replace("\"rpm\":123.5", "\"rpm\":null"), "'rpm' is not a number"),
+            (good.replace("\"rpm\":123.5", "\"rpm\":[1]"), "'rpm' is not a number"),
+            (good.replace("\"version\":1", "\"version\":\"1\""), "'version' is not a number"),
+            (good.replace("\"version\":1", "\"version\":2"), "unknown version 2"),
+            (good.replace("\"dark\":false", "\"dark\":0"), "'dark' is not true or false"),
+            (good.replace("\"Field\"", "\"furlongs\""), "'units'"),
+            ("{\"version\":1,\"params\":[]}".to_owned(), "'params' is not an object"),
+            ("{\"version\":1}".to_owned(), "no 'params'"),
+            (good.replace("\"rpm\":123.5,", ""), "'rpm' is missing"),
+            (good.replace("\"rpm\":123.5", "\"rpm\":1,\"rpm\":2"), "'rpm' appears twice"),
+            (good.replace("\"rpm\":123.5", "\"rpm\":1,\"bogus\":2"), "unknown parameter 'bogus'"),
+            (good.replace("{\"version\"", "{\"extra\":1,\"version\""), "unknown key 'extra'"),
+        ];
+        for (text, want) in cases {
+            let e = parse(&text).unwrap_err();
+            assert!(e.contains(want), "{text}: {e} (wanted {want})");
+        }
+    }
+
+    #[test]
+    fn out_of_range_and_inconsistent_values_use_the_model_text() {
+        let good = to_json(&valid());
+        let e = parse(&good.replace("\"rpm\":123.5", "\"rpm\":1e9")).unwrap_err();
+        assert!(e.contains("'rpm'") && e.contains("0 to 300 rpm"), "{e}");
+        let e = parse(&good.replace("\"rpm\":123.5", "\"rpm\":-1")).unwrap_err();
+        assert!(e.contains("0 to 300 rpm"), "{e}");
+        let e = parse(&good.replace("\"collar_od\":0.1651", "\"collar_od\":0.3")).unwrap_err();
+        assert!(e.contains("collar_od < hole_d"), "{e}");
+        // A step too large for the stiffest mode is named by the model.
+        let e = parse(&good.replace("\"dt\":0.000025", "\"dt\":0.001")).unwrap_err();
+        assert!(e.contains("dt"), "{e}");
+        // Huge exponents are not numbers the model accepts.
+        let e = parse(&good.replace("\"rpm\":123.5", "\"rpm\":1e999")).unwrap_err();
+        assert!(e.contains("'rpm'"), "{e}");
+        assert!(notice(&e).starts_with(UNREADABLE_NOTICE));
+    }
+}

@@ -1,0 +1,350 @@
+//! The URL query, read and written in this one place: the parameter set it asks for (plus
+//! the notices to show for anything that could not be used), the query that restores a
+//! parameter set, the `test_hooks` key and whether a query sets anything at all. Pure
+//! functions, tested natively.
+
+use downhole_model::{PARAM_SPECS, Params, preset, spec};
+
+/// What a URL query asked for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Query {
+    /// The parameters to start with (defaults or the preset, with the valid overrides).
+    pub params: Params,
+    /// The preset named by `preset=`, if it exists.
+    pub preset: Option<&'static str>,
+    /// The lesson named by `lesson=` (checked by the app, which knows the lessons).
+    pub lesson: Option<String>,
+    /// The crew quiz's seed, `quiz=SEED` (a whole number).
+    pub quiz: Option<u64>,
+    /// The view named by `view=` (checked by the app, which knows the views).
+    pub view: Option<String>,
+    /// One plain-language notice per key or value that was not used.
+    pub notices: Vec<String>,
+}
+
+/// Query keys that are not parameters: what the app opens (`preset`, `lesson`, `quiz`,
+/// `view`).
+pub const APP_KEYS: [&str; 4] = ["preset", "lesson", "quiz", "view"];
+
+/// Read a quiz seed: a whole number from 0 to `u64::MAX`. The error names the key, the
+/// value and what is allowed.
+pub fn parse_quiz_seed(v: &str) -> Result<u64, String> {
+    v.trim().parse::<u64>().map_err(|_| {
+        format!(
+            "quiz seed '{}' is not a whole number from 0 to {}; no quiz started",
+            clip(v),
+            u64::MAX
+        )
+    })
+}
+
+/// Decode `%XX` escapes and `+` (as a space) of one query component.
+fn percent_decode(s: &str) -> String {
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'+' => out.push(b' '),
+            b'%' if i + 2 < bytes.len() => {
+                let hex = core::str::from_utf8(&bytes[i + 1..i + 3]).unwrap_or("");
+                match u8::from_str_radix(hex, 16) {
+                    Ok(b) => {
+                        out.push(b);
+                        i += 2;
+                    }
+                    Err(_) => out.push(b'%'),
+                }
+            }
+            b => out.push(b),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Shorten user text for a notice, so a huge query cannot flood the screen.
+pub(crate) fn clip(s: &str) -> String {
+    if s.chars().count() > 40 {
+        let mut c: String = s.chars().take(40).collect();
+        c.push('…');
+        c
+    } else {
+        s.to_owned()
+    }
+}
+
+/// Parse a query string such as `?alpha_deg=60&rpm=80&wob_kn=120&preset=vertical`.
+///
+/// `preset=<id>` is applied first, then every other key, by its public parameter name.
+/// Unknown keys, values that are not numbers, values outside the allowed range and values
+/// that contradict another parameter each give a notice (naming the key, the value and the
+/// allowed range, with the model's own error text) and leave that parameter at its default
+/// (or preset) value. Never panics.
+pub fn parse_query(query: &str) -> Query {
+    let query = query.strip_prefix('?').unwrap_or(query);
+    let mut notices = Vec::new();
+    let mut pairs: Vec<(String, String)> = Vec::new();
+    for part in query.split('&').filter(|p| !p.is_empty()) {
+        let (k, v) = part.split_once('=').unwrap_or((part, ""));
+        pairs.push((percent_decode(k).trim().to_owned(), percent_decode(v).trim().to_owned()));
+    }
+
+    let mut preset_id = None;
+    let mut base = Params::default();
+    for (_, v) in pairs.iter().filter(|(k, _)| k == "preset") {
+        match preset(v) {
+            Some(p) => {
+                preset_id = Some(p.id);
+                base = p.params();
+            }
+            None => {
+                let ids: Vec<&str> = downhole_model::PRESETS.iter().map(|p| p.id).collect();
+                notices.push(format!(
+                    "URL: unknown preset '{}' (known: {}); using the defaults",
+                    clip(v),
+                    ids.join(", ")
+                ));
+            }
+        }
+    }
+
+    let mut params = base;
+    let mut set_keys: Vec<&'static str> = Vec::new();
+    let last = |key: &str| pairs.iter().rev().find(|(k, _)| k == key).map(|(_, v)| v.clone());
+    let lesson = last("lesson");
+    let view = last("view");
+    let quiz = last("quiz").and_then(|v| match parse_quiz_seed(&v) {
+        Ok(seed) => Some(seed),
+        Err(e) => {
+            notices.push(format!("URL: {e}"));
+            None
+        }
+    });
+    for (k, v) in pairs.iter().filter(|(k, _)| !APP_KEYS.contains(&k.as_str())) {
+        let Some(s) = spec(k) else {
+            notices.push(format!(
+                "URL: unknown parameter '{}' (value '{}') ignored",
+                clip(k),
+                clip(v)
+            ));
+            continue;
+        };
+        let value = match s.parse(v) {
+            Ok(value) => value,
+            Err(e) => {
+                notices.push(format!("URL: {e}; using {} {}", s.get(&base), s.unit));
+                continue;
+            }
+        };
+        match params.set_unchecked_relations(s.name, value) {
+            Ok(()) => set_keys.push(s.name),
+            Err(e) => notices.push(format!("URL: {e}; using {} {}", s.get(&base), s.unit)),
+        }
+    }
+
+    // Relations between parameters (and the step-size check): while the set is invalid,
+    // give up the URL value whose removal fixes it, newest first, and name that URL key —
+    // the model may blame the partner (e.g. `collar_od` for a too-small `hole_d`), which the
+    // user never typed.
+    while let Err(e) = params.validate() {
+        let culprit = set_keys.iter().rev().copied().find(|k| {
+            let mut trial = params;
+            spec(k).is_some_and(|sk| trial.set_unchecked_relations(k, sk.get(&base)).is_ok())
+                && trial.validate().is_ok()
+        });
+        let Some(k) = culprit else {
+            notices.push(format!("URL: {e}; the URL's values were not used"));
+            params = base;
+            break;
+        };
+        let Some(sk) = spec(k) else { break };
+        let fallback = sk.get(&base);
+        notices.push(format!(
+            "URL: '{k}' = {} not used: {e}; using {fallback} {}",
+            sk.get(&params),
+            sk.unit
+        ));
+        let _ = params.set_unchecked_relations(k, fallback);
+        set_keys.retain(|x| *x != k);
+    }
+    Query { params, preset: preset_id, lesson, quiz, view, notices }
+}
+
+/// Format a value for the URL: shortest form that reads back exactly.
+fn fmt_value(v: f64) -> String {
+    format!("{v}")
+}
+
+/// The query string (without `?`) that restores `params`: always the three operating
+/// parameters, plus every other parameter that differs from its default.
+pub fn to_query(params: &Params) -> String {
+    let mut parts = Vec::new();
+    for s in PARAM_SPECS {
+        let v = s.get(params);
+        let always = matches!(s.name, "alpha_deg" | "wob_kn" | "rpm");
+        if always || v != s.default {
+            parts.push(format!("{}={}", s.name, fmt_value(v)));
+        }
+    }
+    parts.join("&")
+}
+
+/// Take the `test_hooks` key out of a URL query: `(query without it, whether it was
+/// `test_hooks=1`)`. The rest of the query is kept as written.
+pub fn split_test_hooks(query: &str) -> (String, bool) {
+    let q = query.strip_prefix('?').unwrap_or(query);
+    let mut on = false;
+    let rest: Vec<&str> = q
+        .split('&')
+        .filter(|part| {
+            let (k, v) = part.split_once('=').unwrap_or((part, ""));
+            if k.trim() == "test_hooks" {
+                on = v.trim() == "1";
+                false
+            } else {
+                true
+            }
+        })
+        .collect();
+    (rest.join("&"), on)
+}
+
+/// Whether a URL query sets anything (then it wins over saved settings).
+pub fn has_params(query: &str) -> bool {
+    query.strip_prefix('?').unwrap_or(query).split('&').any(|p| !p.trim().is_empty())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quiz_and_view_keys_are_read_and_a_bad_seed_is_named() {
+        let q = parse_query("?quiz=42&view=driller");
+        assert_eq!((q.quiz, q.view.as_deref()), (Some(42), Some("driller")));
+        assert!(q.notices.is_empty(), "{:?}", q.notices);
+        assert_eq!(q.params, Params::default(), "not parameters");
+        let q = parse_query("?quiz=-3");
+        assert_eq!(q.quiz, None);
+        assert_eq!(
+            q.notices,
+            [format!(
+                "URL: quiz seed '-3' is not a whole number from 0 to {}; no quiz started",
+                u64::MAX
+            )]
+        );
+    }
+
+    #[test]
+    fn test_hooks_key_is_taken_out_of_the_query() {
+        assert_eq!(split_test_hooks("?test_hooks=1"), (String::new(), true));
+        assert_eq!(
+            split_test_hooks("?rpm=80&test_hooks=1&wob_kn=9"),
+            ("rpm=80&wob_kn=9".into(), true)
+        );
+        assert_eq!(split_test_hooks("?test_hooks=0&rpm=1"), ("rpm=1".into(), false));
+        assert_eq!(split_test_hooks("?rpm=1"), ("rpm=1".into(), false));
+        assert!(!has_params(""));
+        assert!(!has_params("?&&"));
+        assert!(has_params("rpm=1"));
+    }
+
+    #[test]
+    fn empty_query_gives_defaults_without_notices() {
+        for q in ["", "?", "?&&"] {
+            let r = parse_query(q);
+            assert_eq!(r.params, Params::default());
+            assert!(r.notices.is_empty(), "{q}: {:?}", r.notices);
+            assert_eq!(r.preset, None);
+        }
+    }
+
+    #[test]
+    fn public_names_set_parameters() {
+        let r = parse_query("?alpha_deg=60&rpm=80&wob_kn=120&mu_s=0.6");
+        assert!(r.notices.is_empty(), "{:?}", r.notices);
+        assert_eq!(r.params.alpha_deg, 60.0);
+        assert_eq!(r.params.rpm, 80.0);
+        assert_eq!(r.params.wob_kn, 120.0);
+        assert_eq!(r.params.mu_s, 0.6);
+        assert_eq!(r.params.hole_d, Params::default().hole_d);
+    }
+
+    #[test]
+    fn preset_then_overrides() {
+        let r = parse_query("rpm=100&preset=vertical");
+        assert!(r.notices.is_empty(), "{:?}", r.notices);
+        assert_eq!(r.preset, Some("vertical"));
+        assert_eq!(r.params.alpha_deg, 0.0);
+        assert_eq!(r.params.rpm, 100.0);
+    }
+
+    #[test]
+    fn bad_values_give_notices_naming_key_value_and_range() {
+        let r = parse_query("?rpm=abc&alpha_deg=120&foo=3&wob_kn=50");
+        assert_eq!(r.notices.len(), 3, "{:?}", r.notices);
+        let all = r.notices.join("\n");
+        assert!(all.contains("'rpm'") && all.contains("'abc'") && all.contains("0 to 300 rpm"));
+        assert!(all.contains("'alpha_deg' = 120") && all.contains("0 to 90 deg"), "{all}");
+        assert!(all.contains("'foo'"));
+        assert_eq!(r.params.rpm, 60.0);
+        assert_eq!(r.params.alpha_deg, 90.0);
+        assert_eq!(r.params.wob_kn, 50.0, "the good key is still used");
+    }
+
+    #[test]
+    fn non_finite_and_unknown_preset_are_rejected() {
+        let r = parse_query("rpm=NaN&preset=nope&wob_kn=inf");
+        assert_eq!(r.notices.len(), 3, "{:?}", r.notices);
+        assert_eq!(r.params, Params::default());
+        assert!(r.notices[0].contains("nope"));
+    }
+
+    #[test]
+    fn inconsistent_pairs_fall_back_and_stay_valid() {
+        let r = parse_query("collar_od=0.3");
+        assert_eq!(r.notices.len(), 1, "{:?}", r.notices);
+        assert!(r.notices[0].contains("collar_od < hole_d"), "{:?}", r.notices);
+        assert!(r.params.validate().is_ok());
+        assert_eq!(r.params.collar_od, Params::default().collar_od);
+        // The model blames collar_od, but the URL set hole_d: hole_d is named and dropped,
+        // and the good rpm value is kept.
+        let r = parse_query("rpm=80&hole_d=0.15");
+        assert_eq!(r.notices.len(), 1, "{:?}", r.notices);
+        assert!(r.notices[0].contains("'hole_d' = 0.15 not used"), "{:?}", r.notices);
+        assert_eq!(r.params.rpm, 80.0);
+        assert_eq!(r.params.hole_d, Params::default().hole_d);
+        assert!(r.params.validate().is_ok());
+        // A step too large for the URL's wall-friction regularisation: v_reg is dropped.
+        let r = parse_query("v_reg=1e-6&wob_kn=120");
+        assert!(r.notices.iter().any(|n| n.contains("'v_reg'")), "{:?}", r.notices);
+        assert_eq!(r.params.wob_kn, 120.0);
+        // Both changed together consistently: accepted in any order.
+        let r = parse_query("collar_od=0.3&hole_d=0.4");
+        assert!(r.notices.is_empty(), "{:?}", r.notices);
+        assert_eq!(r.params.collar_od, 0.3);
+    }
+
+    #[test]
+    fn percent_escapes_and_garbage_never_panic() {
+        let r = parse_query("%72pm=70&%zz=1&%=&=&%e2%82=1&rpm");
+        assert_eq!(r.params.rpm, 70.0, "{:?}", r.notices);
+        assert!(!r.notices.is_empty());
+        let long = "x".repeat(10_000);
+        let r = parse_query(&format!("{long}={long}"));
+        assert!(r.notices[0].len() < 200);
+    }
+
+    #[test]
+    fn to_query_round_trips() {
+        let mut p = Params::default();
+        p.set("rpm", 123.5).unwrap();
+        p.set("zeta_lat", 0.07).unwrap();
+        let q = to_query(&p);
+        assert!(q.starts_with("alpha_deg=90&wob_kn=100&rpm=123.5"), "{q}");
+        assert!(q.contains("zeta_lat=0.07"));
+        assert_eq!(parse_query(&q).params, p);
+        assert_eq!(to_query(&Params::default()), "alpha_deg=90&wob_kn=100&rpm=60");
+    }
+}
