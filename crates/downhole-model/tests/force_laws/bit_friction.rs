@@ -99,3 +99,18 @@ fn the_slope_is_the_derivative_of_the_coefficient() {
         }
     }
 }
+
+/// The static torque a stuck bit holds is WOB · r_b · mu_sb: 10 800 N·m · 0.8 = 8 640 N·m, the
+/// limit of the torque as the rotation speed goes to zero on the weakening branch (above
+/// every dynamic torque), and it scales with the WOB.
+#[test]
+fn the_static_torque_is_wob_times_radius_times_the_static_coefficient() {
+    assert_close("T_static", law().static_torque(), 8_640.0, 1e-12);
+    let half = BitLaw { wob_times_radius: 5_400.0, ..law() };
+    assert_close("T_static at half the WOB", half.static_torque(), 4_320.0, 1e-12);
+    let coulomb = BitLaw { mu_sb: 0.5, ..law() };
+    assert_close("T_static with mu_sb = mu_cb", coulomb.static_torque(), 5_400.0, 1e-12);
+    for w in [0.01, 0.1, 1.0, 10.0] {
+        assert!(law().torque(w) < law().static_torque(), "w = {w}");
+    }
+}

@@ -106,3 +106,25 @@ fn slope_is_the_derivative_of_the_coefficient() {
         }
     }
 }
+
+/// The sliding friction torque of a normal force is R · mu_k · F_n: 0.082 55 m · 0.3 · 1 kN
+/// = 24.765 N·m, linear in F_n and in mu_k (not mu_s), and the size of the wall torque of a
+/// contact sliding fast at that normal force.
+#[test]
+fn the_sliding_friction_torque_is_radius_times_kinetic_coefficient_times_normal_force() {
+    assert_close("R mu_k F_n", law().sliding_friction_torque(1000.0), 24.765, 1e-12);
+    assert_close("at 3 kN", law().sliding_friction_torque(3000.0), 74.295, 1e-12);
+    let rough = WallLaw { mu_k: 0.4, ..law() };
+    assert_close("mu_k 0.4", rough.sliding_friction_torque(1000.0), 33.02, 1e-12);
+    let fat = WallLaw { collar_r: 0.1, ..law() };
+    assert_close("R 0.1 m", fat.sliding_friction_torque(1000.0), 30.0, 1e-12);
+    assert_eq!(law().sliding_friction_torque(0.0), 0.0);
+    // Far on the kinetic branch mu(v) = mu_k, so R mu(v) F_n is the sliding torque.
+    let v = 10.0;
+    assert_close(
+        "R mu(v) F_n",
+        law().collar_r * law().friction_coefficient(v) * 1000.0,
+        law().sliding_friction_torque(1000.0),
+        1e-9,
+    );
+}
