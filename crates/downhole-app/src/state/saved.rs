@@ -137,7 +137,7 @@ pub fn parse(text: &str) -> Result<Saved, String> {
 
 /// The notice for an unusable entry.
 pub fn notice(reason: &str) -> String {
-    format!("{UNREADABLE_NOTICE} ({reason})")
+    crate::state::url::one_line(&format!("{UNREADABLE_NOTICE} ({reason})"))
 }
 
 /// Shorten stored text quoted in a notice (the same rule as for URL text).

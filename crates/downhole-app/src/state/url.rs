@@ -38,24 +38,37 @@ pub fn parse_quiz_seed(v: &str) -> Result<u64, String> {
     })
 }
 
-/// Decode `%XX` escapes and `+` (as a space) of one query component.
-fn percent_decode(s: &str) -> String {
+/// The value of one hexadecimal digit (`0-9`, `a-f`, `A-F`); `None` for any other byte.
+fn hex_digit(b: u8) -> Option<u8> {
+    match b {
+        b'0'..=b'9' => Some(b - b'0'),
+        b'a'..=b'f' => Some(b - b'a' + 10),
+        b'A'..=b'F' => Some(b - b'A' + 10),
+        _ => None,
+    }
+}
+
+/// Decode `%XX` escapes (`X` exactly two hexadecimal digits) and `+` (as a space) of one
+/// query component. A `%` not followed by two hexadecimal digits is kept as written, and so
+/// are the bytes after it. (Not `u8::from_str_radix`: it takes a leading `+`, so `%+5` would
+/// be the byte 0x05.)
+pub fn percent_decode(s: &str) -> String {
     let bytes = s.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
     while i < bytes.len() {
         match bytes[i] {
             b'+' => out.push(b' '),
-            b'%' if i + 2 < bytes.len() => {
-                let hex = core::str::from_utf8(&bytes[i + 1..i + 3]).unwrap_or("");
-                match u8::from_str_radix(hex, 16) {
-                    Ok(b) => {
-                        out.push(b);
-                        i += 2;
-                    }
-                    Err(_) => out.push(b'%'),
+            b'%' => match (
+                bytes.get(i + 1).copied().and_then(hex_digit),
+                bytes.get(i + 2).copied().and_then(hex_digit),
+            ) {
+                (Some(hi), Some(lo)) => {
+                    out.push(hi << 4 | lo);
+                    i += 2;
                 }
-            }
+                _ => out.push(b'%'),
+            },
             b => out.push(b),
         }
         i += 1;
@@ -168,7 +181,14 @@ pub fn parse_query(query: &str) -> Query {
         let _ = params.set_unchecked_relations(k, fallback);
         set_keys.retain(|x| *x != k);
     }
+    let notices = notices.iter().map(|n| one_line(n)).collect();
     Query { params, preset: preset_id, lesson, quiz, view, notices }
+}
+
+/// A notice as one line of visible text: every control character (a `%0A` newline of the
+/// URL, a tab, an escape sequence), which a notice quotes from user text, becomes U+FFFD.
+pub(crate) fn one_line(notice: &str) -> String {
+    notice.chars().map(|c| if c.is_control() { '\u{fffd}' } else { c }).collect()
 }
 
 /// Format a value for the URL: shortest form that reads back exactly.
@@ -334,6 +354,48 @@ mod tests {
         let long = "x".repeat(10_000);
         let r = parse_query(&format!("{long}={long}"));
         assert!(r.notices[0].len() < 200);
+    }
+
+    /// `%XX` is decoded only when both X are hexadecimal digits: a sign (`%+5`, `%-5`), a
+    /// space or a single digit leaves the `%` and what follows as written; `+` is a space.
+    #[test]
+    fn percent_decode_takes_exactly_two_hex_digits() {
+        assert_eq!(percent_decode("%+5"), "% 5", "not the byte 0x05: '+' is a space");
+        assert_eq!(percent_decode("%-5"), "%-5");
+        assert_eq!(percent_decode("% 5"), "% 5");
+        assert_eq!(percent_decode("%5"), "%5", "one digit at the end");
+        assert_eq!(percent_decode("%"), "%");
+        assert_eq!(percent_decode("%5g"), "%5g");
+        assert_eq!(percent_decode("%41%62%2B%2b%7e"), "Ab++~");
+        assert_eq!(percent_decode("%fF%Ff"), "\u{fffd}\u{fffd}", "0xFF is not UTF-8");
+        assert_eq!(percent_decode("%e2%82%ac"), "€");
+        assert_eq!(percent_decode("a+b%20c"), "a b c");
+        assert_eq!(percent_decode("%%41"), "%A", "the first % is kept, the second decoded");
+        for b in 0..=255u8 {
+            assert_eq!(
+                percent_decode(&format!("%{b:02x}")).into_bytes(),
+                percent_decode(&format!("%{b:02X}")).into_bytes()
+            );
+        }
+        for b in 0..0x80u8 {
+            assert_eq!(percent_decode(&format!("%{b:02x}")).as_bytes(), [b], "0x{b:02x}");
+        }
+        // Through the query: `rpm=%+50` is the text "% 50", not the number 0x05 then 0.
+        let r = parse_query("rpm=%+50");
+        assert_eq!(r.params.rpm, Params::default().rpm, "{:?}", r.notices);
+        assert_eq!(r.notices.len(), 1, "{:?}", r.notices);
+        assert!(r.notices[0].contains("'% 50'"), "{:?}", r.notices);
+    }
+
+    /// A notice quotes user text on one line: a newline or other control character of a
+    /// key or a value is shown as U+FFFD.
+    #[test]
+    fn notices_are_one_line_whatever_the_query_holds() {
+        let r = parse_query("wob_kn=86%0A1&%0d%1bx=1");
+        assert_eq!(r.notices.len(), 2, "{:?}", r.notices);
+        assert!(r.notices[0].contains("'86\u{fffd}1'"), "{:?}", r.notices);
+        assert!(r.notices[1].contains("'\u{fffd}\u{fffd}x'"), "{:?}", r.notices);
+        assert!(r.notices.iter().all(|n| !n.chars().any(char::is_control)));
     }
 
     #[test]
