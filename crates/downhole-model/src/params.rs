@@ -536,8 +536,19 @@ mod tests {
             .collect()
     }
 
+    /// Defaults that differ from MODEL.md section 2 on purpose: (name, this code's default,
+    /// MODEL.md's default, where the reason is written).
+    const DOCUMENTED_DEVIATIONS: [(&str, f64, f64, &str); 1] = [(
+        "ecc",
+        0.002,
+        0.003,
+        "docs/MODEL-NOTES.md, \"Fan span: what sets it, and the default unbalance\"",
+    )];
+
     /// Every parameter of MODEL.md section 2 exists under its name, in the table's order,
-    /// with the table's default; there is no other; the defaults are in range and valid.
+    /// with the table's default, except the documented deviations (each of which still
+    /// differs from the table, so a deviation that is no longer one fails); there is no
+    /// other; the defaults are in range and valid.
     #[test]
     fn defaults_are_valid_and_match_the_model_md_table() {
         let table = model_md_parameter_table();
@@ -546,9 +557,16 @@ mod tests {
         let md_names: Vec<&str> = table.iter().map(|(n, _)| n.as_str()).collect();
         assert_eq!(names, md_names, "parameter names and order");
         let p = Params::default();
-        for (s, (name, default)) in PARAM_SPECS.iter().zip(&table) {
-            assert_eq!(s.default, *default, "{name}: spec default vs MODEL.md");
-            assert_eq!(s.get(&p), *default, "{name}: Params::default() vs MODEL.md");
+        for (s, (name, md_default)) in PARAM_SPECS.iter().zip(&table) {
+            let default = match DOCUMENTED_DEVIATIONS.iter().find(|d| d.0 == name) {
+                Some(&(_, ours, theirs, why)) => {
+                    assert_eq!(*md_default, theirs, "{name}: MODEL.md's default ({why})");
+                    ours
+                }
+                None => *md_default,
+            };
+            assert_eq!(s.default, default, "{name}: spec default vs MODEL.md");
+            assert_eq!(s.get(&p), default, "{name}: Params::default() vs MODEL.md");
             assert!(s.min <= s.default && s.default <= s.max, "{name} default out of its range");
         }
         p.validate().expect("defaults valid");
