@@ -134,3 +134,65 @@ fn off_the_wall_is_off_the_wall() {
     let mut tr = PhaseTracker::new(LOAD);
     assert_eq!(tr.update(&at(0.0, 30.0, 0.0, 0.3, 0.5)), MotionPhase::OffWall);
 }
+
+/// `reset` forgets the contact history (the next contact is a first contact again, an impact
+/// if it spikes, even right after another contact) and keeps the reference load;
+/// `set_reference_load` changes the spike scale (floored at 1 N) and keeps the history (a
+/// contact already going on is not a new impact).
+#[test]
+fn reset_forgets_the_history_and_a_new_reference_load_keeps_it() {
+    let mut tr = PhaseTracker::new(LOAD);
+    assert_eq!(tr.update(&at(0.0, 0.0, LOAD, 0.1, 0.0)), MotionPhase::Sliding);
+    // 25 ms into the contact: past the hold time, a spike is no impact ...
+    assert_eq!(tr.update(&at(0.025, 0.0, 3.0 * LOAD, 0.1, 0.0)), MotionPhase::Sliding);
+    tr.reset();
+    // ... but after a reset the same contact is a first contact, and the spike an impact.
+    assert_eq!(tr.update(&at(0.026, 0.0, 3.0 * LOAD, 0.1, 0.0)), MotionPhase::Impact);
+    tr.reset();
+    assert_eq!(tr.update(&at(0.027, 0.0, 1.4 * LOAD, 0.1, 0.0)), MotionPhase::Sliding, "load kept");
+
+    // A new reference load: the same force is a spike over 1 kN, not over 8 kN.
+    let mut tr = PhaseTracker::new(LOAD);
+    tr.set_reference_load(1000.0);
+    assert_eq!(tr.update(&at(0.0, 0.0, 1600.0, 0.1, 0.0)), MotionPhase::Impact);
+    // Changed during the impact: the impact goes on against the new scale ...
+    tr.set_reference_load(2000.0);
+    assert_eq!(tr.update(&at(0.001, 0.0, 1600.0, 0.1, 0.0)), MotionPhase::Sliding);
+    assert_eq!(tr.update(&at(0.002, 0.0, 3100.0, 0.1, 0.0)), MotionPhase::Impact, "same impact");
+    // ... and the contact is not restarted by the change.
+    tr.set_reference_load(1000.0);
+    assert_eq!(tr.update(&at(0.03, 0.0, 3000.0, 0.1, 0.0)), MotionPhase::Sliding, "past 20 ms");
+    // Floored at 1 N.
+    let mut tr = PhaseTracker::new(LOAD);
+    tr.set_reference_load(0.0);
+    assert_eq!(tr.update(&at(0.0, 0.0, 1.6, 0.1, 0.0)), MotionPhase::Impact);
+    let mut tr = PhaseTracker::new(LOAD);
+    tr.set_reference_load(-5.0);
+    assert_eq!(tr.update(&at(0.0, 0.0, 1.4, 0.1, 0.0)), MotionPhase::Sliding);
+}
+
+/// Once the 20 ms of an impact are over, the contact stays a plain contact even if the force
+/// spikes again, until the collar leaves the wall for 2 ms and lands again.
+#[test]
+fn after_the_hold_time_a_spike_is_not_an_impact_until_the_next_flight() {
+    let mut tr = PhaseTracker::new(LOAD);
+    assert_eq!(tr.update(&at(0.0, 0.0, 3.0 * LOAD, 0.1, 0.0)), MotionPhase::Impact);
+    assert_eq!(tr.update(&at(0.021, 0.0, LOAD, 0.1, 0.0)), MotionPhase::Sliding);
+    assert_eq!(tr.update(&at(0.022, 0.0, 3.0 * LOAD, 0.1, 0.0)), MotionPhase::Sliding);
+    assert_eq!(tr.update(&at(0.023, 0.0, 0.0, 0.0, 0.0)), MotionPhase::OffWall);
+    assert_eq!(
+        tr.update(&at(0.026, 0.0, 3.0 * LOAD, 0.1, 0.0)),
+        MotionPhase::Impact,
+        "3 ms flight"
+    );
+}
+
+/// At the hole centre (r = 0) there is no tangent: the centre does not move back, so a
+/// slipping contact there slides.
+#[test]
+fn at_the_centre_a_slipping_contact_slides() {
+    let mut tr = PhaseTracker::new(LOAD);
+    let mut s = at(0.0, -30.0, LOAD, 0.1, 0.5);
+    s.r = 0.0;
+    assert_eq!(tr.update(&s), MotionPhase::Sliding);
+}

@@ -78,3 +78,177 @@ fn mean_wall_torque_covers_only_the_samples_in_the_window() {
     }
     assert!((w.metrics().mean_abs_wall_torque - 40.0).abs() < 1e-12);
 }
+
+/// A sample at whirl angle ψ (β = ψ + 90°, wrapped), centre (x, y), spin angle φ and rate φ̇,
+/// on the wall with slip `slip` when `contact`, with wall torque `torque`.
+#[allow(clippy::too_many_arguments)]
+fn at(
+    psi_deg: f64,
+    x: f64,
+    y: f64,
+    phi: f64,
+    phi_dot: f64,
+    contact: bool,
+    slip: f64,
+    torque: f64,
+) -> Sample {
+    let psi = psi_deg.to_radians();
+    let mut beta = psi + PI / 2.0;
+    if beta > PI {
+        beta -= 2.0 * PI;
+    }
+    Sample {
+        psi,
+        beta,
+        normal_force: if contact { 50.0 } else { 0.0 },
+        slip_velocity: slip,
+        wall_torque: torque,
+        state: State { x, y, phi, phi_dot, ..State::default() },
+        ..Sample::default()
+    }
+}
+
+/// The window's bookkeeping: capacity is at least 1, `len`/`is_empty` count the samples held
+/// up to the capacity, `clear` forgets them (and the whirl unwrapping: a fresh start), and
+/// `set_scales` sets the clearance the orbit is measured in and the reported set point.
+#[test]
+fn capacity_length_clear_and_scales() {
+    assert_eq!(MetricsWindow::new(0).capacity(), 1);
+    let mut w = MetricsWindow::new(3);
+    assert_eq!((w.capacity(), w.len(), w.is_empty()), (3, 0, true));
+    assert_eq!(w.metrics(), downhole_model::Metrics::default(), "an empty window");
+    for k in 0..5 {
+        w.push(&at(0.0, 0.01 * f64::from(k), 0.0, 0.0, 1.0, false, 0.0, 0.0));
+        assert_eq!(w.len(), (k as usize + 1).min(3));
+        assert!(!w.is_empty());
+    }
+    assert_eq!(w.metrics().samples, 3);
+    // Centres 0.02, 0.03, 0.04 m: mean distance from their mean 0.03 is 2/3 cm.
+    assert!((w.metrics().orbit_mean - 0.02 / 3.0).abs() < 1e-9, "clearance 1 by default");
+    w.set_scales(0.02, 6.5);
+    let m = w.metrics();
+    assert!((m.orbit_mean - 1.0 / 3.0).abs() < 1e-6, "{}", m.orbit_mean);
+    assert_eq!(m.set_speed, 6.5);
+    w.clear();
+    assert_eq!((w.len(), w.is_empty(), w.capacity()), (0, true, 3));
+    assert_eq!(w.metrics().samples, 0);
+    // After clear, the first ψ starts the unwrapping afresh: no whirl from the old samples.
+    w.push(&at(170.0, 0.0, 0.0, 0.0, 1.0, false, 0.0, 0.0));
+    w.push(&at(-170.0, 0.0, 0.0, 0.0, 1.0, false, 0.0, 0.0));
+    assert!((w.metrics().whirl_revs - 20.0 / 360.0).abs() < 1e-9, "{}", w.metrics().whirl_revs);
+    // A step of ψ under half a turn is taken as it is, either way (172° forward, 172° back).
+    for step in [172.0, -172.0] {
+        let mut w = MetricsWindow::new(4);
+        w.push(&at(0.0, 0.0, 0.0, 0.0, 1.0, false, 0.0, 0.0));
+        w.push(&at(step, 0.0, 0.0, 0.0, 1.0, false, 0.0, 0.0));
+        let revs = w.metrics().whirl_revs;
+        assert!((revs - step / 360.0).abs() < 1e-9, "step {step}°: {revs} revolutions");
+    }
+}
+
+/// Every metric of a hand-worked window of 6 samples in a ring of capacity 5 (the first
+/// sample is dropped): the shares count the samples held, the rolling share is over the
+/// contact samples, a turning roll needs φ̇ ≥ 0.1, the bit-speed figures and mean |wall
+/// torque| are over the samples held, spin and whirl revolutions are net changes between the
+/// oldest and newest sample held, and the fan percentiles are nearest-rank.
+#[test]
+fn a_hand_worked_window() {
+    let mut w = MetricsWindow::new(5);
+    // Dropped: were it kept, the stick share would be 2/6 and the mean speed lower.
+    w.push(&at(0.0, 9.0, 9.0, -100.0, 0.0, true, 0.0, 1e6));
+    // (ψ°, x, y, φ, φ̇, contact, slip, wall torque)
+    w.push(&at(-90.0, 0.0, -0.01, 0.0, 0.05, true, 0.001, -10.0)); // rolls, bit stuck
+    w.push(&at(-80.0, 0.0, -0.01, 1.0, 2.0, true, 0.004, 20.0)); // rolls while turning
+    w.push(&at(-100.0, 0.0, -0.01, 2.0, 4.0, true, 0.2, -30.0)); // slips
+    w.push(&at(-60.0, 0.0, 0.01, 3.0, 6.0, false, 0.0, 0.0)); // off the wall
+    w.push(&at(-45.0, 0.0, 0.01, 0.0 + 2.0 * PI, 3.0, true, -0.006, 40.0)); // slips (|−6 mm/s|)
+    let m = w.metrics();
+    assert_eq!(m.samples, 5);
+    assert_eq!(m.contact_fraction, 4.0 / 5.0);
+    assert_eq!(m.roll_fraction, 2.0 / 4.0);
+    assert_eq!(m.turning_roll_fraction, 1.0 / 4.0);
+    assert_eq!(m.bit_stick_fraction, 1.0 / 5.0);
+    assert!((m.mean_phi_dot - 15.05 / 5.0).abs() < 1e-12);
+    assert_eq!((m.min_phi_dot, m.max_phi_dot), (0.05, 6.0));
+    assert!((m.ssi - (6.0 - 0.05) / (2.0 * 3.01)).abs() < 1e-12, "{}", m.ssi);
+    assert_eq!(m.mean_abs_wall_torque, 100.0 / 5.0);
+    // φ from 0 to 2π: one spin revolution; ψ from −90° to −45°: 1/8 whirl revolution.
+    assert!((m.spin_revs - 1.0).abs() < 1e-12);
+    assert!((m.whirl_revs - 0.125).abs() < 1e-9, "{}", m.whirl_revs);
+    assert!((m.whirl_ratio - 0.125).abs() < 1e-9);
+    // Contact β = ψ + 90°: 0, 10, −10, 45 → sorted −10, 0, 10, 45. Nearest rank over 3 gaps:
+    // 2 % → index 0 (−10°), 98 % → index 3 (45°), median → index round(1.5) = 2 (10°).
+    assert!((m.fan_low_deg + 10.0).abs() < 1e-4 && (m.fan_high_deg - 45.0).abs() < 1e-4);
+    assert!((m.fan_span_deg - 55.0).abs() < 1e-4);
+    assert!((m.fan_center_deg - 10.0).abs() < 1e-4, "{}", m.fan_center_deg);
+    // Centre: two samples at y = +1 cm, three at −1 cm: mean y = −0.2 cm; distances 1.2 cm
+    // (×2) and 0.8 cm (×3): mean 0.96 cm.
+    assert!((m.orbit_mean - 0.0096).abs() < 1e-8, "{}", m.orbit_mean);
+}
+
+/// The whirl ratio is whirl over |spin| revolutions only from 0.1 spin revolutions on (0
+/// below: a ratio of small numbers); the whirl is counted with the spin's sign, so a
+/// backward-spinning collar whose centre goes the same way whirls forward; the SSI is 0
+/// unless the mean bit speed is positive.
+#[test]
+fn whirl_ratio_threshold_spin_sign_and_ssi_guard() {
+    let ratio = |spin_revs: f64, phi_dot: f64| {
+        let mut w = MetricsWindow::new(4);
+        w.push(&at(0.0, 0.0, 0.0, 0.0, phi_dot, false, 0.0, 0.0));
+        w.push(&at(36.0, 0.0, 0.0, spin_revs * 2.0 * PI, phi_dot, false, 0.0, 0.0));
+        w.metrics()
+    };
+    assert_eq!(ratio(0.1 - 1e-6, 1.0).whirl_ratio, 0.0);
+    assert!((ratio(0.1, 1.0).whirl_ratio - 1.0).abs() < 1e-9, "0.1 whirl rev per 0.1 spin rev");
+    assert!((ratio(0.2, 1.0).whirl_ratio - 0.5).abs() < 1e-9);
+    // Spinning backward (φ̇ < 0, φ decreasing) with ψ increasing: whirl against the spin.
+    let back = ratio(-0.2, -1.0);
+    assert!((back.whirl_revs + 0.1).abs() < 1e-9, "{}", back.whirl_revs);
+    assert!((back.whirl_ratio + 0.5).abs() < 1e-9, "{}", back.whirl_ratio);
+    assert_eq!(back.ssi, 0.0, "mean bit speed not positive");
+    assert_eq!(ratio(0.2, 0.0).ssi, 0.0);
+    let mut w = MetricsWindow::new(4);
+    w.push(&at(0.0, 0.0, 0.0, 0.0, 0.4e-9, false, 0.0, 0.0));
+    w.push(&at(0.0, 0.0, 0.0, 0.0, 1.4e-9, false, 0.0, 0.0));
+    assert_eq!(w.metrics().ssi, 0.0, "mean 0.9e-9 rad/s is not above 1e-9");
+    let mut w = MetricsWindow::new(4);
+    w.push(&at(0.0, 0.0, 0.0, 0.0, 1e-8, false, 0.0, 0.0));
+    w.push(&at(0.0, 0.0, 0.0, 0.0, 3e-8, false, 0.0, 0.0));
+    assert!((w.metrics().ssi - 0.5).abs() < 1e-9, "mean 2e-8: SSI 2e-8 / 4e-8");
+}
+
+/// A fan across the high side (β near ±180°) is one arc: cut at the widest gap, so its span
+/// is the arc's (38° between the nearest-rank 2nd and 98th percentiles of 41 samples 1°
+/// apart: indices 1 and 39), not 320°; a fan that is not across it is unchanged; one contact
+/// sample has no span.
+#[test]
+fn a_fan_across_the_high_side_is_one_arc() {
+    let fan = |betas: &[f64]| {
+        let mut w = MetricsWindow::new(64);
+        for &b in betas {
+            w.push(&at(b - 90.0, 0.0, 0.0, 0.0, 1.0, true, 0.1, 0.0));
+        }
+        w.metrics()
+    };
+    let across: Vec<f64> = (0..=40)
+        .map(|k| 160.0 + f64::from(k))
+        .map(|b| if b > 180.0 { b - 360.0 } else { b })
+        .collect();
+    let m = fan(&across);
+    assert!((m.fan_span_deg - 38.0).abs() < 1e-3, "{m:?}");
+    assert!((m.fan_low_deg - 161.0).abs() < 1e-3 && (m.fan_high_deg - 199.0).abs() < 1e-3);
+    assert!((m.fan_center_deg.abs() - 180.0).abs() < 1e-3, "{}", m.fan_center_deg);
+    let low: Vec<f64> = (0..=40).map(|k| -20.0 + f64::from(k)).collect();
+    let m = fan(&low);
+    assert!((m.fan_span_deg - 38.0).abs() < 1e-3 && (m.fan_low_deg + 19.0).abs() < 1e-3, "{m:?}");
+    assert!(m.fan_center_deg.abs() < 1e-3);
+    // Sorted −175, −170, −10, 170, 175: gaps 5, 160, 180, 5 and 10 across ±180°. The widest,
+    // −10 → 170, is the cut: −175, −170, −10 move up by 360° and the arc reads 170, 175, 185,
+    // 190, 350: 2nd percentile 170°, 98th 350°, median 185° (−175° wrapped).
+    let m = fan(&[170.0, 175.0, -175.0, -170.0, -10.0]);
+    assert!((m.fan_low_deg - 170.0).abs() < 1e-3 && (m.fan_high_deg - 350.0).abs() < 1e-3, "{m:?}");
+    assert!((m.fan_span_deg - 180.0).abs() < 1e-3 && (m.fan_center_deg + 175.0).abs() < 1e-3);
+    let one = fan(&[30.0]);
+    assert_eq!((one.fan_span_deg, one.fan_low_deg), (0.0, one.fan_high_deg));
+    assert!((one.fan_center_deg - 30.0).abs() < 1e-4);
+}
