@@ -68,7 +68,7 @@ native_vs_wasm() {
 # RUSTC_BOOTSTRAP=1 lets rustc take them (a nightly toolchain is used instead if present).
 # -max_total_time is only a safety cap against a hang: a target that stops there has not done
 # its runs, and that fails the check (libFuzzer's "Done N runs" line says how many it did).
-FUZZ_RUNS=(scenario_text=300000 integrate_params=60000)
+FUZZ_RUNS=(scenario_text=300000 integrate_params=60000 url_query=200000 saved_settings=200000)
 fuzz() {
   local cargo_cmd=(env RUSTC_BOOTSTRAP=1 cargo)
   if cargo +nightly --version >/dev/null 2>&1; then cargo_cmd=(cargo +nightly); fi

@@ -3,9 +3,8 @@
 //! `fuzz/regressions/` and over random inputs (proptest). Each body panics only when it finds
 //! a bug: a parser or loader that panics, or an accepted input that breaks an invariant.
 //!
-//! Targets for the app's URL query and saved settings belong with the app
-//! (`crates/downhole-app`) and are still to come; add their bodies here or beside the app's
-//! parsers, with a row in `fuzz/README.md`.
+//! The targets for the app's URL query and saved settings have their bodies beside the app's
+//! parsers (`downhole_app::state::fuzz_bodies`).
 
 use crate::cli::ParamSources;
 use crate::error::CliError;

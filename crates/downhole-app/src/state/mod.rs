@@ -3,6 +3,7 @@
 //! command queue of the JS API ([`status`], [`shared`]). No drawing and no platform code:
 //! everything here is tested natively.
 
+pub mod fuzz_bodies;
 pub mod saved;
 pub mod shared;
 pub mod status;
