@@ -272,3 +272,46 @@ pub fn phase(p: MotionPhase) -> &'static str {
         MotionPhase::Impact => "hitting the wall",
     }
 }
+
+/// The warning shown under the operating sliders while the WOB is at least 95 % of the span's
+/// Euler load ([`Derived::near_buckling`]): how close to the load it is, and what that does
+/// to the span. `None` otherwise.
+pub fn near_buckling(params: &Params, derived: &Derived, units: Units) -> Option<String> {
+    if !derived.near_buckling {
+        return None;
+    }
+    let force = units.force();
+    Some(format!(
+        "Near buckling: the WOB is {:.0} % of this {:.0} m span's Euler load ({:.0} {}), so the \
+         span has almost no lateral stiffness left and the collar is pressed into the wall",
+        100.0 * params.wob_kn * 1e3 / derived.euler_load,
+        params.span,
+        force.show(derived.euler_load),
+        force.unit
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The near-buckling warning appears exactly when the model flags it (WOB ≥ 0.95 P_cr),
+    /// and quotes the share of the Euler load, the span and the load in the display unit.
+    #[test]
+    fn the_near_buckling_warning_follows_the_model_flag() {
+        let p = downhole_model::preset("near_buckling").expect("preset").params();
+        let d = Derived::new(&p);
+        assert!(d.near_buckling);
+        let text = near_buckling(&p, &d, Units::Si).expect("warning");
+        let pct = 100.0 * p.wob_kn * 1e3 / d.euler_load;
+        assert!(pct >= 95.0 && text.contains(&format!("WOB is {pct:.0} %")), "{text}");
+        assert!(text.contains(&format!("({:.0} kN)", d.euler_load / 1e3)), "{text}");
+        assert!(text.contains("this 15 m span"), "{text}");
+        let field = near_buckling(&p, &d, Units::Field).expect("warning");
+        assert!(field.contains(" klbf)"), "{field}");
+        let q = Params { wob_kn: 0.94 * d.euler_load / 1e3, ..p };
+        assert_eq!(near_buckling(&q, &Derived::new(&q), Units::Si), None, "under 95 %");
+        let def = Params::default();
+        assert_eq!(near_buckling(&def, &Derived::new(&def), Units::Si), None);
+    }
+}

@@ -182,6 +182,19 @@ fn url_notices_are_shown_and_the_app_keeps_running() {
     assert!(h.state().session.notices.is_empty());
 }
 
+/// The near_buckling preset (WOB at 97 % of the 15 m span's Euler load) shows the
+/// near-buckling warning under the sliders; the default (20 % of the 12 m span's) does not.
+#[test]
+fn the_near_buckling_preset_shows_its_warning() {
+    let mut h = harness("?preset=near_buckling");
+    h.run_steps(2);
+    assert!(h.state().lab.sim().model().derived.near_buckling);
+    assert!(h.query_by_label_contains("Near buckling: the WOB is 97 %").is_some());
+    let mut h = harness("");
+    h.run_steps(2);
+    assert!(h.query_by_label_contains("Near buckling").is_none());
+}
+
 #[test]
 fn commands_from_the_js_api_are_applied() {
     let mut h = harness("");

@@ -125,6 +125,9 @@ fn operation_sliders(ui: &mut Ui, s: &Screen<'_>, which: &[&str]) -> Vec<Action>
         ))
         .small(),
     );
+    if let Some(warning) = crate::teaching::near_buckling(lab.params(), &d, units) {
+        ui.colored_label(colors::WALL, warning);
+    }
     for (name, ..) in OPERATION_SLIDERS {
         if let Some(e) = errors.get(name) {
             ui.colored_label(colors::WALL, e);
