@@ -3,7 +3,9 @@
 //! click a cell and check that the live simulation took that cell's parameters. Writes a
 //! picture of the window to `$CARGO_TARGET_TMPDIR/map_window.png` for a look (not compared).
 
+use downhole_app::map::MapPanel;
 use downhole_app::map::model::{MapSpec, RegimeMap, Resolution};
+use downhole_app::platform;
 use downhole_app::{AppOptions, DownholeApp};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -87,15 +89,51 @@ fn map_computes_progressively_and_a_click_loads_the_cell() {
     println!("map window picture: {}", path.display());
 }
 
+thread_local! {
+    /// Calls of [`slice_clock`] on this thread.
+    static CLOCK_CALLS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// A wall clock that moves 1/8192 s at every call (exact in binary) instead of with time.
+/// The map on the UI thread reads the clock once at the start of a frame's work and once
+/// after every slice, so its 12 ms budget is exactly 98 slices per frame
+/// (1 + 98 calls of 1/8192 s is the first past 0.012 s), on any machine, however loaded.
+fn slice_clock() -> f64 {
+    CLOCK_CALLS.with(|c| {
+        let n = c.get();
+        c.set(n + 1);
+        n as f64 / 8192.0
+    })
+}
+
+fn clock_calls() -> u64 {
+    CLOCK_CALLS.with(std::cell::Cell::get)
+}
+
+/// Cancel freezes the map (no progress over later frames); Start resumes it; changing the
+/// axes restarts it from the first cell. With the slice-counting clock, every frame computes
+/// the same 98 slices of 0.1 s, and a 4 s cell takes 40 of them, so a map restarted one frame
+/// ago has at most (clock calls since) / 40 cells finished, far fewer than before the
+/// restart.
 #[test]
 fn cancel_stops_the_map_and_changing_the_axes_restarts_it() {
     let mut h = app();
+    h.state_mut().map = MapPanel::new(0, platform::start_cell_pool, slice_clock);
     h.get_by_label("Map").click();
     h.run_steps(2);
     h.state_mut().map.spec = MapSpec { cell_s: 4.0, ..MapSpec::default() };
+    let calls = clock_calls();
     h.get_by_label("Start").click();
     h.run_steps(3);
-    assert!(h.state().map.progress().is_some_and(|p| p > 0.0 && p < 1.0));
+    let slices = clock_calls() - calls;
+    let cells = h.state().map.map.as_ref().expect("map").cells().len();
+    // At most 3 frames of 98 slices: at most 7 cells of 40 slices, and at least one frame's
+    // 2 cells (the click may start the map after that frame's computation).
+    let done = h.state().map.map.as_ref().expect("map").cells_done();
+    assert!(
+        done >= 2 && done as u64 <= slices / 40 && done < cells,
+        "{done} of {cells} cells after {slices} clock calls"
+    );
     h.get_by_label("Cancel").click();
     h.run_steps(2);
     let p = h.state().map.progress().expect("map");
@@ -104,15 +142,18 @@ fn cancel_stops_the_map_and_changing_the_axes_restarts_it() {
     h.get_by_label("Start").click();
     h.run_steps(5);
     assert!(h.state().map.progress().is_some_and(|q| q > p), "Start resumes");
+    let before = h.state().map.map.as_ref().expect("map").cells_done();
+    let calls = clock_calls();
     h.state_mut().map.spec.axes = downhole_app::map::model::MapAxes::WobRpm;
     h.run_steps(1);
+    let slices = clock_calls() - calls;
     let m = h.state().map.map.as_ref().expect("map");
     assert_eq!(m.x_axis().name, "wob_kn", "new axes");
-    // One frame's wall-clock budget computes a handful of cells, more on an idle machine:
-    // far fewer than the map holds if it restarted from the first cell.
+    assert!(m.is_running());
     assert!(
-        m.cells_done() < m.cells().len() / 2 && m.is_running(),
-        "restarted from the first cell"
+        (m.cells_done() as u64) <= slices / 40 && m.cells_done() < before,
+        "restarted from the first cell: {} cells done after {slices} clock calls, {before} before",
+        m.cells_done()
     );
 }
 
