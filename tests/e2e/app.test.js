@@ -57,20 +57,33 @@ test('the app starts and the physics runs (time from navigation to the first run
   assert.equal(s.notices.length, 0, `the default URL shows notices: ${JSON.stringify(s.notices)}`);
 });
 
-test('the canvas is not blank and changes over time', { timeout: TEST_TIMEOUT_MS }, async () => {
+test('the canvas is not blank, and the motion changes it far more than the clock does', { timeout: TEST_TIMEOUT_MS }, async () => {
   const { page } = await app('default');
   const canvas = await page.$('canvas');
   assert.ok(canvas, 'no <canvas> in the page');
   const box = await canvas.boundingBox();
   assert.ok(box && box.width >= 300 && box.height >= 200, `canvas too small: ${JSON.stringify(box)}`);
+  // Paused, only the clock and the frame figures move: that is the baseline.
+  await page.evaluate(() => window.downhole.pause());
+  await h.waitForStatus(page, (st) => st.paused, 'paused', 30_000);
+  await page.waitForTimeout(1000);
+  const p1 = await h.screenshot(page, 'default-paused-1');
+  await page.waitForTimeout(3000);
+  const p2 = await h.screenshot(page, 'default-paused-2');
+  const still = h.changedFraction(p1.png, p2.png);
+  await page.evaluate(() => window.downhole.play());
+  await h.waitForStatus(page, (st) => !st.paused, 'playing', 30_000);
   const a = await h.screenshot(page, 'default-1');
   const coloursA = h.distinctColours(a.png);
   assert.ok(coloursA > 16, `screenshot has only ${coloursA} distinct colours: blank canvas? (${a.file})`);
   await page.waitForTimeout(3000);
   const b = await h.screenshot(page, 'default-2');
   const changed = h.changedFraction(a.png, b.png);
-  console.log(`default screenshot: ${coloursA} colours; ${(changed * 100).toFixed(2)} % of pixels changed in 3 s`);
-  assert.ok(changed > 0.0005, `the picture did not change in 3 s (${(changed * 100).toFixed(3)} % of pixels)`);
+  console.log(`default screenshot: ${coloursA} colours; ${(changed * 100).toFixed(2)} % of pixels changed in 3 s running, ${(still * 100).toFixed(3)} % paused`);
+  // The traces scroll and the collar moves: at least 1 % of the screen, and ten times what the
+  // paused screen changes.
+  assert.ok(changed > 0.01, `the picture changed only ${(changed * 100).toFixed(3)} % in 3 s running`);
+  assert.ok(changed > 10 * still, `running changed ${(changed * 100).toFixed(3)} %, paused ${(still * 100).toFixed(3)} %`);
 });
 
 test('simulated time advances', { timeout: TEST_TIMEOUT_MS }, async () => {
@@ -86,14 +99,15 @@ test('simulated time advances', { timeout: TEST_TIMEOUT_MS }, async () => {
   console.log(`t ${s0.t.toFixed(3)} -> ${s1.t.toFixed(3)} s in 2 s wall; fps ${s1.fps}; realtime factor ${s1.realtime_factor}`);
 });
 
-test('the default parameters give a wall-contact state once t >= 6 s', { timeout: TEST_TIMEOUT_MS }, async () => {
+test('the default parameters give lateral stick-slip and bit stick-slip once t >= 8 s', { timeout: TEST_TIMEOUT_MS }, async () => {
+  // The default case (horizontal, 60 rpm, 100 kN) is MODEL.md's stick-slip case: the collar
+  // sticks and slips on the low side, and the bit stops (`downhole run --summary` agrees).
   const { page } = await app('default');
-  const s = await h.waitForStatus(page, (st) => st.t >= 6, 't >= 6 s at the default URL');
+  const s = await h.waitForStatus(page, (st) => st.t >= 8, 't >= 8 s at the default URL');
   console.log(`default at t = ${s.t.toFixed(2)} s: lateral "${s.lateral_state}", torsional "${s.torsional_state}", phase "${s.motion_phase}"`);
-  assert.equal(typeof s.lateral_state, 'string');
-  assert.ok(s.lateral_state.length > 0, 'empty lateral_state');
-  assert.notEqual(s.lateral_state, 'pure rotation', `default parameters: ${JSON.stringify(s)}`);
-  await h.screenshot(page, 'default-t6');
+  assert.equal(s.lateral_state, 'stick-slip', `default parameters: ${JSON.stringify(s)}`);
+  assert.equal(s.torsional_state, 'bit stick-slip', `default parameters: ${JSON.stringify(s)}`);
+  await h.screenshot(page, 'default-t8');
 });
 
 test("set('rpm', 150) is reflected in status(); set('rpm', 9999) is rejected naming rpm", { timeout: TEST_TIMEOUT_MS }, async () => {
@@ -157,11 +171,96 @@ test('bad URL values (?rpm=abc&bogus=1) show notices naming them and the app kee
   const all = s0.notices.join('\n');
   assert.match(all, /rpm/, `no notice names rpm: ${JSON.stringify(s0.notices)}`);
   assert.match(all, /bogus/, `no notice names bogus: ${JSON.stringify(s0.notices)}`);
-  assert.ok(Number.isFinite(s0.rpm), `rpm is not a number after a bad value: ${s0.rpm}`);
+  assert.equal(s0.rpm, 60, `a bad rpm must leave the default 60 rpm: ${s0.rpm}`);
+  assert.equal(s0.alpha_deg, 90, `alpha_deg must stay at its default: ${s0.alpha_deg}`);
+  assert.equal(s0.wob_kn, 100, `wob_kn must stay at its default: ${s0.wob_kn}`);
   const s1 = await h.waitForStatus(page, (st) => st.t > s0.t + 0.5, 't to advance with bad URL values', 60_000);
   console.log(`bad URL: notices ${JSON.stringify(s0.notices)}; rpm used ${s1.rpm}`);
   await h.screenshot(page, 'bad-url');
   await closePage('bad-url');
+});
+
+// ---- the address, the Share link and the service worker -------------------------------------
+
+/** Set a slider through its mirrored range input, as assistive technology (or a user) does. */
+async function setSlider(page, label, value) {
+  return page.evaluate(([l, v]) => {
+    const el = document.querySelector(`[data-egui-dom-a11y] input[type=range][aria-label="${l}"]`);
+    if (!el) return false;
+    el.value = String(v);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    el.dispatchEvent(new Event('change', { bubbles: true }));
+    return true;
+  }, [label, value]);
+}
+
+test('the address follows a slider, and the Share link copies an address that restores it', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const { page } = await app('share');
+  assert.ok(await setSlider(page, 'Rotary speed', 140), 'no mirrored range input named Rotary speed');
+  await h.waitForStatus(page, (st) => st.rpm === 140, 'rpm 140 from the slider', 60_000);
+  await page.waitForFunction(() => new URLSearchParams(location.search).get('rpm') === '140', null, { timeout: 60_000 });
+  const q = new URLSearchParams(new URL(page.url()).search);
+  assert.equal(q.get('rpm'), '140', `address after the slider: ${page.url()}`);
+  assert.equal(q.get('alpha_deg'), '90', `the address keeps the other operating values: ${page.url()}`);
+  // Share link: the note under the top bar quotes the copied address.
+  const clicked = await page.evaluate(() => {
+    const b = [...document.querySelectorAll('[data-egui-dom-a11y] button')].find((x) => x.textContent === 'Share link');
+    if (!b) return false;
+    b.click();
+    return true;
+  });
+  assert.ok(clicked, 'no mirrored button named Share link');
+  const note = await page.waitForFunction(() => {
+    // The note's own text (its container also holds the close button's text).
+    const texts = [...document.querySelectorAll('[data-egui-dom-a11y] *')]
+      .map((x) => x.textContent || '').filter((t) => /^copied: /.test(t));
+    return texts.length ? texts.reduce((a, b) => (b.length < a.length ? b : a)) : null;
+  }, null, { timeout: 60_000 });
+  const copied = String(await note.jsonValue()).replace(/^copied: /, '');
+  const link = new URL(copied);
+  assert.equal(link.origin + link.pathname, session.srv.url, `copied ${copied}`);
+  assert.equal(link.searchParams.get('rpm'), '140', `copied ${copied}`);
+  await closePage('share');
+  const restored = await app('shared-link', link.search);
+  const s = await h.status(restored.page);
+  assert.equal(s.rpm, 140, `the shared link restores rpm: ${JSON.stringify(s)}`);
+  assert.equal(s.notices.length, 0, `the shared link reads without notices: ${JSON.stringify(s.notices)}`);
+  await closePage('shared-link');
+});
+
+test("the service worker's cache name is stamped with this build's content hash", { timeout: TEST_TIMEOUT_MS }, async () => {
+  // web/stamp-sw.sh names the cache downhole-<UTC time>-<hash of every other file of the
+  // bundle>: a build with other content gets another cache, and the old one is deleted on
+  // activation. The hash is recomputed here the same way, over dist/.
+  const { execFileSync } = require('node:child_process');
+  const text = await (await fetch(`${session.srv.url}sw.js`)).text();
+  const m = text.match(/const CACHE = 'downhole-(\d{14})-([0-9a-f]{12})';/);
+  assert.ok(m, `sw.js has no stamped cache name (placeholder left?): ${text.slice(0, 200)}`);
+  const hash = execFileSync('sh', ['-c', 'find . -type f ! -name sw.js | sort | xargs cat | sha256sum | cut -c1-12'], { cwd: h.DIST }).toString().trim();
+  assert.equal(m[2], hash, 'the cache name carries the hash of the bundle it caches');
+  assert.ok(!text.includes('__ASSETS__') && text.includes('"./index.html"'), 'the asset list is stamped');
+});
+
+test('the loading indicator shows until the app runs, then hides', { timeout: TEST_TIMEOUT_MS }, async (t) => {
+  // A fresh browser: no service worker yet, so the page itself fetches the wasm (a worker's
+  // cached copy would not pass through page.route).
+  const fresh = await h.launchBrowser();
+  t.after(() => h.closeBrowser(fresh));
+  const page = await fresh.context.newPage();
+  // Hold the wasm back until the indicator has been seen.
+  let release;
+  const held = new Promise((r) => { release = r; });
+  await page.route(/\.wasm$/, async (route) => { await held; await route.continue(); });
+  await page.goto(session.srv.url, { waitUntil: 'domcontentloaded', timeout: h.APP_START_TIMEOUT_MS }).catch(() => {});
+  const shown = await page.evaluate(() => {
+    const l = document.getElementById('loading');
+    return l ? getComputedStyle(l).display !== 'none' && l.textContent.includes('Loading') : null;
+  });
+  release();
+  assert.equal(shown, true, 'the loading indicator is not shown while the app loads');
+  await h.waitForRunningApp({ page, navigationStart: Date.now(), problems: [] });
+  const hidden = await page.evaluate(() => getComputedStyle(document.getElementById('loading')).display === 'none');
+  assert.equal(hidden, true, 'the loading indicator is still shown with the app running');
 });
 
 // ---- over the whole run -----------------------------------------------------------------------
