@@ -186,6 +186,23 @@ fn a_hand_worked_window() {
     assert!((m.orbit_mean - 0.0096).abs() < 1e-8, "{}", m.orbit_mean);
 }
 
+/// Without contact the rolling shares and the fan are exactly 0 (not 0/0), whatever the
+/// samples' slip.
+#[test]
+fn without_contact_the_shares_over_contact_samples_are_zero() {
+    let mut w = MetricsWindow::new(8);
+    for k in 0..4 {
+        w.push(&at(f64::from(k), 0.0, 0.0, 0.0, 1.0, false, 0.0, 0.0));
+    }
+    let m = w.metrics();
+    assert_eq!(m.contact_fraction, 0.0);
+    assert_eq!((m.roll_fraction, m.turning_roll_fraction), (0.0, 0.0), "{m:?}");
+    assert_eq!(
+        (m.fan_span_deg, m.fan_center_deg, m.fan_low_deg, m.fan_high_deg),
+        (0.0, 0.0, 0.0, 0.0)
+    );
+}
+
 /// The whirl ratio is whirl over |spin| revolutions only from 0.1 spin revolutions on (0
 /// below: a ratio of small numbers); the whirl is counted with the spin's sign, so a
 /// backward-spinning collar whose centre goes the same way whirls forward; the SSI is 0
@@ -248,7 +265,74 @@ fn a_fan_across_the_high_side_is_one_arc() {
     let m = fan(&[170.0, 175.0, -175.0, -170.0, -10.0]);
     assert!((m.fan_low_deg - 170.0).abs() < 1e-3 && (m.fan_high_deg - 350.0).abs() < 1e-3, "{m:?}");
     assert!((m.fan_span_deg - 180.0).abs() < 1e-3 && (m.fan_center_deg + 175.0).abs() < 1e-3);
+    // Two samples across the high side, 170° and −170°: one arc of 20°, not 340°.
+    let two = fan(&[170.0, -170.0]);
+    assert!((two.fan_span_deg - 20.0).abs() < 1e-3, "{two:?}");
+    assert!((two.fan_low_deg - 170.0).abs() < 1e-3 && (two.fan_high_deg - 190.0).abs() < 1e-3);
+    // A tie between the gap across ±180° and an inner one keeps the cut across ±180°: −90°
+    // and 90° read as the arc from −90° to 90° through the low side.
+    let tie = fan(&[-90.0, 90.0]);
+    assert!(
+        (tie.fan_low_deg + 90.0).abs() < 1e-3 && (tie.fan_high_deg - 90.0).abs() < 1e-3,
+        "{tie:?}"
+    );
     let one = fan(&[30.0]);
     assert_eq!((one.fan_span_deg, one.fan_low_deg), (0.0, one.fan_high_deg));
     assert!((one.fan_center_deg - 30.0).abs() < 1e-4);
+}
+
+/// Every state and phase prints as its label (what the CLI's CSV, the app and the JS API
+/// show), and each label is different.
+#[test]
+fn states_and_phases_display_as_their_labels() {
+    use downhole_model::{LateralState, MotionPhase};
+    let mut seen = Vec::new();
+    for s in LateralState::ALL {
+        assert_eq!(s.to_string(), s.as_str());
+        seen.push(s.to_string());
+    }
+    for s in TorsionalState::ALL {
+        assert_eq!(s.to_string(), s.as_str());
+    }
+    for (i, p) in MotionPhase::ALL.into_iter().enumerate() {
+        assert_eq!(p.to_string(), p.as_str());
+        assert_eq!(p.index(), i);
+    }
+    let phases: Vec<&str> = MotionPhase::ALL.iter().map(|p| p.as_str()).collect();
+    assert_eq!(phases, ["off the wall", "creeping", "slipping back", "sliding", "impact"]);
+    seen.sort();
+    seen.dedup();
+    assert_eq!(seen.len(), LateralState::ALL.len());
+    assert_eq!(TorsionalState::BitStickSlip.to_string(), "bit stick-slip");
+    assert_eq!(LateralState::StickSlip.to_string(), "stick-slip");
+}
+
+/// `model_values` are MODEL.md section 5's metrics in the order of `MODEL_NAMES` (the columns
+/// of a sweep's CSV).
+#[test]
+fn model_values_follow_model_names() {
+    let m = downhole_model::Metrics {
+        contact_fraction: 0.1,
+        roll_fraction: 0.2,
+        fan_span_deg: 30.0,
+        fan_center_deg: -40.0,
+        whirl_revs: 5.0,
+        bit_stick_fraction: 0.6,
+        ssi: 0.7,
+        ..downhole_model::Metrics::default()
+    };
+    let named: Vec<(&str, f64)> =
+        downhole_model::Metrics::MODEL_NAMES.iter().copied().zip(m.model_values()).collect();
+    assert_eq!(
+        named,
+        [
+            ("contact_fraction", 0.1),
+            ("roll_fraction", 0.2),
+            ("fan_span_deg", 30.0),
+            ("fan_center_deg", -40.0),
+            ("whirl_revs", 5.0),
+            ("bit_stick_fraction", 0.6),
+            ("ssi", 0.7)
+        ]
+    );
 }
