@@ -108,6 +108,9 @@ fn rolling_without_slip_is_creeping() {
     }
     assert_ne!(tr.update(&at(0.02, -20.0, LOAD, 5.1e-3, 0.0)), MotionPhase::Creeping);
     assert_ne!(tr.update(&at(0.03, -20.0, LOAD, -5.1e-3, 0.0)), MotionPhase::Creeping);
+    // The threshold itself is slipping (|v_slip| < 5 mm/s creeps), as in the window metrics.
+    assert_eq!(tr.update(&at(0.04, -20.0, LOAD, 5e-3, 0.0)), MotionPhase::Sliding);
+    assert_eq!(tr.update(&at(0.05, -20.0, LOAD, -5e-3, 0.0)), MotionPhase::Sliding);
 }
 
 #[test]
@@ -127,6 +130,30 @@ fn slipping_back_toward_the_low_side_needs_at_least_1_mm_per_s() {
     assert_eq!(phase(25.0, -1.2e-3), MotionPhase::SlippingBack);
     assert_eq!(phase(25.0, -0.8e-3), MotionPhase::Sliding);
     assert_eq!(phase(25.0, 1.2e-3), MotionPhase::Sliding);
+    // At the low side itself (β = 0) there is no "back": sliding either way.
+    assert_eq!(phase(0.0, 0.1), MotionPhase::Sliding);
+    assert_eq!(phase(0.0, -0.1), MotionPhase::Sliding);
+}
+
+/// The 20 ms of an impact count from the contact's start, at any time of the run: a contact
+/// landing at t = 10 s whose spike dips and comes back within 20 ms is still the impact.
+#[test]
+fn the_hold_time_counts_from_the_contact_start_late_in_a_run() {
+    let mut tr = PhaseTracker::new(LOAD);
+    assert_eq!(tr.update(&at(9.99, 0.0, LOAD, 0.1, 0.0)), MotionPhase::Sliding);
+    assert_eq!(tr.update(&at(9.995, 0.0, 0.0, 0.0, 0.0)), MotionPhase::OffWall);
+    assert_eq!(tr.update(&at(10.0, 0.0, 3.0 * LOAD, 0.1, 0.0)), MotionPhase::Impact);
+    assert_eq!(tr.update(&at(10.005, 0.0, LOAD, 0.1, 0.0)), MotionPhase::Sliding);
+    assert_eq!(
+        tr.update(&at(10.01, 0.0, 3.0 * LOAD, 0.1, 0.0)),
+        MotionPhase::Impact,
+        "within 20 ms"
+    );
+    assert_eq!(
+        tr.update(&at(10.03, 0.0, 3.0 * LOAD, 0.1, 0.0)),
+        MotionPhase::Sliding,
+        "past 20 ms"
+    );
 }
 
 #[test]
