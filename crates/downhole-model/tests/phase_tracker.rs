@@ -64,6 +64,8 @@ fn a_force_spike_after_a_flight_is_an_impact() {
     // The ratio is 1.5: just above and just below.
     assert_eq!(land(5e-3, &[1.51 * LOAD]), [MotionPhase::Impact]);
     assert_eq!(land(5e-3, &[1.49 * LOAD]), [MotionPhase::Sliding]);
+    // Exactly 1.5 × the load is not above it.
+    assert_eq!(land(5e-3, &[1.5 * LOAD]), [MotionPhase::Sliding]);
 }
 
 #[test]

@@ -336,3 +336,40 @@ fn model_values_follow_model_names() {
         ]
     );
 }
+
+/// A rolling contact sample turns from φ̇ = 0.1 rad/s on (the bit-stick threshold), and a
+/// window whose mean bit speed is exactly 0 counts its whirl as forward (the spin's sign is
+/// taken as + there).
+#[test]
+fn turning_roll_threshold_and_the_sign_of_a_still_window() {
+    let turning = |phi_dot: f64| {
+        let mut w = MetricsWindow::new(4);
+        w.push(&at(0.0, 0.0, 0.0, 0.0, phi_dot, true, 0.0, 0.0));
+        w.metrics().turning_roll_fraction
+    };
+    assert_eq!(turning(0.1), 1.0);
+    assert_eq!(turning(5.0), 1.0);
+    assert_eq!(turning(0.1 - 1e-9), 0.0);
+    assert_eq!(turning(-5.0), 0.0);
+    let mut w = MetricsWindow::new(4);
+    w.push(&at(0.0, 0.0, 0.0, 0.0, 0.0, false, 0.0, 0.0));
+    w.push(&at(36.0, 0.0, 0.0, 0.0, 0.0, false, 0.0, 0.0));
+    assert!((w.metrics().whirl_revs - 0.1).abs() < 1e-9, "{}", w.metrics().whirl_revs);
+}
+
+/// The spin revolutions are the net change of φ between the oldest and the newest sample
+/// held, wherever φ starts; the SSI needs a mean bit speed above 1e-9 rad/s (at exactly
+/// 1e-9 it is 0).
+#[test]
+fn spin_from_any_start_and_the_ssi_guard_at_its_threshold() {
+    let mut w = MetricsWindow::new(4);
+    w.push(&at(0.0, 0.0, 0.0, 5.0, 1.0, false, 0.0, 0.0));
+    w.push(&at(0.0, 0.0, 0.0, 5.0 + PI, 1.0, false, 0.0, 0.0));
+    assert!((w.metrics().spin_revs - 0.5).abs() < 1e-12, "{}", w.metrics().spin_revs);
+    // φ̇ = 0 and 2e-9: the mean is exactly 1e-9 (halving is exact).
+    let mut w = MetricsWindow::new(4);
+    w.push(&at(0.0, 0.0, 0.0, 0.0, 0.0, false, 0.0, 0.0));
+    w.push(&at(0.0, 0.0, 0.0, 0.0, 2e-9, false, 0.0, 0.0));
+    assert_eq!(w.metrics().mean_phi_dot, 1e-9);
+    assert_eq!(w.metrics().ssi, 0.0);
+}
