@@ -391,10 +391,11 @@ mod tests {
     /// key or a value is shown as U+FFFD.
     #[test]
     fn notices_are_one_line_whatever_the_query_holds() {
+        // (The leading CR of the key is trimmed as white space; the ESC after it is shown.)
         let r = parse_query("wob_kn=86%0A1&%0d%1bx=1");
         assert_eq!(r.notices.len(), 2, "{:?}", r.notices);
         assert!(r.notices[0].contains("'86\u{fffd}1'"), "{:?}", r.notices);
-        assert!(r.notices[1].contains("'\u{fffd}\u{fffd}x'"), "{:?}", r.notices);
+        assert!(r.notices[1].contains("'\u{fffd}x'"), "{:?}", r.notices);
         assert!(r.notices.iter().all(|n| !n.chars().any(char::is_control)));
     }
 
