@@ -10,13 +10,20 @@
 #   bash scripts/mutants.sh --ci                 the force-law files (contact.rs, bit.rs,
 #                                                 fluid.rs, top_drive.rs) against the fast
 #                                                 force-law tests; fails on any missed mutant
+#   bash scripts/mutants.sh [--lib] --test NAME... FILE...
+#                                                 FILEs against only these test targets of
+#                                                 downhole-model (--lib: its unit tests),
+#                                                 built at opt-level 1: much faster than the
+#                                                 whole suite (e.g. --lib --test
+#                                                 window_metrics --test phase_tracker
+#                                                 metrics.rs phase.rs)
 #
 # Every mutant must be caught by a test or listed as equivalent, with its reason, in
 # .cargo/mutants.toml (exclude_re). Exit status: 0 when every mutant tried was caught (or
 # unviable), cargo-mutants' own status otherwise (2: some mutant missed, 3: some timed out,
 # 4: the unmutated tests fail).
 #
-# Environment: MUTANTS_JOBS (mutants built and tested at a time; default 2 with --ci, 1
+# Environment: MUTANTS_JOBS (mutants built and tested at a time; default 2 with --ci or --test, 1
 # otherwise: the development machines are shared),
 # MUTANTS_OUT (output folder, default target/mutants; cargo-mutants writes mutants.out there),
 # MUTANTS_NO_FAIL_FAST=1 (run every test binary on every mutant, not just up to the first
@@ -33,13 +40,14 @@ cd "$ROOT"
 MUTANTS_VERSION="27.1.0"
 SRC="crates/downhole-model/src"
 
-# The covered set: everything with physics or numerics in it. metrics.rs and phase.rs follow
-# once the classifier rewrite has landed.
+# The covered set: everything with physics or numerics in it, the metrics, the classifier
+# and the phase tracker.
 COVERED=(
   contact.rs bit.rs fluid.rs top_drive.rs
   dynamics.rs derived.rs
   integrate/mod.rs integrate/rk4.rs integrate/dopri5.rs integrate/bdf.rs integrate/step_control.rs
   record.rs steady_drilling.rs poly.rs
+  metrics.rs phase.rs
 )
 # What CI runs: the force laws.
 CI_FILES=(contact.rs bit.rs fluid.rs top_drive.rs)
@@ -57,12 +65,16 @@ CI_CARGO_ARGS=(--test force_laws
   --config 'profile.test.package.downhole-model.opt-level=1'
   --config 'profile.dev.package.downhole-model.opt-level=1')
 
-ci=0 list=0 files=() cargo_args=()
+ci=0 list=0 files=() cargo_args=() scoped=()
+next_is_test=0
 for arg in "$@"; do
+  if [ "$next_is_test" = 1 ]; then scoped+=(--test "$arg"); next_is_test=0; continue; fi
   case "$arg" in
     --ci) ci=1 ;;
     --list) list=1 ;;
-    -h | --help) sed -n '2,22p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    --lib) scoped+=(--lib) ;;
+    --test) next_is_test=1 ;;
+    -h | --help) sed -n '2,29p' "${BASH_SOURCE[0]}"; exit 0 ;;
     -*) die "unknown option $arg (see --help)" ;;
     *) files+=("${arg#"$SRC"/}") ;;
   esac
@@ -73,11 +85,17 @@ if [ "$ci" = 1 ]; then
   test_args=()
   jobs="${MUTANTS_JOBS:-2}"
   for a in "${CI_CARGO_ARGS[@]}"; do cargo_args+=("--cargo-arg=$a"); done
+elif [ "${#scoped[@]}" -gt 0 ]; then
+  [ "${#files[@]}" -gt 0 ] || die "--lib/--test need the FILEs they cover"
+  test_args=()
+  jobs="${MUTANTS_JOBS:-2}"
+  for a in "${scoped[@]}" "${CI_CARGO_ARGS[@]:2}"; do cargo_args+=("--cargo-arg=$a"); done
 else
   [ "${#files[@]}" -gt 0 ] || files=("${COVERED[@]}")
   test_args=("${FULL_TEST_ARGS[@]}")
   jobs="${MUTANTS_JOBS:-1}"
 fi
+[ "$next_is_test" = 0 ] || die "--test needs a test target name"
 if [ "${MUTANTS_NO_FAIL_FAST:-0}" = 1 ]; then test_args=(--no-fail-fast "${test_args[@]}"); fi
 extra=()
 if [ "${MUTANTS_ITERATE:-0}" = 1 ]; then extra+=(--iterate); fi
