@@ -146,3 +146,26 @@ fn the_model_builds_its_force_laws_from_the_parameters() {
         TopDrive { omega: d.omega, kp: p.kp, ki: p.ki, k_tors: p.k_tors, c_tors: p.c_tors }
     );
 }
+
+/// The lift-off inclination is asin(k_eff δ / W_s): at it the free sag W_s sin α / k_eff is
+/// exactly the clearance, below it the span hangs free of the wall, above it the sag exceeds
+/// the clearance; when even a horizontal span hangs free (k_eff δ ≥ W_s) it is 90°.
+#[test]
+fn the_lift_off_inclination_is_where_the_free_sag_reaches_the_clearance() {
+    let p = Params::default();
+    let d = Derived::new(&p);
+    let s = d.k_eff * d.clearance / d.buoyed_weight;
+    assert!(s > 0.0 && s < 1.0, "the default span lies on the wall when horizontal: {s}");
+    let a = d.lift_off_inclination_deg();
+    assert!((a - s.asin().to_degrees()).abs() < 1e-12, "{a}");
+    assert!(a > 0.0 && a < 90.0);
+    let at = |alpha: f64| Derived::new(&Params { alpha_deg: alpha, ..p });
+    assert!((at(a).free_sag() - d.clearance).abs() < 1e-9 * d.clearance);
+    assert!(at(a - 0.5).free_sag() < d.clearance && at(a + 0.5).free_sag() > d.clearance);
+    // It does not depend on the inclination the parameters hold.
+    assert_eq!(at(10.0).lift_off_inclination_deg(), a);
+    // A span stiff enough to hang free even horizontal: 90°.
+    let short = Derived::new(&Params { span: 4.0, ..p });
+    assert!(short.k_eff * short.clearance >= short.buoyed_weight);
+    assert_eq!(short.lift_off_inclination_deg(), 90.0);
+}
