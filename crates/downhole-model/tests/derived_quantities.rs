@@ -169,3 +169,23 @@ fn the_lift_off_inclination_is_where_the_free_sag_reaches_the_clearance() {
     assert!(short.k_eff * short.clearance >= short.buoyed_weight);
     assert_eq!(short.lift_off_inclination_deg(), 90.0);
 }
+
+/// The lateral natural frequency is sqrt(k_eff / M_l) (about 12 rad/s, 115 rpm, with the
+/// defaults: k_eff = k0 (1 − WOB/P_cr), M_l ≈ 1 437 kg); the swirl whirl speed is that
+/// frequency over the swirl ratio λ, infinite for λ = 0 (no swirl, no threshold) and for a
+/// negative λ.
+#[test]
+fn lateral_frequency_and_swirl_whirl_speed() {
+    let d = Derived::new(&Params::default());
+    let w = (d.k_eff / d.lateral_mass).sqrt();
+    assert!((d.lateral_frequency() - w).abs() < 1e-12 * w);
+    assert!(w > 10.0 && w < 14.0, "{w} rad/s");
+    assert!((d.swirl_whirl_speed(0.5) - 2.0 * w).abs() < 1e-12 * w);
+    assert!((d.swirl_whirl_speed(0.25) - 4.0 * w).abs() < 1e-12 * w);
+    assert!((d.swirl_whirl_speed(1.0) - w).abs() < 1e-12 * w);
+    assert_eq!(d.swirl_whirl_speed(0.0), f64::INFINITY);
+    assert_eq!(d.swirl_whirl_speed(-0.1), f64::INFINITY);
+    // A stiffer span (half the length) has a higher frequency.
+    let short = Derived::new(&Params { span: 6.0, ..Params::default() });
+    assert!(short.lateral_frequency() > 2.0 * w);
+}
