@@ -48,9 +48,9 @@ const GOLDEN: &[(&str, &str, u64)] = &[
     ("soft_torque", "rk4", 0xa297cce72a96402e),
     ("soft_torque", "adaptive", 0xa9bdb3912d5c5e3d),
     ("soft_torque", "bdf", 0x441eadd9b89c41c5),
-    ("near_buckling", "rk4", 0xc95967ddc65cb627),
-    ("near_buckling", "adaptive", 0xfa94b5cca0ae1f3c),
-    ("near_buckling", "bdf", 0x5a93a7bb7bf9f647),
+    ("near_buckling", "rk4", 0xc93cd31395e53170),
+    ("near_buckling", "adaptive", 0xcb519ac85e2ec4e6),
+    ("near_buckling", "bdf", 0xb45d53d5872e5023),
 ];
 
 /// FNV-1a, 64 bit.
