@@ -234,7 +234,9 @@ test("the service worker's cache name is stamped with this build's content hash"
   // activation. The hash is recomputed here the same way, over dist/.
   const { execFileSync } = require('node:child_process');
   const text = await (await fetch(`${session.srv.url}sw.js`)).text();
-  const m = text.match(/const CACHE = 'downhole-(\d{14})-([0-9a-f]{12})';/);
+  // The name ends with the worker's scope (web/sw.js), so two copies of the app on one
+  // server keep their own caches.
+  const m = text.match(/const CACHE = 'downhole-(\d{14})-([0-9a-f]{12}) ' \+ SCOPE;/);
   assert.ok(m, `sw.js has no stamped cache name (placeholder left?): ${text.slice(0, 200)}`);
   const hash = execFileSync('sh', ['-c', 'find . -type f ! -name sw.js | sort | xargs cat | sha256sum | cut -c1-12'], { cwd: h.DIST }).toString().trim();
   assert.equal(m[2], hash, 'the cache name carries the hash of the bundle it caches');
