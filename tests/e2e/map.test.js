@@ -115,6 +115,36 @@ test('without working Web Workers the map is computed on the UI thread, with the
   await page.close();
 });
 
+test('a worker that crashes in the middle of a job: its cell is computed again, the map is the same', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const expected = cliSweep('alpha_deg=0:90:10', 'rpm=0:160:20', 4);
+  // The first worker the page starts crashes after its third message (READY and two
+  // replies): it stops, and an error event reaches the app, as a real crash would.
+  const crashFirstWorker = () => {
+    const RealWorker = window.Worker;
+    let made = 0;
+    window.Worker = function (url, opts) {
+      const w = new RealWorker(url, opts);
+      if (made++ === 0) {
+        let seen = 0;
+        w.addEventListener('message', () => {
+          if (++seen === 3) {
+            w.terminate();
+            w.dispatchEvent(new ErrorEvent('error', { message: 'simulated crash in the middle of a job' }));
+          }
+        });
+      }
+      return w;
+    };
+  };
+  const { opened, page, s, maxWorkers } = await runMap('map-crash', ['coarse', 4], crashFirstWorker);
+  assert.equal(s.progress, 1, `the map finished: ${s.done}/${s.cells} cells`);
+  assert.ok(maxWorkers >= 1, `workers at the start (${maxWorkers})`);
+  assert.equal(s.workers, maxWorkers - 1, 'the crashed worker was dropped, the others kept');
+  assert.deepEqual(s.lateral, expected, 'every cell, the crashed one included, as the CLI has it');
+  assert.deepEqual(opened.problems.filter((p) => !/simulated crash/.test(p)), []);
+  await page.close();
+});
+
 test('map_start refuses bad arguments, naming the key, the value and what is allowed', { timeout: TEST_TIMEOUT_MS }, async () => {
   const opened = await h.openPage(session.browser.context, session.srv.url, 'map-args');
   const { page } = opened;
