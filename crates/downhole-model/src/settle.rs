@@ -114,20 +114,14 @@ pub fn windows_agree(a: &WindowStats, b: &WindowStats, speed_scale: f64, steps: 
     let speed = SPEED_TOL * speed_scale;
     let torque_tol =
         TORQUE_TOL * a.mean_string_torque.abs().max(b.mean_string_torque.abs()).max(TORQUE_FLOOR);
-    close(m.contact_fraction, n.contact_fraction, FRACTION_TOL)
-        && close(m.roll_fraction, n.roll_fraction, FRACTION_TOL)
+    lateral_agree(m, n)
         && close(m.turning_roll_fraction, n.turning_roll_fraction, FRACTION_TOL)
         && close(m.bit_stick_fraction, n.bit_stick_fraction, FRACTION_TOL)
         && (m.bit_stick_fraction > 0.0) == (n.bit_stick_fraction > 0.0)
-        && close(m.fan_span_deg, n.fan_span_deg, FAN_TOL_DEG)
-        && close(m.fan_center_deg, n.fan_center_deg, FAN_TOL_DEG)
-        && close(m.orbit_mean, n.orbit_mean, ORBIT_TOL)
-        && close(m.whirl_ratio, n.whirl_ratio, WHIRL_RATIO_TOL)
         && close(m.mean_phi_dot, n.mean_phi_dot, speed)
         && close(m.min_phi_dot, n.min_phi_dot, speed)
         && close(m.max_phi_dot, n.max_phi_dot, speed)
         && close(a.mean_string_torque, b.mean_string_torque, torque_tol)
-        && m.lateral_state() == n.lateral_state()
         && m.torsional_state() == n.torsional_state()
         && no_drift_across(m, n, steps)
 }
