@@ -68,8 +68,7 @@ impl eframe::App for DownholeApp {
             self.last_query = q;
         }
         // While a map computes on workers the frames are spaced out (app/yielding.rs).
-        let off_thread = self.map.is_running() && self.map.workers() > 0;
-        let wait = self.live_yield.next_wait(off_thread && self.fixed_steps.is_none());
+        let wait = self.next_frame_wait();
         if !self.lab.paused || self.map.is_running() {
             if wait > 0.0 {
                 ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait));
@@ -127,7 +126,7 @@ impl DownholeApp {
     fn map_window(&mut self, ui: &Ui) {
         let live = *self.lab.params();
         self.map.advance(&live);
-        let slowed = self.live_yield.active().then(|| self.live_yield.fps());
+        let slowed = self.yields_to_map().then_some(crate::app::yielding::YIELD_FPS);
         let out = map_window::show(ui.ctx(), &self.map, &live, slowed);
         self.map.grid_rect = out.grid_rect;
         self.apply(ui.ctx(), out.actions.into_iter().map(Action::Map));
@@ -230,7 +229,7 @@ impl DownholeApp {
         status.failure = self.lab.failure().map(str::to_owned);
         status.view = self.settings.view.id();
         status.revealed = self.settings.view == ViewMode::Lab || self.settings.revealed;
-        status.yielding = self.live_yield.active();
+        status.yielding = self.yields_to_map();
         sh.map_status = self.map.status();
         sh.lesson_status = match &self.lesson {
             Some(run) => serde_json::to_string(&run.status()).unwrap_or_else(|_| "null".into()),

@@ -84,8 +84,6 @@ pub struct DownholeApp {
     shared: SharedHandle,
     theme: style::Theme,
     last_frame: Option<f64>,
-    /// The live view's frame spacing while a map computes off the UI thread.
-    pub live_yield: yielding::LiveYield,
     last_query: String,
     /// What was last written to the saved settings (to write only on change).
     last_saved: Option<Saved>,
@@ -131,7 +129,6 @@ impl DownholeApp {
             shared,
             theme: style::Theme::default(),
             last_frame: None,
-            live_yield: yielding::LiveYield::default(),
             last_query: String::new(),
             last_saved: None,
         };

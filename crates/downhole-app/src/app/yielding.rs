@@ -15,47 +15,34 @@
 /// The live view's frame interval while a map computes off the UI thread (s).
 pub const MAP_FRAME_INTERVAL_S: f64 = 2.0;
 
-/// Whether the live view yields to a map now, and so how long the next frame waits.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct LiveYield {
-    /// Whether the last frame yielded.
-    active: bool,
-}
-
-impl LiveYield {
-    /// The wait before the next frame (s): [`MAP_FRAME_INTERVAL_S`] while `map_off_thread`
-    /// (a map computes on workers or threads), else 0.
-    pub fn next_wait(&mut self, map_off_thread: bool) -> f64 {
-        self.active = map_off_thread;
-        if map_off_thread { MAP_FRAME_INTERVAL_S } else { 0.0 }
+impl crate::app::DownholeApp {
+    /// Whether the live view yields to a map now: a map computes on workers or threads (not
+    /// on the UI thread), and the frames follow the clock (not a test's fixed steps).
+    pub fn yields_to_map(&self) -> bool {
+        self.map.is_running() && self.map.workers() > 0 && self.fixed_steps.is_none()
     }
 
-    /// Whether the live view is yielding to a map now.
-    pub fn active(&self) -> bool {
-        self.active
-    }
-
-    /// The live view's frame rate while yielding (frames/s).
-    pub fn fps(&self) -> f64 {
-        1.0 / MAP_FRAME_INTERVAL_S
+    /// The wait before the next frame (s): [`MAP_FRAME_INTERVAL_S`] while yielding, else 0.
+    pub fn next_frame_wait(&self) -> f64 {
+        if self.yields_to_map() { MAP_FRAME_INTERVAL_S } else { 0.0 }
     }
 }
+
+/// The live view's frame rate while yielding (frames/s).
+pub const YIELD_FPS: f64 = 1.0 / MAP_FRAME_INTERVAL_S;
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::app::{AppOptions, DownholeApp};
 
-    /// While a map computes off the UI thread the next frame waits the interval; without one
-    /// nothing waits, and the yielding state follows the map.
+    /// Without a map nothing waits; a test's fixed steps never wait either.
     #[test]
-    fn the_live_view_waits_only_while_a_map_computes_off_thread() {
-        let mut y = LiveYield::default();
-        assert_eq!(y.next_wait(false), 0.0);
-        assert!(!y.active());
-        assert_eq!(y.next_wait(true), MAP_FRAME_INTERVAL_S);
-        assert!(y.active());
-        assert_eq!(y.fps(), 0.5);
-        assert_eq!(y.next_wait(false), 0.0);
-        assert!(!y.active(), "the map is done: full rate again");
+    fn no_map_no_wait() {
+        let ctx = egui::Context::default();
+        let app = DownholeApp::new(&ctx, AppOptions::default());
+        assert!(!app.yields_to_map());
+        assert_eq!(app.next_frame_wait(), 0.0);
+        assert_eq!(YIELD_FPS, 0.5);
     }
 }
