@@ -10,6 +10,8 @@
 #   bash scripts/mutants.sh --ci                 the force-law files (contact.rs, bit.rs,
 #                                                 fluid.rs, top_drive.rs) against the fast
 #                                                 force-law tests; fails on any missed mutant
+#   bash scripts/mutants.sh --settings                the app's parsers (crates/downhole-settings:
+#                                                 url.rs, saved.rs) against that crate's tests
 #   bash scripts/mutants.sh [--lib] --test NAME... FILE...
 #                                                 FILEs against only these test targets of
 #                                                 downhole-model (--lib: its unit tests),
@@ -39,6 +41,7 @@ cd "$ROOT"
 
 MUTANTS_VERSION="27.1.0"
 SRC="crates/downhole-model/src"
+PKG="downhole-model"
 
 # The covered set: everything with physics or numerics in it, the metrics, the classifier
 # and the phase tracker.
@@ -51,6 +54,8 @@ COVERED=(
 )
 # What CI runs: the force laws.
 CI_FILES=(contact.rs bit.rs fluid.rs top_drive.rs)
+# --settings: the app's untrusted-input parsers, in their own crate (no egui to build).
+SETTINGS_FILES=(url.rs saved.rs)
 
 # The tests every mutant is run against. Skipped: the doctests (usage examples, rebuilt for
 # every mutant) and the golden-trajectory hashes (a snapshot of current output: it "catches"
@@ -65,21 +70,30 @@ CI_CARGO_ARGS=(--test force_laws
   --config 'profile.test.package.downhole-model.opt-level=1'
   --config 'profile.dev.package.downhole-model.opt-level=1')
 
-ci=0 list=0 files=() cargo_args=() scoped=()
+ci=0 list=0 settings=0 files=() cargo_args=() scoped=()
 next_is_test=0
 for arg in "$@"; do
   if [ "$next_is_test" = 1 ]; then scoped+=(--test "$arg"); next_is_test=0; continue; fi
   case "$arg" in
     --ci) ci=1 ;;
+    --settings) settings=1 ;;
     --list) list=1 ;;
     --lib) scoped+=(--lib) ;;
     --test) next_is_test=1 ;;
-    -h | --help) sed -n '2,29p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h | --help) sed -n '2,31p' "${BASH_SOURCE[0]}"; exit 0 ;;
     -*) die "unknown option $arg (see --help)" ;;
     *) files+=("${arg#"$SRC"/}") ;;
   esac
 done
-if [ "$ci" = 1 ]; then
+if [ "$settings" = 1 ]; then
+  [ "${#files[@]}" -eq 0 ] && [ "$ci" = 0 ] && [ "${#scoped[@]}" -eq 0 ] ||
+    die "--settings takes no FILE, --ci or --test: it runs ${SETTINGS_FILES[*]} against every test of the crate"
+  SRC="crates/downhole-settings/src"
+  PKG="downhole-settings"
+  files=("${SETTINGS_FILES[@]}")
+  test_args=()
+  jobs="${MUTANTS_JOBS:-2}"
+elif [ "$ci" = 1 ]; then
   [ "${#files[@]}" -eq 0 ] || die "--ci takes no FILE: it runs ${CI_FILES[*]}"
   files=("${CI_FILES[@]}")
   test_args=()
@@ -113,7 +127,7 @@ if [ "$have" != "cargo-mutants $MUTANTS_VERSION" ]; then
 fi
 
 if [ "$list" = 1 ]; then
-  exec cargo mutants -p downhole-model "${file_args[@]}" --list
+  exec cargo mutants -p "$PKG" "${file_args[@]}" --list
 fi
 
 # The mutants are built and tested in a copy of the tree under /tmp, where ../shared (beside the
@@ -127,7 +141,7 @@ mkdir -p "$out"
 log "files: ${files[*]}"
 log "tests: cargo test ${cargo_args[*]} ${test_args[*]}"
 rc=0
-cargo mutants -p downhole-model "${file_args[@]}" --jobs "$jobs" \
+cargo mutants -p "$PKG" "${file_args[@]}" --jobs "$jobs" \
   --output "$out" --no-shuffle "${extra[@]}" "${cargo_args[@]}" -- "${test_args[@]}" || rc=$?
 results="$out/mutants.out"
 for kind in missed timeout; do

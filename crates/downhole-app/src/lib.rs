@@ -15,11 +15,12 @@
 //! - [`map`]: the regime map: its computation, the panel's state, the window, and the
 //!   interface of the pools that compute its cells.
 //! - [`views`]: the cross-section, phase portrait and traces.
-//! - [`state`]: the URL query, the saved settings, and the status and command queue shared
-//!   with the JS API.
+//! - [`state`]: the status and command queue shared with the JS API, and (re-exported from
+//!   the `downhole-settings` crate, which parses them without egui) the URL query and the
+//!   saved settings.
 //! - [`lessons`]: the guided lessons (data in `assets/lessons.toml`) and their live checks.
-//! - [`lab`] (the running experiment: stepping, trace, metrics window), [`units`],
-//!   [`colors`], [`teaching`].
+//! - [`lab`] (the running experiment: stepping, trace, metrics window), [`units`] (the
+//!   display units, from `downhole-settings`), [`colors`], [`teaching`].
 
 pub mod app;
 pub mod colors;
@@ -30,7 +31,7 @@ pub mod platform;
 pub mod quiz;
 pub mod state;
 pub mod teaching;
-pub mod units;
+pub use downhole_settings::units;
 pub mod views;
 
 pub use app::{AppOptions, DownholeApp};

@@ -4,7 +4,7 @@
 //! a bug: a parser or loader that panics, or an accepted input that breaks an invariant.
 //!
 //! The targets for the app's URL query and saved settings have their bodies beside the app's
-//! parsers (`downhole_app::state::fuzz_bodies`).
+//! parsers (`downhole_settings::fuzz_bodies`).
 
 use crate::cli::ParamSources;
 use crate::error::CliError;

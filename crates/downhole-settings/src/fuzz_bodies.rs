@@ -3,12 +3,10 @@
 //! (`fuzz/fuzz_targets/saved_settings.rs`), kept here so that the stable test suite runs the
 //! same checks over the saved inputs in `fuzz/regressions/` and over random inputs
 //! (`tests/untrusted_inputs.rs`). Each body panics only when it finds a bug: a parser that
-//! panics, or a result that breaks one of the invariants below. Only `crate::state::url`,
-//! `crate::state::saved` and `crate::units` are used: the fuzz targets compile those files
-//! alone, without egui.
+//! panics, or a result that breaks one of the invariants below.
 
-use crate::state::saved::{self, Saved};
-use crate::state::url::{parse_query, percent_decode, to_query};
+use crate::saved::{self, Saved};
+use crate::url::{parse_query, percent_decode, to_query};
 use downhole_model::{PARAM_SPECS, Params, preset};
 
 /// Percent-encode every byte except unreserved ASCII (RFC 3986), so that [`percent_decode`]

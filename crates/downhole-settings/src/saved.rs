@@ -1,6 +1,6 @@
 //! Settings saved in the browser (`localStorage["downhole.v1"]`): every parameter plus the
 //! display preferences, as one JSON object. Pure functions, tested natively; the browser
-//! storage itself is in `crate::platform` (web), and the app writes the settings back when
+//! storage itself is in the app's `platform` module (web), and the app writes the settings back when
 //! they change.
 //!
 //! Format (version 1):
@@ -137,11 +137,11 @@ pub fn parse(text: &str) -> Result<Saved, String> {
 
 /// The notice for an unusable entry.
 pub fn notice(reason: &str) -> String {
-    crate::state::url::one_line(&format!("{UNREADABLE_NOTICE} ({reason})"))
+    crate::url::one_line(&format!("{UNREADABLE_NOTICE} ({reason})"))
 }
 
 /// Shorten stored text quoted in a notice (the same rule as for URL text).
-use crate::state::url::clip;
+use crate::url::clip;
 
 /// Strict JSON reading on `serde_json`: objects as their members in document order with
 /// duplicates kept (so a repeated parameter is reported, not silently overwritten), each

@@ -1,13 +1,13 @@
 //! The app's untrusted inputs, the URL query and the saved settings, through the bodies of
-//! their fuzz targets (`downhole_app::state::fuzz_bodies`, whose doc comments state the
+//! their fuzz targets (`downhole_settings::fuzz_bodies`, whose doc comments state the
 //! invariants): over every saved input in `fuzz/regressions/<target>/` and over random
 //! inputs, both raw bytes and inputs built near the valid shape (real keys, numbers in and
 //! out of range, escapes), where raw bytes rarely reach.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
-use downhole_app::state::fuzz_bodies::{saved_settings, url_query};
-use downhole_app::state::saved::{self, Prefs, Saved};
 use downhole_model::{PARAM_SPECS, Params};
+use downhole_settings::fuzz_bodies::{saved_settings, url_query};
+use downhole_settings::saved::{self, Prefs, Saved};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use std::path::Path;
@@ -41,7 +41,7 @@ fn saved_settings_regressions() {
 /// "% 55" (rejected, the default kept), never the byte 0x05 followed by "5".
 #[test]
 fn a_sign_after_percent_is_not_a_hex_digit() {
-    let q = downhole_app::state::url::parse_query("rpm=%+55");
+    let q = downhole_settings::url::parse_query("rpm=%+55");
     assert_eq!(q.params.rpm, Params::default().rpm);
     assert_eq!(q.notices.len(), 1, "{:?}", q.notices);
     url_query(b"rpm=%+55&alpha_deg=%-5&wob_kn=%+A");

@@ -174,7 +174,7 @@ pub fn percent_decode(s: &str) -> String {
 }
 
 /// Shorten user text for a notice, so a huge query cannot flood the screen.
-pub(crate) fn clip(s: &str) -> String {
+pub fn clip(s: &str) -> String {
     if s.chars().count() > 40 {
         let mut c: String = s.chars().take(40).collect();
         c.push('…');
@@ -284,7 +284,7 @@ pub fn parse_query(query: &str) -> Query {
 
 /// A notice as one line of visible text: every control character (a `%0A` newline of the
 /// URL, a tab, an escape sequence), which a notice quotes from user text, becomes U+FFFD.
-pub(crate) fn one_line(notice: &str) -> String {
+pub fn one_line(notice: &str) -> String {
     notice.chars().map(|c| if c.is_control() { '\u{fffd}' } else { c }).collect()
 }
 

@@ -1,0 +1,20 @@
+//! Downhole's settings as text: everything the app reads from outside that is not a file
+//! the user picks, and the units it shows numbers in. Pure functions on plain data, no UI and
+//! no platform code, so that they are tested, fuzzed and mutation-tested natively without
+//! building egui (`docs/TESTING.md`).
+//!
+//! - [`url`]: the URL query, read and written in this one place (parameters, preset, display
+//!   keys, `test_hooks`, the origins allowed to embed the app);
+//! - [`saved`]: the settings saved in the browser (`localStorage["downhole.v1"]`);
+//! - [`units`]: the display units (SI or oilfield) and every conversion the app shows;
+//! - [`fuzz_bodies`]: the bodies and invariants of the fuzz targets `url_query` and
+//!   `saved_settings` (`fuzz/`), shared with the stable test `tests/untrusted_inputs.rs`.
+//!
+//! Conventions: parameters are in the model's units (`downhole_model::PARAM_SPECS` names
+//! each key, its unit and its range); every notice for bad input is one line that names the
+//! key, the value and the allowed range.
+
+pub mod fuzz_bodies;
+pub mod saved;
+pub mod units;
+pub mod url;
