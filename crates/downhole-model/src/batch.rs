@@ -163,7 +163,8 @@ impl BatchRun {
         self.settle = on.then(|| {
             let dt = self.sim.params().dt;
             let interval = self.metrics_every as f64 * dt;
-            SettleDetector::new(self.sim.model(), interval, self.steps as f64 * dt)
+            let (window_start_s, end_s) = (self.half as f64 * dt, self.steps as f64 * dt);
+            SettleDetector::new(self.sim.model(), interval, window_start_s, end_s)
         });
         self
     }
@@ -212,7 +213,7 @@ impl BatchRun {
                     .record(&s, self.metrics_every, next >= self.half)
                     .map_err(|reason| RunError::Diverged { t: s.t, reason })?;
                 if let Some(settle) = &mut self.settle {
-                    settle.push(&s);
+                    settle.push(&s, self.recorder.window());
                 }
             }
             if next.is_multiple_of(self.every) {

@@ -115,9 +115,10 @@ pub use poly::Complex;
 pub use presets::{PRESETS, Preset, preset};
 pub use record::{Recorder, WEAR_SECTORS, WallWear, health_check};
 pub use settle::{
-    CYCLE_ARM, CYCLE_TORQUE_TOL, FAN_TOL_DEG, FRACTION_TOL, MAX_CYCLE_S, ORBIT_TOL, PERIOD_TOL,
-    SPEED_TOL, STEADY_WINDOW_S, SettleDetector, SettleKind, Settled, TORQUE_FLOOR, TORQUE_TOL,
-    WHIRL_RATIO_TOL, WIND_UP_MARGIN, WindowStats, cycles_agree, no_drift_across, windows_agree,
+    CYCLE_ARM, CYCLE_TORQUE_TOL, DECAY_MIN, EXTREMUM_HYSTERESIS, FAN_TOL_DEG, FRACTION_TOL,
+    MAX_CYCLE_S, ORBIT_TOL, PERIOD_TOL, SPEED_TOL, STEADY_WINDOW_S, SettleDetector, SettleKind,
+    Settled, TORQUE_FLOOR, TORQUE_TOL, WHIRL_RATIO_TOL, WIND_UP_MARGIN, WindowStats, cycles_agree,
+    lateral_robust, no_drift_across, no_lateral_drift_across, windows_agree,
 };
 pub use simulation::Simulation;
 pub use state::{STATE_LEN, State};

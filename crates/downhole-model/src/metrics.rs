@@ -101,7 +101,9 @@ impl MetricsWindow {
     pub fn new(capacity: usize) -> Self {
         let capacity = capacity.max(1);
         Self {
-            buf: alloc::vec![WindowSample::default(); capacity],
+            // Reserved, not filled: the pages are touched only as samples arrive (a settled
+            // run's 10 s cycle windows often hold a few seconds).
+            buf: Vec::with_capacity(capacity),
             capacity,
             head: 0,
             len: 0,
@@ -168,7 +170,12 @@ impl MetricsWindow {
             psi_unwrapped: self.psi_unwrapped,
         };
         let idx = (self.head + self.len) % self.capacity;
-        self.buf[idx] = w;
+        // Until the buffer is first full, head is 0 and idx is at most its length.
+        if idx < self.buf.len() {
+            self.buf[idx] = w;
+        } else {
+            self.buf.push(w);
+        }
         if self.len < self.capacity {
             self.len += 1;
         } else {

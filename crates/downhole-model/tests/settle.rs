@@ -81,15 +81,61 @@ fn stick_slip_settles_on_its_limit_cycle() {
     assert_eq!(states(&full), (LateralState::StickSlip, TorsionalState::BitStickSlip));
 }
 
-/// A decaying torsional oscillation (sliding at 120 rpm) is no settled state: the run goes
-/// to its full length and gives exactly the full run's summary.
+/// A decaying torsional oscillation (sliding at 120 rpm: the start-up breakout rings the
+/// pipe's torsional mode, period about 5 s, each swing about 0.6 of the one before) settles
+/// as converging once the classifier's window holds its last peak and trough: before the
+/// end, after a steady window of the window, with the full run's states. The SSI bounds it
+/// stopped on hold the full run's SSI, and the run's own window so far is what it reports.
 #[test]
-fn a_decaying_oscillation_runs_to_full_length() {
+fn a_decaying_oscillation_settles_once_the_window_holds_its_last_peak_and_trough() {
     let p = [("rpm", 120.0)];
     let full = summary(&p, 20.0, false);
     let settled = summary(&p, 20.0, true);
-    assert!(settled.settled.is_none(), "{:?}", settled.settled);
-    assert_eq!(settled, full);
+    let st = settled.settled.expect("settled");
+    let SettleKind::Converging { ssi_bounds: (lo, hi) } = st.kind else {
+        panic!("not converging: {st:?}");
+    };
+    assert!(st.t > 11.0 && st.t < 17.0, "{st:?}");
+    assert_eq!(states(&settled), states(&full));
+    assert_eq!(states(&full), (LateralState::Sliding, TorsionalState::TorsionalOscillation));
+    assert!(lo <= full.metrics.ssi && full.metrics.ssi <= hi, "{lo} {} {hi}", full.metrics.ssi);
+    assert!(lo >= downhole_model::SSI_SMOOTH, "both bounds above the threshold: {lo}");
+    // The window reported is the run's own second half so far (10 s to the stop).
+    let reported_s = settled.metrics.samples as f64 * 1e-3;
+    assert!((reported_s - (st.t - 10.0)).abs() < 0.01, "{reported_s} s for a stop at {}", st.t);
+    assert!(
+        settled.rhs_evaluations < full.rhs_evaluations * 9 / 10,
+        "{} {}",
+        settled.rhs_evaluations,
+        full.rhs_evaluations
+    );
+}
+
+/// A stick-slip limit cycle does not decay: it never settles as converging, whatever its
+/// length (it settles as periodic or runs to full length).
+#[test]
+fn a_limit_cycle_never_settles_as_converging() {
+    for rpm in [40.0, 60.0, 90.0] {
+        let s = summary(&[("rpm", rpm)], 20.0, true);
+        assert_eq!(s.torsional_state, TorsionalState::BitStickSlip, "{rpm} rpm");
+        let kind = s.settled.map(|st| st.kind);
+        assert!(!matches!(kind, Some(SettleKind::Converging { .. })), "{rpm} rpm: {kind:?}");
+    }
+}
+
+/// Past the swirl's whirl threshold the centred collar is unstable: in a vertical well with
+/// swirl 0.5 at 220 rpm and 120 kN the orbit looks steady at 0.25 clearances at 14 s, then
+/// grows into a forward whirl (0.30 over the window). The converging test is not used there,
+/// and the settled run keeps the full run's whirl.
+#[test]
+fn a_whirl_growing_under_swirl_is_not_taken_for_pure_rotation() {
+    let p = [("alpha_deg", 0.0), ("fluid_swirl", 0.5), ("rpm", 220.0), ("wob_kn", 120.0)];
+    let full = summary(&p, 20.0, false);
+    let settled = summary(&p, 20.0, true);
+    assert_eq!(full.lateral_state, LateralState::ForwardWhirl);
+    assert_eq!(states(&settled), states(&full), "{:?}", settled.settled);
+    let kind = settled.settled.map(|st| st.kind);
+    assert!(!matches!(kind, Some(SettleKind::Converging { .. })), "{kind:?}");
 }
 
 /// Invariant: settling only reads samples. The rows of a settled run are the first rows of
