@@ -76,6 +76,20 @@ fn map_computes_progressively_and_a_click_loads_the_cell() {
     h.hover_at(p);
     h.run_steps(3);
     h.get_by_label_contains("alpha_deg = 30 deg");
+    // The tooltip says whether the cell stopped early, as the cell's result has it.
+    let cell = map.cells().iter().find(|c| (c.x, c.y) == (30.0, 120.0)).expect("cell");
+    let stopped = match &cell.result {
+        downhole_app::map::CellResult::Done { settled_s, .. } => settled_s.is_some(),
+        other => panic!("cell not done: {other:?}"),
+    };
+    h.get_by_label_contains(if stopped {
+        "its state had settled"
+    } else {
+        "ran the full cell time"
+    });
+    let img = h.render().expect("render");
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("map_tooltip.png");
+    img.save(&path).expect("save");
     click_at(&h, p);
     h.run_steps(2);
     let after = *h.state().lab.params();

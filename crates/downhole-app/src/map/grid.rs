@@ -168,7 +168,9 @@ pub fn draw_map(
                     ui.label(format!("lateral: {}", lateral.as_str()));
                     ui.label(format!("bit: {}", torsional.as_str()));
                     match settled_s {
-                        Some(t) => ui.label(format!("settled at t = {t:.1} s")),
+                        Some(t) => {
+                            ui.label(format!("stopped at t = {t:.1} s: its state had settled"))
+                        }
                         None => ui.label("ran the full cell time"),
                     }
                 }
