@@ -154,13 +154,12 @@ mod json {
     /// A JSON value, one level deep: nested objects are read on demand.
     #[derive(Debug)]
     pub enum Value {
+        /// `null` or an array: never a valid value here.
         Null,
         Bool(bool),
         /// The number's text as written.
         Number(String),
         String(String),
-        /// An array (its elements are never needed).
-        Array,
         /// Members in order (duplicates kept), values unread.
         Object(Members),
     }
@@ -214,7 +213,6 @@ mod json {
         let text = raw.get();
         match text.as_bytes().first() {
             Some(b'{') => serde_json::from_str(text).map_or(Value::Null, Value::Object),
-            Some(b'[') => Value::Array,
             Some(b'"') => serde_json::from_str(text).map_or(Value::Null, Value::String),
             Some(b't') => Value::Bool(true),
             Some(b'f') => Value::Bool(false),

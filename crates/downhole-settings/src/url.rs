@@ -257,26 +257,30 @@ pub fn parse_query(query: &str) -> Query {
     // give up the URL value whose removal fixes it, newest first, and name that URL key —
     // the model may blame the partner (e.g. `collar_od` for a too-small `hole_d`), which the
     // user never typed.
-    while let Err(e) = params.validate() {
-        let culprit = set_keys.iter().rev().copied().find(|k| {
+    // The culprit is chosen so that giving it up makes the set valid: one pass is enough.
+    if let Err(e) = params.validate() {
+        let culprit = set_keys.iter().rev().find_map(|&k| {
+            let sk = spec(k)?;
             let mut trial = params;
-            spec(k).is_some_and(|sk| trial.set_unchecked_relations(k, sk.get(&base)).is_ok())
-                && trial.validate().is_ok()
+            (trial.set_unchecked_relations(k, sk.get(&base)).is_ok() && trial.validate().is_ok())
+                .then_some((sk, trial))
         });
-        let Some(k) = culprit else {
-            notices.push(format!("URL: {e}; the URL's values were not used"));
-            params = base;
-            break;
-        };
-        let Some(sk) = spec(k) else { break };
-        let fallback = sk.get(&base);
-        notices.push(format!(
-            "URL: '{k}' = {} not used: {e}; using {fallback} {}",
-            sk.get(&params),
-            sk.unit
-        ));
-        let _ = params.set_unchecked_relations(k, fallback);
-        set_keys.retain(|x| *x != k);
+        match culprit {
+            Some((sk, trial)) => {
+                notices.push(format!(
+                    "URL: '{}' = {} not used: {e}; using {} {}",
+                    sk.name,
+                    sk.get(&params),
+                    sk.get(&base),
+                    sk.unit
+                ));
+                params = trial;
+            }
+            None => {
+                notices.push(format!("URL: {e}; the URL's values were not used"));
+                params = base;
+            }
+        }
     }
     let notices = notices.iter().map(|n| one_line(n)).collect();
     Query { params, preset: preset_id, lesson, quiz, view, notices }
