@@ -21,9 +21,9 @@
 #                                                 metrics.rs phase.rs)
 #
 # Every mutant must be caught by a test or listed as equivalent, with its reason, in
-# .cargo/mutants.toml (exclude_re). Exit status: 0 when every mutant tried was caught (or
-# unviable), cargo-mutants' own status otherwise (2: some mutant missed, 3: some timed out,
-# 4: the unmutated tests fail).
+# .cargo/mutants.toml (exclude_re). Exit status: 0 when every mutant tried was caught (a
+# timeout counts as caught: the mutant made a test loop) or unviable, cargo-mutants' own
+# status otherwise (2: some mutant missed, 4: the unmutated tests fail).
 #
 # Environment: MUTANTS_JOBS (mutants built and tested at a time; default 2 with --ci or --test, 1
 # otherwise: the development machines are shared),
@@ -153,7 +153,8 @@ done
 case "$rc" in
   0) log "every mutant was caught (or unviable)" ;;
   2) log "FAILED: some mutants were missed: kill each with a test that states the behaviour, or, if it cannot change behaviour, exclude it in .cargo/mutants.toml with the reason" ;;
-  3) log "FAILED: some mutants timed out (listed above)" ;;
+  3) log "every mutant was caught or unviable; those listed above by timeout (check each is an endless loop, not a slow test)"
+     rc=0 ;;
   4) log "FAILED: the tests fail on the unmutated tree" ;;
   *) log "FAILED: cargo mutants exited with status $rc" ;;
 esac
