@@ -455,89 +455,93 @@ impl Extrema {
     }
 }
 
-/// Back-to-back windows being filled: the window filling now and the one before it (kept
-/// until this one is complete, so that a pair that passes the quick test can be summarised).
+/// Back-to-back windows being filled: the window filling now and the `N − 1` complete ones
+/// before it, in a ring (so that a pair that passes the quick test, or the last three steady
+/// windows, can be summarised when a test needs them, and each only once).
 #[derive(Clone, Debug)]
-struct Filling {
-    current: MetricsWindow,
-    quick: Quick,
-    /// The current window's metrics, once summarised (cleared by the next sample).
-    current_metrics: Option<Metrics>,
-    previous: MetricsWindow,
-    previous_quick: Option<Quick>,
-    /// The previous window's metrics, once summarised.
-    previous_metrics: Option<Metrics>,
+struct Filling<const N: usize> {
+    windows: [MetricsWindow; N],
+    quick: [Quick; N],
+    /// Each window's metrics, once summarised (the current one's cleared by the next sample).
+    metrics: [Option<Metrics>; N],
+    /// The slot of the window filling now.
+    current: usize,
+    /// How many complete windows the ring holds (at most `N − 1`).
+    complete: usize,
 }
 
-impl Filling {
+impl<const N: usize> Filling<N> {
     fn new(capacity: usize, clearance: f64, omega: f64) -> Self {
-        let mut current = MetricsWindow::new(capacity);
-        current.set_scales(clearance, omega);
-        let previous = current.clone();
+        let mut window = MetricsWindow::new(capacity);
+        window.set_scales(clearance, omega);
         Self {
-            current,
-            quick: Quick::EMPTY,
-            current_metrics: None,
-            previous,
-            previous_quick: None,
-            previous_metrics: None,
+            windows: core::array::from_fn(|_| window.clone()),
+            quick: [Quick::EMPTY; N],
+            metrics: [None; N],
+            current: 0,
+            complete: 0,
         }
     }
 
     fn push(&mut self, s: &Sample) {
-        self.current.push(s);
-        self.quick.push(s);
-        self.current_metrics = None;
-    }
-
-    /// The current window's metrics (summarised once per window).
-    fn current_metrics(&mut self) -> Metrics {
-        *self.current_metrics.get_or_insert_with(|| self.current.metrics())
+        let c = self.current;
+        self.windows[c].push(s);
+        self.quick[c].push(s);
+        self.metrics[c] = None;
     }
 
     fn is_full(&self) -> bool {
-        self.current.len() == self.current.capacity()
+        let w = &self.windows[self.current];
+        w.len() == w.capacity()
     }
 
-    fn stats(metrics: Metrics, quick: &Quick, interval_s: f64) -> WindowStats {
-        WindowStats {
+    /// The slot `back` windows before the current one (0: the current), if held.
+    fn slot(&self, back: usize) -> Option<usize> {
+        (back == 0 || back <= self.complete).then(|| (self.current + N - back % N) % N)
+    }
+
+    /// The quick sums of the window `back` windows before the current one.
+    fn quick(&self, back: usize) -> Option<&Quick> {
+        Some(&self.quick[self.slot(back)?])
+    }
+
+    /// The stats of the window `back` windows before the current one (summarised once).
+    fn stats(&mut self, back: usize, interval_s: f64) -> Option<WindowStats> {
+        let k = self.slot(back)?;
+        let window = &self.windows[k];
+        let metrics = *self.metrics[k].get_or_insert_with(|| window.metrics());
+        let quick = &self.quick[k];
+        Some(WindowStats {
             metrics,
             mean_string_torque: quick.mean_torque(),
             duration_s: quick.duration_s(interval_s),
-        }
+        })
     }
 
     /// The stats of the window before and of the current one.
     fn pair(&mut self, interval_s: f64) -> Option<(WindowStats, WindowStats)> {
-        let previous = self.last_complete(interval_s)?;
-        let current = Self::stats(self.current_metrics(), &self.quick, interval_s);
-        Some((previous, current))
+        let previous = self.stats(1, interval_s)?;
+        Some((previous, self.stats(0, interval_s)?))
     }
 
-    /// The stats of the last complete window (the one before the current).
-    fn last_complete(&mut self, interval_s: f64) -> Option<WindowStats> {
-        let pq = self.previous_quick?;
-        let metrics = *self.previous_metrics.get_or_insert_with(|| self.previous.metrics());
-        Some(Self::stats(metrics, &pq, interval_s))
-    }
-
-    /// The current window becomes the one before; a new one starts.
+    /// The current window becomes the last complete one; a new one starts in the oldest slot.
     fn rotate(&mut self) {
-        core::mem::swap(&mut self.current, &mut self.previous);
-        self.current.clear();
-        self.previous_quick = Some(self.quick);
-        self.previous_metrics = self.current_metrics.take();
-        self.quick = Quick::EMPTY;
+        self.current = (self.current + 1) % N;
+        let c = self.current;
+        self.windows[c].clear();
+        self.quick[c] = Quick::EMPTY;
+        self.metrics[c] = None;
+        self.complete = (self.complete + 1).min(N - 1);
     }
 
-    /// Forget both windows.
+    /// Forget every window.
     fn reset(&mut self) {
-        self.current.clear();
-        self.previous.clear();
-        self.quick = Quick::EMPTY;
-        self.current_metrics = None;
-        self.previous_quick = None;
-        self.previous_metrics = None;
+        for k in 0..N {
+            self.windows[k].clear();
+            self.quick[k] = Quick::EMPTY;
+            self.metrics[k] = None;
+        }
+        self.complete = 0;
     }
 }
 
@@ -554,10 +558,11 @@ pub struct SettleDetector {
     end_s: f64,
     speed_scale: f64,
     interval_s: f64,
-    steady: Filling,
+    /// The steady windows: the current one and the last three.
+    steady: Filling<4>,
     /// The last two steady windows agreed.
     steady_pair_agreed: bool,
-    cycle: Filling,
+    cycle: Filling<2>,
     /// A cycle is being filled (one upward crossing seen).
     in_cycle: bool,
     /// φ̇ has been below [`CYCLE_ARM`] · Ω since the cycle started.
@@ -573,9 +578,6 @@ pub struct SettleDetector {
     summarised_at_s: f64,
     /// The bit speed's peaks and troughs.
     extrema: Extrema,
-    /// The metrics of the last three complete steady windows (newest last), from three
-    /// windows before the classifier's window on.
-    recent: [Option<Metrics>; 3],
     settled: Option<Settled>,
 }
 
@@ -610,7 +612,6 @@ impl SettleDetector {
             in_window: Quick::EMPTY,
             summarised_at_s: f64::NEG_INFINITY,
             extrema: Extrema::new(EXTREMUM_HYSTERESIS * speed_scale),
-            recent: [None; 3],
             settled: None,
         }
     }
@@ -674,7 +675,7 @@ impl SettleDetector {
         if so_far.bit_stick_fraction > 0.0 || !lateral_robust(&so_far, &recent, windows_left) {
             return;
         }
-        let Some(last) = self.steady.last_complete(self.interval_s) else { return };
+        let Some(last) = self.steady.stats(1, self.interval_s) else { return };
         let kind = SettleKind::Converging { ssi_bounds };
         self.settled = Some(Settled { t: s.t, kind, window: last });
     }
@@ -693,9 +694,17 @@ impl SettleDetector {
         (smooth(bounds.0) == smooth(bounds.1) && low >= BIT_STICK_THRESHOLD).then_some(bounds)
     }
 
-    /// The last three complete steady windows' metrics, once there are three.
-    fn recent_windows(&self) -> Option<[Metrics; 3]> {
-        Some([self.recent[0]?, self.recent[1]?, self.recent[2]?])
+    /// The last three complete steady windows' metrics (oldest first), once there are
+    /// three and the bit turned throughout each (a window with a stop in it is no part of a
+    /// converging oscillation). Summarised here, when the converging test needs them.
+    fn recent_windows(&mut self) -> Option<[Metrics; 3]> {
+        let turning =
+            (1..=3).all(|k| self.steady.quick(k).is_some_and(|q| q.min_w >= BIT_STICK_THRESHOLD));
+        if !turning {
+            return None;
+        }
+        let mut m = |k| self.steady.stats(k, self.interval_s).map(|w| w.metrics);
+        Some([m(3)?, m(2)?, m(1)?])
     }
 
     /// Bounds on the SSI of the whole window when every sample after now lies in
@@ -723,10 +732,8 @@ impl SettleDetector {
         if !self.steady.is_full() {
             return false;
         }
-        self.follow_lateral(s);
         let mut agreed = false;
-        if let Some(pq) = self.steady.previous_quick {
-            let q = self.steady.quick;
+        if let (Some(&pq), Some(&q)) = (self.steady.quick(1), self.steady.quick(0)) {
             let steady = quick_agree(&pq, &q, self.speed_scale);
             if (steady || (pq.stuck() && q.stuck()))
                 && let Some((prev, last)) = self.steady.pair(self.interval_s)
@@ -745,22 +752,6 @@ impl SettleDetector {
         self.steady_pair_agreed = agreed;
         self.steady.rotate();
         true
-    }
-
-    /// Keep the metrics of the steady windows from three windows before the classifier's
-    /// window on: the converging test reads the last three.
-    fn follow_lateral(&mut self, s: &Sample) {
-        let from = self.window_start_s - 3.0 * STEADY_WINDOW_S - 0.5 * self.interval_s;
-        if s.t < from || self.omega.abs() < SET_SPEED_STOPPED {
-            return;
-        }
-        self.recent.rotate_left(1);
-        // Summarised (a sort of its contact angles) only when the converging test can use
-        // it: the bit did not stop in it, nor in the classifier's window so far. A window not
-        // summarised is a gap that makes the test wait for three more.
-        let turning = self.steady.quick.min_w >= BIT_STICK_THRESHOLD
-            && self.in_window.min_w >= BIT_STICK_THRESHOLD;
-        self.recent[2] = turning.then(|| self.steady.current_metrics());
     }
 
     /// The earliest time the stuck bit could break free, when it is past the run's end:
@@ -796,16 +787,16 @@ impl SettleDetector {
         if self.armed && w >= omega {
             // An upward crossing: the cycle filled so far (if any) ends before this sample.
             if self.in_cycle {
-                let passes = self
-                    .cycle
-                    .previous_quick
-                    .is_some_and(|pq| quick_cycles_agree(&pq, &self.cycle.quick, self.interval_s));
+                let passes = match (self.cycle.quick(1), self.cycle.quick(0)) {
+                    (Some(pq), Some(q)) => quick_cycles_agree(pq, q, self.interval_s),
+                    _ => false,
+                };
                 if passes
                     && let Some((prev, last)) = self.cycle.pair(self.interval_s)
                     && cycles_agree(&prev, &last, (self.end_s - s.t) / last.duration_s)
                 {
                     let kind = SettleKind::Periodic { period_s: last.duration_s };
-                    let t = self.cycle.quick.last_t;
+                    let t = self.cycle.quick(0).map_or(s.t, |q| q.last_t);
                     self.settled = Some(Settled { t, kind, window: last });
                     return;
                 }
