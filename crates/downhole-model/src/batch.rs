@@ -163,7 +163,9 @@ impl BatchRun {
         self.settle = on.then(|| {
             let dt = self.sim.params().dt;
             let interval = self.metrics_every as f64 * dt;
-            let (window_start_s, end_s) = (self.half as f64 * dt, self.steps as f64 * dt);
+            // Half a step before the window's first step: sample times are sums of steps.
+            let window_start_s = (self.half as f64 - 0.5) * dt;
+            let end_s = self.steps as f64 * dt;
             SettleDetector::new(self.sim.model(), interval, window_start_s, end_s)
         });
         self

@@ -583,7 +583,8 @@ pub struct SettleDetector {
 
 impl SettleDetector {
     /// A detector for samples `interval_s` apart of a run of `model` that ends at `end_s` and
-    /// is classified over the window from `window_start_s` (its second half) to the end.
+    /// is classified over its samples at or after `window_start_s` (its second half; give a
+    /// time between the window's first sample and the sample before it).
     pub fn new(model: &Model, interval_s: f64, window_start_s: f64, end_s: f64) -> Self {
         let interval_s = if interval_s.is_finite() && interval_s > 0.0 { interval_s } else { 1e-3 };
         let samples = |s: f64| ((s / interval_s) as usize).max(2);
@@ -645,8 +646,7 @@ impl SettleDetector {
     /// steady window.
     fn push_in_window(&mut self, s: &Sample, rotated: bool, window: &MetricsWindow) {
         let new_extremum = self.extrema.push(s.state.phi_dot, s.t);
-        // Half a sample of slack: t is a sum of steps.
-        let start = self.window_start_s - 0.5 * self.interval_s;
+        let start = self.window_start_s;
         if s.t < start {
             return;
         }
@@ -714,7 +714,8 @@ impl SettleDetector {
     fn ssi_bounds(&self, low: f64, high: f64) -> Option<(f64, f64)> {
         let w = &self.in_window;
         let n = w.n as f64;
-        let total = crate::math::round((self.end_s - self.window_start_s) / self.interval_s).max(n);
+        let total =
+            (crate::math::floor((self.end_s - self.window_start_s) / self.interval_s) + 1.0).max(n);
         let rest = total - n;
         let mean_low = (w.sum_w + rest * low) / total;
         let mean_high = (w.sum_w + rest * high) / total;
@@ -855,7 +856,7 @@ mod tests {
     fn run(w: impl Fn(f64) -> f64) -> Option<Settled> {
         let params = Params { rpm: OMEGA * 60.0 / (2.0 * PI), ..Params::default() };
         let model = Model::new(&params);
-        let mut d = SettleDetector::new(&model, 1e-3, 10.0, 20.0);
+        let mut d = SettleDetector::new(&model, 1e-3, 10.0 - 0.5e-3, 20.0);
         let mut window = MetricsWindow::new(10_002);
         window.set_scales(model.derived.clearance, model.derived.omega);
         for k in 0..=20_000 {
