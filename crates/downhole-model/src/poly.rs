@@ -75,14 +75,10 @@ pub(crate) fn hurwitz_stable(c: &[f64; MAX_N + 1], n: usize) -> bool {
     if (1..=n).any(|i| a(i) <= 0.0) {
         return false;
     }
-    match n {
-        2 => true,
-        3 => a(1) * a(2) > a(3),
-        _ => {
-            let d2 = a(1) * a(2) - a(3);
-            d2 > 0.0 && a(3) * d2 > a(1) * a(1) * a(4)
-        }
-    }
+    // With every coefficient positive, the quartic's third Hurwitz determinant
+    // a3 (a1 a2 − a3) − a1² a4 > 0 already makes the second, a1 a2 − a3, positive; for the
+    // cubic (a4 = 0) it is the second itself, times a3 > 0.
+    n == 2 || a(3) * (a(1) * a(2) - a(3)) > a(1) * a(1) * a(4)
 }
 
 /// The `n` roots of the monic polynomial `c` (Durand–Kerner).
@@ -158,6 +154,54 @@ mod tests {
         assert!((max_re - 0.05).abs() < 1e-9, "{max_re}");
         let stable3 = [1.0, 1.1, 4.1, 4.0, 0.0]; // (s² + 0.1 s + 4)(s + 1)
         assert!(hurwitz_stable(&stable3, 3));
+    }
+
+    /// Routh–Hurwitz at its edge: a pair of roots on the imaginary axis is not stable, for a
+    /// cubic, (s + 1)(s² + 1), and a quartic, (s + 1)²(s² + 1); moved just off it, into the
+    /// left half plane, it is.
+    #[test]
+    fn roots_on_the_imaginary_axis_are_not_stable() {
+        assert!(!hurwitz_stable(&[1.0, 1.0, 1.0, 1.0, 0.0], 3));
+        assert!(hurwitz_stable(&[1.0, 1.01, 1.01, 1.0, 0.0], 3)); // (s + 1)(s² + 0.01 s + 1)
+        assert!(!hurwitz_stable(&[1.0, 2.0, 2.0, 2.0, 1.0], 4));
+        // (s + 1)²(s² + 0.01 s + 1)
+        assert!(hurwitz_stable(&[1.0, 2.01, 2.02, 2.01, 1.0], 4));
+        // Quadratics need only positive coefficients.
+        assert!(hurwitz_stable(&[1.0, 1e-9, 1e9, 0.0, 0.0], 2));
+        assert!(!hurwitz_stable(&[1.0, 0.0, 1.0, 0.0, 0.0], 2));
+    }
+
+    /// Roots whose coefficients are no larger than 1 (s² + s + 1: −1/2 ± i √3/2), where the
+    /// starting circle's radius 1 + max |c| must stay 2, not 0; and real roots three orders
+    /// of magnitude apart come back exactly real.
+    #[test]
+    fn roots_of_small_and_widely_spread_polynomials() {
+        let r = roots(&[1.0, 1.0, 1.0, 0.0, 0.0], 2);
+        for z in &r[..2] {
+            assert!(
+                (z.re + 0.5).abs() < 1e-12 && (z.im.abs() - 0.75f64.sqrt()).abs() < 1e-12,
+                "{r:?}"
+            );
+        }
+        // (s + 1)(s + 2)(s + 1000)(s + 2000)
+        let c = [1.0, 3003.0, 2_009_002.0, 6_006_000.0, 4_000_000.0];
+        let mut re: Vec<f64> = roots(&c, 4)
+            .iter()
+            .map(|z| {
+                assert_eq!(z.im, 0.0, "{z:?}");
+                z.re
+            })
+            .collect();
+        re.sort_by(f64::total_cmp);
+        for (got, want) in re.iter().zip([-2000.0, -1000.0, -2.0, -1.0]) {
+            assert!((got - want).abs() < 1e-9 * want.abs(), "{re:?}");
+        }
+        // A small complex pair, −1e-3 ± 1e-10 i: its imaginary part is 1e-7 of its size,
+        // far above round-off (the test for "real" is relative to |z|), so it stays.
+        let r = roots(&[1.0, 2e-3, 1e-6 + 1e-20, 0.0, 0.0], 2);
+        for z in &r[..2] {
+            assert!((z.im.abs() - 1e-10).abs() < 1e-11 && (z.re + 1e-3).abs() < 1e-12, "{r:?}");
+        }
     }
 
     /// Determinant by cofactor expansion, independent of Faddeev–LeVerrier.

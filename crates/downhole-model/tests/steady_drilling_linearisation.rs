@@ -109,6 +109,33 @@ fn a_proportional_drive_settles_at_the_highest_speed_it_can_hold() {
     // regularised bit law lets it turn (the resisting torque vanishes at w = 0).
     let weak = SteadyDrilling::of(&Params { kp: 1.0, ..p }).unwrap();
     assert!(weak.bit_speed > 0.0 && weak.bit_speed < 1e-5, "{weak:?}");
+    // A drive whose stall torque kp Ω lies between the bit's dynamic and static torques
+    // meets the resisting torque three times (the crawl, the Stribeck drop, and near Ω):
+    // the highest is the one the drive holds.
+    let mid = Params { kp: 1350.0, ..p };
+    let sd = SteadyDrilling::of(&mid).unwrap();
+    let (w, omega) = (sd.bit_speed, m.derived.omega);
+    let resisting_mid = |v: f64| {
+        mid.c_visc * v
+            + m.bit.torque(v)
+            + m.wall.collar_r * m.wall.friction_coefficient(m.wall.collar_r * v) * sd.normal_force
+    };
+    let g = |v: f64| mid.kp * (omega - v) - resisting_mid(v);
+    let sign_changes = (0..2000)
+        .filter(|&k| {
+            let (a, b) = (omega * f64::from(k) / 2000.0, omega * f64::from(k + 1) / 2000.0);
+            (g(a) > 0.0) != (g(b) > 0.0)
+        })
+        .count();
+    assert!(sign_changes >= 3, "{sign_changes} equilibria");
+    assert!(g(w).abs() < 1e-6 * mid.kp * omega, "g(w) = {}", g(w));
+    for k in 1..=200 {
+        let v = w + (omega - w) * f64::from(k) / 200.0;
+        assert!(g(v) < 0.0, "a higher equilibrium at {v} rad/s (w = {w})");
+    }
+    // A proportional drive with a set point of 0 rests.
+    let parked = SteadyDrilling::of(&Params { rpm: 0.0, ..p }).unwrap();
+    assert_eq!((parked.bit_speed, parked.twist, parked.bit_torque), (0.0, 0.0, 0.0));
     // No gain at all: none while turning, rest when the set point is 0.
     let idle = Params { kp: 0.0, ki: 0.0, ..p };
     assert_eq!(SteadyDrilling::of(&idle), None);
