@@ -556,6 +556,66 @@ mod tests {
         }
     }
 
+    /// The simplified Newton iteration on y' = λ y with the Newton matrix of a different
+    /// Jacobian J' (c = 1, λ = −2, J' = −1, ψ = −1, from the prediction 0): every correction
+    /// is the last one times ρ = c (λ − J') / (1 − c J') = −1/2, and with all nine components
+    /// alike every number is a power of two, exact in floating point. The corrections are
+    /// 1/2, −1/4, 1/8, −1/16 (RMS norms 0.5, 0.25, 0.125, 0.0625; rate 1/2), so the
+    /// iteration
+    /// - stops at iteration k once the predicted remaining error ρ/(1 − ρ) |Δ_k| = |Δ_k| is
+    ///   below `tol` (strictly), returning y = d = 1/4, 3/8 or 5/16;
+    /// - gives up (None) as soon as the error after all four iterations,
+    ///   ρ^(4 − k)/(1 − ρ) |Δ_k| = 1/16 at every k, would still exceed `tol` (strictly), and
+    ///   also after the fourth iteration without convergence;
+    /// - gives up at once when the rate is 1 or more (λ = −5: ρ = −2), whatever `tol`;
+    /// - stops after one evaluation when the first correction is exactly zero.
+    ///
+    /// Each evaluation of f is counted.
+    #[test]
+    fn newton_converges_or_gives_up_by_its_rate() {
+        let run = |lambda: f64, psi_value: f64, tol: f64| {
+            let f = move |s: &State| State::from_array(s.to_array().map(|v| lambda * v));
+            let mut jac = [[0.0; N]; N];
+            for (i, row) in jac.iter_mut().enumerate() {
+                row[i] = -1.0;
+            }
+            let (lu, piv) = factorize(&jac, 1.0).expect("2 I is regular");
+            let predict = [0.0; N];
+            let psi = [psi_value; N];
+            let scale = [1.0; N];
+            let sys = NewtonSystem {
+                predict: &predict,
+                c: 1.0,
+                psi: &psi,
+                lu: &lu,
+                piv: &piv,
+                scale: &scale,
+            };
+            let mut evaluations = 0;
+            let result = newton(&f, &sys, tol, &mut evaluations);
+            (result.map(|(y, d, n)| (y[0], d[0], n, y == [y[0]; N] && d == [d[0]; N])), evaluations)
+        };
+        assert_eq!(run(-2.0, -1.0, 1.0), (Some((0.25, 0.25, 2, true)), 2));
+        assert_eq!(
+            run(-2.0, -1.0, 0.25),
+            (Some((0.375, 0.375, 3, true)), 3),
+            "|Δ| = tol is not below it"
+        );
+        assert_eq!(run(-2.0, -1.0, 0.2), (Some((0.375, 0.375, 3, true)), 3));
+        assert_eq!(run(-2.0, -1.0, 0.125), (Some((0.3125, 0.3125, 4, true)), 4));
+        assert_eq!(
+            run(-2.0, -1.0, 0.0625),
+            (None, 4),
+            "1/16 = tol: no early give-up, no convergence"
+        );
+        assert_eq!(run(-2.0, -1.0, 0.06), (None, 2), "gives up once the rate is known");
+        assert_eq!(run(-5.0, -1.0, 1e300), (None, 2), "a rate of 2 diverges");
+        assert_eq!(run(1.0, -1.0, 1e300), (None, 2), "a rate of exactly 1 does not converge");
+        assert_eq!(run(-2.0, 0.0, 1e-300), (Some((0.0, 0.0, 1, true)), 1), "nothing to correct");
+        // A non-finite right-hand side stops it after the evaluation.
+        assert_eq!(run(f64::NAN, -1.0, 1.0), (None, 1));
+    }
+
     #[test]
     fn lu_solves_a_pivoting_system() {
         // A = I − c J with a J that needs row exchanges.
@@ -683,6 +743,49 @@ mod tests {
         assert_eq!(b.stats.jacobians, 1, "{:?}", b.stats);
     }
 
+    /// The forward difference of column j steps by δ_j = √ε · max(|y_j|, atol_j / rtol), away
+    /// from zero (downward for y_j < 0, upward otherwise). For f_i(y) = (y_i − p_i)² the
+    /// difference quotient at p is δ_i itself, so the Jacobian's diagonal shows each step:
+    /// its size (the component's own, or atol / rtol = 1e-2 near zero) and its sign.
+    #[test]
+    fn the_difference_steps_scale_with_each_component_and_point_away_from_zero() {
+        let p = [-2.0, 0.0, 3.0, -0.5, 1e-9, -1e-9, 7.0, -70.0, 0.25];
+        let f = move |s: &State| {
+            let y = s.to_array();
+            State::from_array(core::array::from_fn(|i| (y[i] - p[i]) * (y[i] - p[i])))
+        };
+        let b = Bdf::new(&f, 0.0, State::from_array(p), &control(1e-6, 1e-8, 1.0));
+        for i in 0..N {
+            let sign = if p[i] < 0.0 { -1.0 } else { 1.0 };
+            let delta = sign * f64::EPSILON.sqrt() * p[i].abs().max(1e-2);
+            let got = b.jac[i][i];
+            assert!(
+                (got - delta).abs() < 1e-6 * delta.abs(),
+                "δ_{i} at {}: {got:e} vs {delta:e}",
+                p[i]
+            );
+            for j in 0..N {
+                if j != i {
+                    assert_eq!(b.jac[i][j], 0.0, "J[{i}][{j}]");
+                }
+            }
+        }
+    }
+
+    /// The scale of every error test is atol_i + rtol · |y_i|, component by component.
+    #[test]
+    fn the_error_scale_is_atol_plus_rtol_times_the_size() {
+        let f = |_: &State| State::default();
+        let mut ec = control(0.1, 0.0, 1.0);
+        ec.atol = core::array::from_fn(|i| 0.5 + i as f64);
+        let b = Bdf::new(&f, 0.0, State::default(), &ec);
+        let y: Vector = core::array::from_fn(|i| if i % 2 == 0 { -2.0 - i as f64 } else { 4.0 });
+        let s = b.scale(&y);
+        for i in 0..N {
+            close("scale", s[i], 0.5 + i as f64 + 0.1 * y[i].abs());
+        }
+    }
+
     #[test]
     fn a_singular_newton_matrix_is_reported() {
         // I − c J with J = I / c is zero.
@@ -770,6 +873,33 @@ mod tests {
         assert_eq!(b.step(&bad), Err(StepError::NewtonUnderflow));
         assert_eq!(b.stats.accepted, 0);
         assert!(b.stats.rejected > 10, "{:?}", b.stats);
+    }
+
+    /// The smallest BDF step is 10 ε · max(|t|, 1 ms): every failed Newton iteration halves
+    /// the step, and the step reports the underflow at the first halving below that, so the
+    /// number of rejections is fixed by the starting step and the time (at t = 100 s the
+    /// bound is 10 ε · 100; at t = 0, 10 ε · 1e-3).
+    #[test]
+    fn the_smallest_step_is_relative_to_the_time() {
+        let bad =
+            |s: &State| State { x: if s.x == 1.0 { 1.0 } else { f64::NAN }, ..State::default() };
+        for t0 in [100.0, -100.0, 0.0] {
+            let mut b = Bdf::new(
+                &bad,
+                t0,
+                State { x: 1.0, ..State::default() },
+                &control(1e-6, 1e-6, 1e-3),
+            );
+            let min_step = 10.0 * f64::EPSILON * f64::abs(t0).max(1e-3);
+            let (mut h, mut halvings) = (b.h_abs, 0);
+            while h >= min_step {
+                h *= 0.5;
+                halvings += 1;
+            }
+            assert_eq!(b.step(&bad), Err(StepError::NewtonUnderflow));
+            assert_eq!((b.stats.accepted, b.stats.rejected), (0, halvings), "t0 {t0}");
+            assert_eq!(b.time(), t0);
+        }
     }
 
     /// The first step: for a state at rest it is small but not zero, and never longer than

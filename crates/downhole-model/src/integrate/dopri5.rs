@@ -379,6 +379,22 @@ mod tests {
         assert_eq!((s.accepted, s.rejected), (0, 16), "{s:?}");
     }
 
+    /// The smallest step is relative to the time: a step of 1e-14 (1 + |t|) or less is an
+    /// underflow. At t = 100 that is 1.01e-12, which the step 1e-3 passes after 13 cuts by
+    /// the smallest factor 0.2 (1e-3 · 0.2¹² = 4.1e-12 > 1.01e-12 ≥ 1e-3 · 0.2¹³ = 8.2e-13),
+    /// three fewer than at t = 0.
+    #[test]
+    fn the_underflow_threshold_grows_with_the_time() {
+        let bad =
+            |s: &State| State { x: if s.x == 1.0 { 1.0 } else { f64::NAN }, ..State::default() };
+        let y0 = State { x: 1.0, ..State::default() };
+        let mut d = Dopri5::new(&bad, 100.0, y0, &control(1e-6, 1e-6, 1e-3));
+        assert_eq!(d.step(&bad), Err(StepError::ErrorControlUnderflow));
+        assert_eq!((d.state(), d.time()), (y0, 100.0));
+        let s = d.stats();
+        assert_eq!((s.accepted, s.rejected), (0, 13), "{s:?}");
+    }
+
     /// After a rejected attempt the accepted step does not let the next one grow.
     #[test]
     fn a_rejection_stops_the_step_from_growing() {
