@@ -875,6 +875,30 @@ mod tests {
         assert!(b.stats.rejected > 10, "{:?}", b.stats);
     }
 
+    /// A step longer than the cap is cut to it before it is taken, and the differences array
+    /// is rescaled to the shorter step (factor h_max / h): lowering the cap to a quarter of
+    /// the running step on the harmonic oscillator, the next step is exactly h_max long, is
+    /// accepted at once, and stays on x = cos t.
+    #[test]
+    fn a_step_over_the_cap_is_rescaled_to_it() {
+        let f = |s: &State| State { x: s.vx, vx: -s.x, ..State::default() };
+        let mut b =
+            Bdf::new(&f, 0.0, State { x: 1.0, ..State::default() }, &control(1e-8, 1e-8, 1.0));
+        while b.time() < 3.0 || b.order < 3 || b.n_equal_steps != 0 {
+            b.step(&f).unwrap();
+        }
+        let (t0, h) = (b.time(), b.h_abs);
+        assert!(h > 0.02, "step {h}");
+        b.h_max = 0.25 * h;
+        let rejected = b.stats.rejected;
+        b.step(&f).unwrap();
+        assert_eq!(b.time(), t0 + 0.25 * h, "the step is the cap");
+        assert_eq!(b.stats.rejected, rejected, "accepted at once");
+        let (sin_t, cos_t) = crate::math::sin_cos(b.time());
+        let err = (b.state().x - cos_t).abs().max((b.state().vx + sin_t).abs());
+        assert!(err < 1e-6, "error {err:e}");
+    }
+
     /// The smallest BDF step is 10 ε · max(|t|, 1 ms): every failed Newton iteration halves
     /// the step, and the step reports the underflow at the first halving below that, so the
     /// number of rejections is fixed by the starting step and the time (at t = 100 s the
