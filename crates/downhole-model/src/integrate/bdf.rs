@@ -875,6 +875,34 @@ mod tests {
         assert!(b.stats.rejected > 10, "{:?}", b.stats);
     }
 
+    /// On a constant solution (f = 0) every error estimate is zero, so each step choice asks
+    /// for an unbounded factor: the step grows by MAX_FACTOR = 10, and only after order + 1 = 2
+    /// steps of equal size, until it reaches h_max; the order stays 1 (the lowest order wins
+    /// a tie, and order 0 does not exist); Newton converges at its first evaluation.
+    #[test]
+    fn a_constant_solution_grows_the_step_tenfold_every_two_steps() {
+        let zero = |_: &State| State::default();
+        let y0 = State { x: 1.0, theta: -2.0, ..State::default() };
+        let mut b = Bdf::new(&zero, 0.0, y0, &control(1e-6, 1e-6, 1e-2));
+        assert_eq!(b.h_abs, 1e-6, "the first step of a state at rest");
+        let mut want = 1e-6;
+        for n in 0..20 {
+            let t0 = b.time();
+            let evaluations = b.stats.rhs_evaluations;
+            b.step(&zero).unwrap();
+            let h = b.time() - t0;
+            assert!((h - want).abs() < 1e-12 * want, "step {n}: {h:e} vs {want:e}");
+            assert_eq!(b.order, 1, "step {n}");
+            assert_eq!(b.state(), y0);
+            assert_eq!(b.stats.rhs_evaluations, evaluations + 1, "step {n}: one Newton evaluation");
+            if n % 2 == 1 {
+                want = (want * 10.0).min(1e-2);
+            }
+        }
+        // One LU per step size (1e-6 to 1e-2), one Jacobian (at the start).
+        assert_eq!((b.stats.rejected, b.stats.jacobians, b.stats.factorizations), (0, 1, 5));
+    }
+
     /// A step longer than the cap is cut to it before it is taken, and the differences array
     /// is rescaled to the shorter step (factor h_max / h): lowering the cap to a quarter of
     /// the running step on the harmonic oscillator, the next step is exactly h_max long, is
