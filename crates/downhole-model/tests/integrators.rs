@@ -98,3 +98,46 @@ fn the_stepper_enum_is_the_stepper_it_wraps() {
     });
     assert!(any.time() > 0.5 && any.state() != y0);
 }
+
+/// `rhs_evaluations` counts every call of the right-hand side, whatever the stepper does
+/// with it: RK4's four stages, Dormand–Prince's six per attempt plus the first, and BDF's
+/// start (f0, the step probe, the Jacobian), Newton iterations, re-evaluated Jacobians (one
+/// evaluation at the prediction and one per column) and rejected attempts. Checked through
+/// 1.5 s of the default case (the drop onto the wall and the first stick), where BDF
+/// re-evaluates its Jacobian and rejects steps.
+#[test]
+fn every_right_hand_side_evaluation_is_counted() {
+    use std::cell::Cell;
+    let p = Params::default();
+    let model = Model::new(&p);
+    let calls = Cell::new(0u64);
+    let f = |s: &State| {
+        calls.set(calls.get() + 1);
+        model.rhs(s)
+    };
+    let y0 = State::default();
+    let control = |rtol: f64, h_max: f64| ErrorControl {
+        rtol,
+        atol: adaptive_atol(rtol, model.derived.clearance),
+        h_max,
+    };
+    let mut rk = Rk4::new(0.0, y0, p.dt);
+    while rk.time() < 0.2 {
+        rk.step(&f).unwrap();
+    }
+    assert_eq!(rk.stats().rhs_evaluations, calls.get());
+    calls.set(0);
+    let mut dp = Dopri5::new(&f, 0.0, y0, &control(1e-6, ADAPTIVE_MAX_STEP_S));
+    while dp.time() < 1.5 {
+        dp.step(&f).unwrap();
+    }
+    assert_eq!(dp.stats().rhs_evaluations, calls.get(), "{:?}", dp.stats());
+    calls.set(0);
+    let mut bdf = Bdf::new(&f, 0.0, y0, &control(1e-6, BDF_MAX_STEP_S));
+    while bdf.time() < 1.5 {
+        bdf.step(&f).unwrap();
+    }
+    let s = bdf.stats();
+    assert_eq!(s.rhs_evaluations, calls.get(), "{s:?}");
+    assert!(s.jacobians > 1 && s.rejected > 0 && s.factorizations > s.jacobians, "{s:?}");
+}

@@ -107,7 +107,7 @@ impl Bdf {
             lu: None,
             stats: StepStats::default(),
         };
-        s.stats.rhs_evaluations = 3; // f0 and the two of the initial-step estimate
+        s.stats.rhs_evaluations = 2; // f0 and the initial-step probe f(y0 + h0 f0)
         s.jac = s.jacobian(f, &y, &f0);
         s
     }
@@ -723,7 +723,7 @@ mod tests {
         assert_eq!(b.stats.jacobians, 1);
         assert_eq!(
             b.stats.rhs_evaluations,
-            3 + N as u64,
+            2 + N as u64,
             "f0, the initial-step probe, the Jacobian"
         );
         for i in 0..N {
