@@ -901,6 +901,15 @@ mod tests {
         }
         // One LU per step size (1e-6 to 1e-2), one Jacobian (at the start).
         assert_eq!((b.stats.rejected, b.stats.jacobians, b.stats.factorizations), (0, 1, 5));
+        // A step of exactly h_max is no step change: it counts as one more equal step, and
+        // the step choice still comes every second step (which resets the count).
+        assert_eq!(b.h_abs, b.h_max);
+        let mut counts = Vec::new();
+        for _ in 0..4 {
+            b.step(&zero).unwrap();
+            counts.push(b.n_equal_steps);
+        }
+        assert!(counts == [1, 0, 1, 0] || counts == [0, 1, 0, 1], "{counts:?}");
     }
 
     /// A step longer than the cap is cut to it before it is taken, and the differences array
@@ -951,6 +960,12 @@ mod tests {
             assert_eq!(b.step(&bad), Err(StepError::NewtonUnderflow));
             assert_eq!((b.stats.accepted, b.stats.rejected), (0, halvings), "t0 {t0}");
             assert_eq!(b.time(), t0);
+            // A step of exactly the smallest size is still taken.
+            let zero = |_: &State| State::default();
+            let mut b = Bdf::new(&zero, t0, State::default(), &control(1e-6, 1e-6, 1e-3));
+            b.h_abs = min_step;
+            b.step(&zero).unwrap();
+            assert_eq!(b.time(), t0 + min_step, "t0 {t0}");
         }
     }
 
