@@ -379,6 +379,64 @@ mod tests {
         assert_eq!((s.accepted, s.rejected), (0, 16), "{s:?}");
     }
 
+    /// The error of a step is measured in units of atol_i + rtol · max(|y0_i|, |y1_i|), the
+    /// larger size of the component at the two ends, as an RMS over the nine components.
+    #[test]
+    fn the_error_is_measured_against_the_larger_end_of_the_step() {
+        let f = |_: &State| State::default();
+        let mut ec = control(0.5, 0.0, 1.0);
+        ec.atol = core::array::from_fn(|i| 0.25 * (i + 1) as f64);
+        let d = Dopri5::new(&f, 0.0, State::default(), &ec);
+        let y0 = State::from_array(core::array::from_fn(|i| [2.0, -3.0, 0.0][i % 3]));
+        let y1 = State::from_array(core::array::from_fn(|i| [-1.0, 4.0, 0.5][i % 3]));
+        let err = State::from_array(core::array::from_fn(|i| 0.1 * (i as f64 - 4.0)));
+        let want: f64 = (0..STATE_LEN)
+            .map(|i| {
+                let size = [2.0f64, 4.0, 0.5][i % 3];
+                let scale = 0.25 * (i + 1) as f64 + 0.5 * size;
+                let e = 0.1 * (i as f64 - 4.0) / scale;
+                e * e
+            })
+            .sum::<f64>()
+            / 9.0;
+        let got = d.error_norm(&err, &y0, &y1);
+        assert!((got - want.sqrt()).abs() < 1e-15, "{got} vs {}", want.sqrt());
+    }
+
+    /// The PI step-size controller after an accepted step: with err the step's error (in the
+    /// norm above) and err_prev the last accepted one's (at least 1e-4, and 1e-4 at the start),
+    /// the next step is h · clamp(0.9 · err^(−0.17) · err_prev^(0.04), 0.2, 5), at most h_max.
+    /// Recomputed from each step's own stages on x' = −2x, y' = x (a smooth problem that never
+    /// rejects at this tolerance).
+    #[test]
+    fn the_next_step_follows_the_pi_controller() {
+        let f = |s: &State| State { x: -2.0 * s.x, y: s.x, ..State::default() };
+        let mut d = Dopri5::new(
+            &f,
+            0.0,
+            State { x: 1.0, y: 0.5, ..State::default() },
+            &control(1e-7, 1e-9, 0.05),
+        );
+        let mut err_prev: f64 = 1e-4;
+        let mut capped = false;
+        for n in 0..40 {
+            d.step(&f).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(d.stats().rejected, 0);
+            let h = d.seg_h;
+            let mut e = State::default();
+            for (ei, ki) in E.iter().zip(&d.seg_k) {
+                e = e + *ei * *ki;
+            }
+            let err = d.error_norm(&(h * e), &d.seg_y0, &d.state());
+            let factor = (0.9 * err.powf(-0.17) * err_prev.powf(0.04)).clamp(0.2, 5.0);
+            let want = (h * factor).min(0.05);
+            capped |= want == 0.05;
+            assert!((d.h - want).abs() < 1e-12 * want, "step {n}: {} vs {want}", d.h);
+            err_prev = err.max(1e-4);
+        }
+        assert!(capped, "the cap must be reached");
+    }
+
     /// The smallest step is relative to the time: a step of 1e-14 (1 + |t|) or less is an
     /// underflow. At t = 100 that is 1.01e-12, which the step 1e-3 passes after 13 cuts by
     /// the smallest factor 0.2 (1e-3 · 0.2¹² = 4.1e-12 > 1.01e-12 ≥ 1e-3 · 0.2¹³ = 8.2e-13),
