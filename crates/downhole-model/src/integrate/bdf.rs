@@ -912,6 +912,41 @@ mod tests {
         assert!(counts == [1, 0, 1, 0] || counts == [0, 1, 0, 1], "{counts:?}");
     }
 
+    /// A failed error test shrinks the step by max(safety · err^(−1/(k+1)), 0.2) (k the order,
+    /// safety 0.9 · 9/(8 + n) after n Newton iterations) and tries again, counting each
+    /// failure as a rejection. Set up in closed form: at rest (f = 0) the step grows to
+    /// h_max = 10 ms at order 1 with a zero Jacobian; then the rate jumps to y' = 1 in every
+    /// component. Newton then needs two iterations (0.81 safety) and the correction is
+    /// d = (h / α₁) · 1, so with rtol = 0 the error is C₁ (h / α₁) / atol: over 2 000 at
+    /// 10 ms, cut by 0.2 four times and then by the formula until it is at most 1.
+    #[test]
+    fn a_failed_error_test_shrinks_the_step_by_the_error() {
+        let zero = |_: &State| State::default();
+        let one = |_: &State| State::from_array([1.0; N]);
+        let atol = 1e-6;
+        let mut b = Bdf::new(&zero, 0.0, State::default(), &control(0.0, atol, 1e-2));
+        while b.h_abs < 1e-2 {
+            b.step(&zero).unwrap();
+        }
+        assert_eq!((b.order, b.stats.rejected), (1, 0));
+        let (t0, mut h) = (b.time(), b.h_abs);
+        let safety = 0.9 * 9.0 / 10.0;
+        let error = |h: f64| ERROR_CONST[1] * (h / ALPHA[1]) / atol;
+        let mut rejections = 0;
+        while error(h) > 1.0 {
+            h *= (safety * error(h).powf(-0.5)).max(0.2);
+            rejections += 1;
+        }
+        assert!(rejections > 6, "{rejections}");
+        b.step(&one).unwrap();
+        assert_eq!(b.stats.rejected, rejections, "{:?}", b.stats);
+        let taken = b.time() - t0;
+        assert!((taken - h).abs() < 1e-9 * h, "step {taken:e} vs {h:e}");
+        // The new state is the prediction (0: the history's rate is 0) plus the correction.
+        let d = taken / ALPHA[1];
+        assert!(b.state().to_array().iter().all(|&y| (y - d).abs() < 1e-12 * d), "{:?}", b.state());
+    }
+
     /// A step longer than the cap is cut to it before it is taken, and the differences array
     /// is rescaled to the shorter step (factor h_max / h): lowering the cap to a quarter of
     /// the running step on the harmonic oscillator, the next step is exactly h_max long, is
