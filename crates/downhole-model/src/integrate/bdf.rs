@@ -912,6 +912,99 @@ mod tests {
         assert!(counts == [1, 0, 1, 0] || counts == [0, 1, 0, 1], "{counts:?}");
     }
 
+    /// The order and step choice of Shampine & Reichelt, recomputed for every step of two
+    /// uncoupled oscillators (periods 2π and π) that stop at t = 20: after order + 1 accepted steps of one size at
+    /// order k, the errors orders k − 1, k and k + 1 would have made are
+    /// C_{k−1} |∇^k y|, C_k |d| and C_{k+1} |∇^{k+2} y| (the differences after the update,
+    /// d the Newton correction; RMS in units of atol + rtol |y|; none below order 1 or
+    /// above 5), each allows the factor e^(−1/(k+i)) for i = 0, 1, 2 (unbounded for e = 0),
+    /// the largest wins (the lowest order on a tie), and the step becomes
+    /// h · min(safety · factor, 10, h_max / h) with the Newton safety 0.9 · 9/(8 + n).
+    /// Between choices the order and step stay as they are.
+    #[test]
+    fn the_order_and_step_follow_the_three_error_estimates() {
+        use core::cell::Cell;
+        let calls = Cell::new(0usize);
+        let stopped = Cell::new(false);
+        let f = |s: &State| {
+            calls.set(calls.get() + 1);
+            if stopped.get() {
+                return State::default();
+            }
+            State { x: s.vx, vx: -s.x, y: s.vy, vy: -4.0 * s.y, ..State::default() }
+        };
+        let y0 = State { x: 1.0, vy: 0.5, ..State::default() };
+        let mut b = Bdf::new(&f, 0.0, y0, &control(1e-7, 1e-9, 0.5));
+        let (mut choices, mut ups, mut downs) = (0, 0, 0);
+        while b.time() < 30.0 {
+            // From t = 20 the motion stops (f = 0): the higher differences die out and the
+            // order comes back down.
+            stopped.set(b.time() > 20.0);
+            let pre = b.clone();
+            calls.set(0);
+            b.step(&f).unwrap();
+            let k = pre.order;
+            let plain = b.stats.rejected == pre.stats.rejected
+                && b.stats.jacobians == pre.stats.jacobians
+                && pre.h_abs <= pre.h_max;
+            if !plain {
+                continue;
+            }
+            if pre.n_equal_steps + 1 < k + 1 {
+                assert_eq!(
+                    (b.order, b.h_abs, b.n_equal_steps),
+                    (k, pre.h_abs, pre.n_equal_steps + 1)
+                );
+                continue;
+            }
+            // The differences after the update: D[k+1] = d, D[k+2] = d − D_old[k+1], then
+            // D[i] = D_old[i] + D[i+1] from the top down.
+            let mut upd = pre.d;
+            upd[k + 2] = b.d[k + 2];
+            let d_corr: Vector = core::array::from_fn(|j| b.d[k + 2][j] + pre.d[k + 1][j]);
+            upd[k + 1] = d_corr;
+            for i in (0..=k).rev() {
+                upd[i] = core::array::from_fn(|j| pre.d[i][j] + upd[i + 1][j]);
+            }
+            let scale = b.scale(&upd[0]);
+            let error = |c: f64, x: &Vector| rms_scaled(c, x, &scale);
+            let norms = [
+                if k > 1 { error(ERROR_CONST[k - 1], &upd[k]) } else { f64::INFINITY },
+                error(ERROR_CONST[k], &d_corr),
+                if k < MAX_ORDER { error(ERROR_CONST[k + 1], &upd[k + 2]) } else { f64::INFINITY },
+            ];
+            let factors: Vec<f64> = norms
+                .iter()
+                .enumerate()
+                .map(|(i, &e)| {
+                    if e == 0.0 {
+                        f64::INFINITY
+                    } else if e.is_infinite() {
+                        0.0
+                    } else {
+                        e.powf(-1.0 / (k + i) as f64)
+                    }
+                })
+                .collect();
+            let mut best = 0;
+            for i in 1..3 {
+                if factors[i] > factors[best] {
+                    best = i;
+                }
+            }
+            let safety = 0.9 * 9.0 / (8 + calls.get()) as f64;
+            let factor = (safety * factors[best]).min(10.0).min(pre.h_max / pre.h_abs);
+            assert_eq!(b.order, k + best - 1, "t {}: norms {norms:?}", b.time());
+            let want = pre.h_abs * factor;
+            assert!((b.h_abs - want).abs() < 1e-9 * want, "t {}: {} vs {want}", b.time(), b.h_abs);
+            assert_eq!(b.n_equal_steps, 0);
+            choices += 1;
+            ups += usize::from(b.order > k);
+            downs += usize::from(b.order < k);
+        }
+        assert!(choices > 50 && ups >= 4 && downs > 0, "{choices} choices, {ups} up, {downs} down");
+    }
+
     /// A failed error test shrinks the step by max(safety · err^(−1/(k+1)), 0.2) (k the order,
     /// safety 0.9 · 9/(8 + n) after n Newton iterations) and tries again, counting each
     /// failure as a rejection. Set up in closed form: at rest (f = 0) the step grows to
