@@ -912,6 +912,44 @@ mod tests {
         assert!(counts == [1, 0, 1, 0] || counts == [0, 1, 0, 1], "{counts:?}");
     }
 
+    /// The dense output is the interpolating polynomial of the backward differences,
+    /// Σ_i D_i Π_{j<i} (t − t_n + j h) / ((j + 1) h): it passes through the current and the
+    /// previous state (to rounding), and inside the step it is as accurate as the steps
+    /// themselves (harmonic oscillator at rtol 1e-9: at a quarter, half and three quarters of
+    /// every step, at every order, within twice the larger error of the two ends, plus 1e-9).
+    #[test]
+    fn the_dense_output_interpolates_the_steps() {
+        let f = |s: &State| State { x: s.vx, vx: -s.x, ..State::default() };
+        let mut b =
+            Bdf::new(&f, 0.0, State { x: 1.0, ..State::default() }, &control(1e-9, 1e-9, 0.5));
+        let mut orders = [0usize; MAX_ORDER + 1];
+        let exact_error = |t: f64, s: &State| {
+            let (sin_t, cos_t) = crate::math::sin_cos(t);
+            (s.x - cos_t).abs().max((s.vx + sin_t).abs())
+        };
+        let (mut t_prev, mut y_prev) = (0.0, b.state());
+        while b.time() < 10.0 {
+            b.step(&f).unwrap();
+            orders[b.order] += 1;
+            let t1 = b.time();
+            let bound = 2.0 * exact_error(t_prev, &y_prev).max(exact_error(t1, &b.state())) + 1e-9;
+            assert_eq!(b.state_at(t1), b.state());
+            let back = b.state_at(t_prev);
+            assert!((back.x - y_prev.x).abs() < 1e-14 && (back.vx - y_prev.vx).abs() < 1e-14);
+            for th in [0.25, 0.5, 0.75] {
+                let t = t_prev + th * (t1 - t_prev);
+                let err = exact_error(t, &b.state_at(t));
+                assert!(
+                    err < bound,
+                    "t {t} (order {}): dense error {err:e}, bound {bound:e}",
+                    b.order
+                );
+            }
+            (t_prev, y_prev) = (t1, b.state());
+        }
+        assert!(orders[3..].iter().all(|&n| n > 0), "{orders:?}");
+    }
+
     /// The order and step choice of Shampine & Reichelt, recomputed for every step of two
     /// uncoupled oscillators (periods 2π and π) that stop at t = 20: after order + 1 accepted steps of one size at
     /// order k, the errors orders k − 1, k and k + 1 would have made are
