@@ -997,9 +997,13 @@ mod tests {
             }
             // The differences after the update: D[k+1] = d, D[k+2] = d − D_old[k+1], then
             // D[i] = D_old[i] + D[i+1] from the top down.
+            // d = y_new − prediction, the prediction being Σ_{i≤k} D_old[i]; the step choice
+            // leaves D[0] = y_new as it is.
+            let y_new = b.d[0];
+            let d_corr: Vector =
+                core::array::from_fn(|j| y_new[j] - (0..=k).map(|i| pre.d[i][j]).sum::<f64>());
             let mut upd = pre.d;
-            upd[k + 2] = b.d[k + 2];
-            let d_corr: Vector = core::array::from_fn(|j| b.d[k + 2][j] + pre.d[k + 1][j]);
+            upd[k + 2] = core::array::from_fn(|j| d_corr[j] - pre.d[k + 1][j]);
             upd[k + 1] = d_corr;
             for i in (0..=k).rev() {
                 upd[i] = core::array::from_fn(|j| pre.d[i][j] + upd[i + 1][j]);
@@ -1034,7 +1038,8 @@ mod tests {
             let factor = (safety * factors[best]).min(10.0).min(pre.h_max / pre.h_abs);
             assert_eq!(b.order, k + best - 1, "t {}: norms {norms:?}", b.time());
             let want = pre.h_abs * factor;
-            assert!((b.h_abs - want).abs() < 1e-9 * want, "t {}: {} vs {want}", b.time(), b.h_abs);
+            // (d is recomputed as y_new − prediction, to rounding.)
+            assert!((b.h_abs - want).abs() < 1e-6 * want, "t {}: {} vs {want}", b.time(), b.h_abs);
             assert_eq!(b.n_equal_steps, 0);
             choices += 1;
             ups += usize::from(b.order > k);
@@ -1159,5 +1164,67 @@ mod tests {
             rms(&diff, &g.scale) / g.h0
         };
         close("h", h, (100.0 * g.h0).min((0.01 / g.d1.max(d2)).sqrt()));
+        // Only when both the rate and its change are negligible (at most 1e-15 of the scale)
+        // is the step the crude 1 µs. A constant rate (d2 = 0, d1 = 1/3 · 1/2e-6) still gets
+        // sqrt(0.01 / d1), and a negligible rate that changes fast (x = 0, f0 = 1e-22,
+        // f' = 1e6: d1 = 3.3e-17, d2 = 3.3e-11) gets the 100 h0 bound: 100 µs.
+        let constant = |_: &State| State { x: 1.0, ..State::default() };
+        let f0 = constant(&State::from_array(y)).to_array();
+        let g = first_step_guess(&y, &f0, 1e-6, &[1e-6; N]);
+        let h = initial_step(&constant, &y, &f0, 1e-6, &[1e-6; N]);
+        close("constant rate", h, (100.0 * g.h0).min((0.01 / g.d1).sqrt()));
+        assert!(h > 1e-5, "{h}");
+        let fast = |s: &State| State { x: 1e-22 + 1e6 * s.x, ..State::default() };
+        let mut y = y;
+        y[0] = 0.0;
+        let f0 = fast(&State::from_array(y)).to_array();
+        let g = first_step_guess(&y, &f0, 1e-6, &[1e-6; N]);
+        assert!(g.d1 <= 1e-15 && g.h0 == 1e-6, "{}", g.d1);
+        let h = initial_step(&fast, &y, &f0, 1e-6, &[1e-6; N]);
+        close("changing rate", h, 100.0 * g.h0);
+    }
+
+    /// Partial pivoting takes the first row of largest magnitude in the column (as LAPACK's
+    /// dgetrf), so equal candidates cause no exchange: for I − J with J's first column all
+    /// ±1 (the diagonal 1 − 1 = 0 except below), ties keep the upper row, and the factors
+    /// still solve the system.
+    #[test]
+    fn pivoting_keeps_the_first_of_equal_rows() {
+        // A = I − J: column 0 of A is (2, 1, −1, 1, −1, …) so |a| ties at 1 below row 0;
+        // after row 0 is eliminated every later column has its largest entry on the diagonal.
+        let mut jac = [[0.0; N]; N];
+        jac[0][0] = -1.0;
+        for i in 1..N {
+            jac[i][0] = if i % 2 == 0 { 1.0 } else { -1.0 };
+        }
+        let (lu, piv) = factorize(&jac, 1.0).expect("regular");
+        assert_eq!(piv, core::array::from_fn(|k| k), "no exchange");
+        // Column 0 with the candidates tied at 2: A[0][0] = 1, the rest ±2 (J = ∓2, 0 on
+        // the diagonal): the first of them, row 1, is the pivot.
+        let mut jac = [[0.0; N]; N];
+        for i in 1..N {
+            jac[i][0] = if i % 2 == 0 { 2.0 } else { -2.0 };
+        }
+        let (lu2, piv2) = factorize(&jac, 1.0).expect("regular");
+        assert_eq!(piv2[0], 1, "{piv2:?}");
+        for (lu, piv, jac) in [
+            (lu, piv, {
+                let mut j = [[0.0; N]; N];
+                j[0][0] = -1.0;
+                for i in 1..N {
+                    j[i][0] = if i % 2 == 0 { 1.0 } else { -1.0 };
+                }
+                j
+            }),
+            (lu2, piv2, jac),
+        ] {
+            let x: Vector = core::array::from_fn(|i| 0.5 * i as f64 - 1.0);
+            let mut rhs: Vector =
+                core::array::from_fn(|i| x[i] - (0..N).map(|j| jac[i][j] * x[j]).sum::<f64>());
+            lu_solve(&lu, &piv, &mut rhs);
+            for (got, want) in rhs.iter().zip(x) {
+                assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+            }
+        }
     }
 }
