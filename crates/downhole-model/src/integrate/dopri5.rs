@@ -379,6 +379,23 @@ mod tests {
         assert_eq!((s.accepted, s.rejected), (0, 16), "{s:?}");
     }
 
+    /// The first step is the first guess of `first_step_guess` (1 % of the state's size over
+    /// its rate, in units of atol + rtol |y0|), capped at h_max.
+    #[test]
+    fn the_first_step_is_the_first_guess_capped_at_h_max() {
+        let f = |s: &State| State { x: -3.0 * s.x, vx: 0.5, ..State::default() };
+        let y0 = State { x: 2.0, vx: -1.0, ..State::default() };
+        let guess = first_step_guess(&y0.to_array(), &f(&y0).to_array(), 1e-3, &[1e-4; STATE_LEN]);
+        assert!(guess.h0 > 1e-4 && guess.h0 < 1.0, "{}", guess.h0);
+        let d = Dopri5::new(&f, 0.0, y0, &control(1e-3, 1e-4, 1.0));
+        assert_eq!(d.h, guess.h0);
+        let d = Dopri5::new(&f, 0.0, y0, &control(1e-3, 1e-4, 0.5 * guess.h0));
+        assert_eq!(d.h, 0.5 * guess.h0);
+        // Before the first step the dense output is the start state.
+        assert_eq!(d.state_at(-1.0), y0);
+        assert_eq!((d.stats().rhs_evaluations, d.stats().accepted), (1, 0));
+    }
+
     /// The error of a step is measured in units of atol_i + rtol · max(|y0_i|, |y1_i|), the
     /// larger size of the component at the two ends, as an RMS over the nine components.
     #[test]

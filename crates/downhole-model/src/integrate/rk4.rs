@@ -114,6 +114,11 @@ mod tests {
         assert!((12.0..20.0).contains(&ratio), "ratio {ratio}");
         let rk = Rk4::new(2.0, State { x: 3.0, ..State::default() }, 0.1);
         assert_eq!(rk.state_at(1.95).x, 3.0, "before the first step: the start state");
+        // Past the end of the last step: the current state, not an extrapolation.
+        let mut after = Rk4::new(0.0, State { x: 1.0, ..State::default() }, 0.1);
+        after.step(&f).unwrap_or_default();
+        assert_eq!(after.state_at(0.15), after.state());
+        assert_eq!(after.state_at(0.1 + 1e-12), after.state());
         assert_eq!((rk.time(), rk.stats().rhs_evaluations), (2.0, 0));
     }
 
