@@ -379,6 +379,97 @@ mod tests {
         assert_eq!((s.accepted, s.rejected), (0, 16), "{s:?}");
     }
 
+    /// The first step is the first guess of `first_step_guess` (1 % of the state's size over
+    /// its rate, in units of atol + rtol |y0|), capped at h_max.
+    #[test]
+    fn the_first_step_is_the_first_guess_capped_at_h_max() {
+        let f = |s: &State| State { x: -3.0 * s.x, vx: 0.5, ..State::default() };
+        let y0 = State { x: 2.0, vx: -1.0, ..State::default() };
+        let guess = first_step_guess(&y0.to_array(), &f(&y0).to_array(), 1e-3, &[1e-4; STATE_LEN]);
+        assert!(guess.h0 > 1e-4 && guess.h0 < 1.0, "{}", guess.h0);
+        let d = Dopri5::new(&f, 0.0, y0, &control(1e-3, 1e-4, 1.0));
+        assert_eq!(d.h, guess.h0);
+        let d = Dopri5::new(&f, 0.0, y0, &control(1e-3, 1e-4, 0.5 * guess.h0));
+        assert_eq!(d.h, 0.5 * guess.h0);
+        // Before the first step the dense output is the start state.
+        assert_eq!(d.state_at(-1.0), y0);
+        assert_eq!((d.stats().rhs_evaluations, d.stats().accepted), (1, 0));
+    }
+
+    /// The error of a step is measured in units of atol_i + rtol · max(|y0_i|, |y1_i|), the
+    /// larger size of the component at the two ends, as an RMS over the nine components.
+    #[test]
+    fn the_error_is_measured_against_the_larger_end_of_the_step() {
+        let f = |_: &State| State::default();
+        let mut ec = control(0.5, 0.0, 1.0);
+        ec.atol = core::array::from_fn(|i| 0.25 * (i + 1) as f64);
+        let d = Dopri5::new(&f, 0.0, State::default(), &ec);
+        let y0 = State::from_array(core::array::from_fn(|i| [2.0, -3.0, 0.0][i % 3]));
+        let y1 = State::from_array(core::array::from_fn(|i| [-1.0, 4.0, 0.5][i % 3]));
+        let err = State::from_array(core::array::from_fn(|i| 0.1 * (i as f64 - 4.0)));
+        let want: f64 = (0..STATE_LEN)
+            .map(|i| {
+                let size = [2.0f64, 4.0, 0.5][i % 3];
+                let scale = 0.25 * (i + 1) as f64 + 0.5 * size;
+                let e = 0.1 * (i as f64 - 4.0) / scale;
+                e * e
+            })
+            .sum::<f64>()
+            / 9.0;
+        let got = d.error_norm(&err, &y0, &y1);
+        assert!((got - want.sqrt()).abs() < 1e-15, "{got} vs {}", want.sqrt());
+    }
+
+    /// The PI step-size controller after an accepted step: with err the step's error (in the
+    /// norm above) and err_prev the last accepted one's (at least 1e-4, and 1e-4 at the start),
+    /// the next step is h · clamp(0.9 · err^(−0.17) · err_prev^(0.04), 0.2, 5), at most h_max.
+    /// Recomputed from each step's own stages on x' = −2x, y' = x (a smooth problem that never
+    /// rejects at this tolerance).
+    #[test]
+    fn the_next_step_follows_the_pi_controller() {
+        let f = |s: &State| State { x: -2.0 * s.x, y: s.x, ..State::default() };
+        let mut d = Dopri5::new(
+            &f,
+            0.0,
+            State { x: 1.0, y: 0.5, ..State::default() },
+            &control(1e-7, 1e-9, 0.05),
+        );
+        let mut err_prev: f64 = 1e-4;
+        let mut capped = false;
+        for n in 0..40 {
+            d.step(&f).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(d.stats().rejected, 0);
+            let h = d.seg_h;
+            let mut e = State::default();
+            for (ei, ki) in E.iter().zip(&d.seg_k) {
+                e = e + *ei * *ki;
+            }
+            let err = d.error_norm(&(h * e), &d.seg_y0, &d.state());
+            let factor = (0.9 * err.powf(-0.17) * err_prev.powf(0.04)).clamp(0.2, 5.0);
+            let want = (h * factor).min(0.05);
+            capped |= want == 0.05;
+            assert!((d.h - want).abs() < 1e-12 * want, "step {n}: {} vs {want}", d.h);
+            err_prev = err.max(1e-4);
+        }
+        assert!(capped, "the cap must be reached");
+    }
+
+    /// The smallest step is relative to the time: a step of 1e-14 (1 + |t|) or less is an
+    /// underflow. At t = 100 that is 1.01e-12, which the step 1e-3 passes after 13 cuts by
+    /// the smallest factor 0.2 (1e-3 · 0.2¹² = 4.1e-12 > 1.01e-12 ≥ 1e-3 · 0.2¹³ = 8.2e-13),
+    /// three fewer than at t = 0.
+    #[test]
+    fn the_underflow_threshold_grows_with_the_time() {
+        let bad =
+            |s: &State| State { x: if s.x == 1.0 { 1.0 } else { f64::NAN }, ..State::default() };
+        let y0 = State { x: 1.0, ..State::default() };
+        let mut d = Dopri5::new(&bad, 100.0, y0, &control(1e-6, 1e-6, 1e-3));
+        assert_eq!(d.step(&bad), Err(StepError::ErrorControlUnderflow));
+        assert_eq!((d.state(), d.time()), (y0, 100.0));
+        let s = d.stats();
+        assert_eq!((s.accepted, s.rejected), (0, 13), "{s:?}");
+    }
+
     /// After a rejected attempt the accepted step does not let the next one grow.
     #[test]
     fn a_rejection_stops_the_step_from_growing() {
