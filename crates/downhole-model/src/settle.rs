@@ -26,11 +26,12 @@
 //! - **converging**: inside the classifier's window (the run's second half), a torsional
 //!   oscillation that decays, with the collar laterally steady. The bit speed's peaks and
 //!   troughs ([`EXTREMUM_HYSTERESIS`]) swing less each time ([`DECAY_MIN`], over the last
-//!   three swings), the last peak and trough are inside the window, and the lateral metrics
-//!   of three steady windows agree with no drift. Then every later sample lies between that
-//!   peak and trough, so the window's extremes are already known, the bit does not stop
-//!   later, and the SSI of the full window is bounded whatever the mean of the rest: the
-//!   run stops when both bounds fall on the same side of [`crate::SSI_SMOOTH`]. Not past
+//!   three swings), the last peak and trough are inside the window, and the lateral state is
+//!   robust ([`lateral_robust`]) over the window so far and the last three steady windows.
+//!   Then every later sample lies between that peak and trough, so the window's extremes are
+//!   already known, the bit does not stop later, and the SSI of the full window is bounded
+//!   whatever the mean of the rest: the run stops when both bounds fall on the same side of
+//!   [`crate::SSI_SMOOTH`]. Not past
 //!   the swirl's whirl threshold ([`crate::Derived::swirl_whirl_speed`]), where a whirl can
 //!   grow out of a collar that looks steady.
 //!
@@ -87,7 +88,7 @@ pub const WIND_UP_MARGIN: f64 = 0.25;
 /// Which test a settled run passed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SettleKind {
-    /// Two consecutive steady windows agree.
+    /// Three consecutive steady windows, each agreeing with the one before.
     Steady,
     /// Two consecutive cycles of the bit agree: a limit cycle of this period (s).
     Periodic {
@@ -126,7 +127,8 @@ pub struct Settled {
     pub t: f64,
     /// Which test passed.
     pub kind: SettleKind,
-    /// The settled window (the later of the two that agree).
+    /// The settled window: the later of the two that agree (for the converging and stuck
+    /// tests, the last complete steady window).
     pub window: WindowStats,
 }
 
@@ -244,9 +246,9 @@ pub fn lateral_robust(so_far: &Metrics, recent: &[Metrics], windows_left: f64) -
     {
         // Off the wall, the orbit names the state (pure rotation or whirl): no trend in it
         // that would cross its threshold before the end.
-        let steps = windows_left / (recent.len() - 1) as f64;
-        let margin = (last.orbit_mean - crate::metrics::ORBIT_THRESHOLD).abs();
-        if (last.orbit_mean - first.orbit_mean).abs() * steps.max(1.0) >= margin {
+        let steps = drift_steps(windows_left / (recent.len() - 1) as f64);
+        let orbit = [crate::metrics::ORBIT_THRESHOLD];
+        if !drift_within(first.orbit_mean, last.orbit_mean, &orbit, steps) {
             return false;
         }
     }
@@ -497,7 +499,7 @@ impl<const N: usize> Filling<N> {
 
     /// The slot `back` windows before the current one (0: the current), if held.
     fn slot(&self, back: usize) -> Option<usize> {
-        (back == 0 || back <= self.complete).then(|| (self.current + N - back % N) % N)
+        (back == 0 || back <= self.complete).then(|| (self.current + N - back) % N)
     }
 
     /// The quick sums of the window `back` windows before the current one.

@@ -1,7 +1,7 @@
 //! Settings saved in the browser (`localStorage["downhole.v1"]`): every parameter plus the
 //! display preferences, as one JSON object. Pure functions, tested natively; the browser
-//! storage itself is in the app's `platform` module (web), and the app writes the settings back when
-//! they change.
+//! storage itself is in the app's `platform` module (web), and the app writes the settings
+//! back when they change.
 //!
 //! Format (version 1):
 //! `{"version":1,"params":{"alpha_deg":90,...},"prefs":{"units":"SI","dark":true,"projector":false}}`
