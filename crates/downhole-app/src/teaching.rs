@@ -10,7 +10,13 @@ use downhole_model::{
     SET_SPEED_STOPPED, TorsionalState,
 };
 
-use crate::units::Units;
+use crate::units::{Quantity, Units};
+
+/// How close to the span's lateral natural frequency the set speed must be (as a share of
+/// it) for the unbalance's resonance to be named as what throws the collar round: within
+/// ±15 %, the band where a lightly damped span's response to its unbalance is several times
+/// the static one.
+pub const RESONANCE_BAND: f64 = 0.15;
 
 /// What a paragraph may quote: the window's metrics and the model at the current settings.
 #[derive(Clone, Copy, Debug)]
@@ -37,13 +43,15 @@ impl Context<'_> {
     }
 
     fn length(&self, m: f64) -> String {
-        let c = self.units.small_length();
-        format!("{:.*} {}", self.units.small_length_decimals(), c.show(m), c.unit)
+        self.units.text(Quantity::SmallLength, m)
     }
 
     fn torque(&self, nm: f64) -> String {
-        let c = self.units.torque();
-        format!("{:.1} {}", c.show(nm), c.unit)
+        self.units.text(Quantity::Torque, nm)
+    }
+
+    fn force(&self, n: f64) -> String {
+        self.units.text(Quantity::Force, n)
     }
 
     fn rpm(&self, rad_s: f64) -> String {
@@ -97,9 +105,14 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
             )
         }
         LateralState::ForwardWhirl => {
+            let round = if m.contact_fraction < downhole_model::CONTACT_NONE {
+                "its mean position"
+            } else {
+                "the hole"
+            };
             let path = format!(
-                "The centre of the collar circles the hole in the same direction as the \
-                 rotation, {:.1} times per turn of the collar, at {} of the clearance from its \
+                "The centre of the collar goes round {round} in the same direction as the \
+                 rotation, {:.2} times per turn of the collar, at {} of the clearance from its \
                  mean position",
                 m.whirl_ratio,
                 Context::pct(m.orbit_mean)
@@ -113,6 +126,8 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
                 )
             };
             let swirl_speed = c.derived.swirl_whirl_speed(c.params.fluid_swirl);
+            let lateral = c.derived.lateral_frequency();
+            let near_resonance = (c.derived.omega / lateral - 1.0).abs() <= RESONANCE_BAND;
             let cause = if c.derived.omega > swirl_speed {
                 format!(
                     " The swirling mud drives it: above about {} the swirl's push round the \
@@ -130,14 +145,40 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
                 } else {
                     String::new()
                 };
-                format!(
-                    " The unbalance drives it: the span's lateral natural frequency is {} here, \
-                     and near it even a {} unbalance throws the collar round.{swirl} Move the \
-                     speed away from {} to calm it.",
-                    c.rpm(c.derived.lateral_frequency()),
-                    c.length(c.params.ecc),
-                    c.rpm(c.derived.lateral_frequency())
-                )
+                let unbalance = c.derived.me * c.derived.omega * c.derived.omega;
+                if near_resonance {
+                    format!(
+                        " The unbalance drives it: the span's lateral natural frequency is {} \
+                         here, and this close to it even a {} unbalance throws the collar \
+                         round.{swirl} Crews move the speed away from it, normally down by \
+                         15–30 %, keeping the WOB steady.",
+                        c.rpm(lateral),
+                        c.length(c.params.ecc)
+                    )
+                } else if c.derived.gravity_load < unbalance {
+                    let hold = if c.params.alpha_deg < 0.5 {
+                        "in a vertical well nothing holds the collar to one side".to_owned()
+                    } else {
+                        format!(
+                            "the weight that holds the collar to the low side is only {}",
+                            c.force(c.derived.gravity_load)
+                        )
+                    };
+                    format!(
+                        " The unbalance drives it: at {:.0} rpm the {} unbalance pushes the \
+                         collar outward with {} that turns with it, and {hold}.{swirl} Crews \
+                         slow the rotation, normally by 15–30 %, keeping the WOB steady.",
+                        c.params.rpm,
+                        c.length(c.params.ecc),
+                        c.force(unbalance)
+                    )
+                } else {
+                    format!(
+                        " The collar's unbalance turns with it and drags the centre round \
+                         with the rotation.{swirl} Crews slow the rotation, normally by \
+                         15–30 %, keeping the WOB steady."
+                    )
+                }
             };
             format!("{path}{contact}{cause}")
         }
@@ -147,23 +188,43 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
              slip gives R/δ = {:.2}). The contact point does not slip ({} of the contact time \
              without slip), so the wall's friction drives it round, and the collar is pressed \
              hard into the wall (see the contact force) and bent fast: this fatigues the BHA. \
-             Crews cure it off bottom: stop the rotation, then restart at a lower speed.",
+             Crews are taught to cure it off bottom: pick up, stop the rotary until the string \
+             is at rest, restart at a lower speed (below the span's lateral critical speed, {} \
+             here), tag bottom and build the WOB back, then raise the speed in steps, staying \
+             below the speed at which it started. In this model more WOB does not damp the \
+             whirl the way bit engagement does in a well: it has no lateral support at the bit.",
             m.whirl_ratio.abs(),
             c.derived.collar_r / c.derived.clearance,
-            Context::pct(m.roll_fraction)
+            Context::pct(m.roll_fraction),
+            c.rpm(c.derived.lateral_frequency())
         ),
-        LateralState::Tumbling => format!(
-            "Tumbling here means contact that comes and goes: the collar is thrown off the low \
-             side and falls back onto it, on the wall {} of the time; each landing is an \
-             impact (the spikes of the contact force). It happens where gravity only just holds \
-             the span down: at {:.0}° its sag ({}) is close to the clearance ({}). (The source \
-             paper says \"tumble\" for the sudden fall back after the collar has crept up the \
-             wall; in this lab that is the \"slipping back\" phase of stick-slip.)",
-            Context::pct(m.contact_fraction),
-            c.params.alpha_deg,
-            c.length(c.derived.free_sag()),
-            c.length(c.derived.clearance)
-        ),
+        LateralState::Tumbling => {
+            let note = "(The source paper says \"tumble\" for the sudden fall back after the \
+                        collar has crept up the wall; in this lab that is the \"slipping back\" \
+                        phase of stick-slip.)";
+            if m.contact_fraction < downhole_model::CONTACT_FULL {
+                format!(
+                    "Tumbling here means contact that comes and goes: the collar is thrown off \
+                     the low side and falls back onto it, on the wall {} of the time; each \
+                     landing is an impact (the spikes of the contact force). It happens where \
+                     gravity only just holds the span down: at {:.0}° its sag ({}) is close to \
+                     the clearance ({}). {note}",
+                    Context::pct(m.contact_fraction),
+                    c.params.alpha_deg,
+                    c.length(c.derived.free_sag()),
+                    c.length(c.derived.clearance)
+                )
+            } else {
+                format!(
+                    "Tumbling: the collar stays on the wall ({} of the time) but is swung far \
+                     round it, over {:.0}° of the hole, instead of keeping to a fan at the low \
+                     side; each swing loads the wall with a shifting, uneven force (see the \
+                     contact force). {note}",
+                    Context::pct(m.contact_fraction),
+                    m.fan_span_deg
+                )
+            }
+        }
         LateralState::StickSlip => {
             let bit = if m.bit_stick_fraction > 0.0 {
                 format!(
@@ -227,19 +288,28 @@ pub fn torsional(s: TorsionalState, c: &Context<'_>) -> String {
                 ),
                 CriticalSpeed::Rpm(rc) => format!(
                     " Below {rc:.0} rpm, this WOB's critical speed, any disturbance grows into \
-                     stick-slip: more rotary speed or less WOB cures it."
+                     stick-slip. Just passing {rc:.0} rpm is not enough once it runs: \
+                     stick-slip that has started survives well above it (hysteresis). Crews \
+                     raise the speed in steps of 10–20 rpm, watching the torque swing, or take \
+                     off some WOB."
                 ),
                 CriticalSpeed::AboveRange => " At this WOB steady drilling is unstable at every \
                      speed the top drive offers: less WOB cures it."
                     .to_owned(),
-                CriticalSpeed::Never => " More rotary speed or less WOB cures it.".to_owned(),
+                CriticalSpeed::Never => " Crews raise the speed in steps of 10–20 rpm, \
+                     watching the torque swing, or take off some WOB."
+                    .to_owned(),
             };
             basic + &why
         }
         TorsionalState::Smooth => {
+            let lateral_too = if m.dysfunction() == downhole_model::Dysfunction::None {
+                " This is what the driller wants."
+            } else {
+                " The bit is fine, but the collar is not: see its state."
+            };
             let smooth = format!(
-                "Smooth: the bit turns at a steady {}, within ±{:.0} % of its mean. This is \
-                 what the driller wants.",
+                "Smooth: the bit turns at a steady {}, within ±{:.0} % of its mean.{lateral_too}",
                 c.rpm(m.mean_phi_dot),
                 100.0 * m.ssi
             );
@@ -255,22 +325,31 @@ pub fn torsional(s: TorsionalState, c: &Context<'_>) -> String {
         }
         TorsionalState::TorsionalOscillation => format!(
             "Torsional oscillation: the bit speed swings between {} and {} but never stops. It \
-             is the step before bit stick-slip; lower WOB or higher speed steadies it.",
+             is the step before bit stick-slip. Crews steady it with the soft-torque drive, or \
+             move the rotary speed out of the band where it swings.",
             c.rpm(m.min_phi_dot),
             c.rpm(m.max_phi_dot)
         ),
     }
 }
 
-/// One line for the instantaneous motion phase.
-pub fn phase(p: MotionPhase) -> &'static str {
+/// The instantaneous motion phase as the readout names it, and one line for what it means,
+/// given the lateral state of the window: while the collar goes round the hole (a whirl)
+/// there is no fall back to the low side, so a sample moving toward it is named for what it
+/// is, slipping along the wall.
+pub fn phase(p: MotionPhase, lateral: LateralState) -> (&'static str, &'static str) {
+    let whirling = matches!(lateral, LateralState::ForwardWhirl | LateralState::BackwardWhirl);
     match p {
-        MotionPhase::OffWall => "not touching the wall",
-        MotionPhase::Creeping => "rolling on the wall without slip",
-        MotionPhase::SlippingBack => "slipping back toward the low side",
-        MotionPhase::Sliding => "slipping along the wall",
-        MotionPhase::Impact => "hitting the wall",
-        MotionPhase::Resting => "lying still on the wall",
+        MotionPhase::SlippingBack if whirling => {
+            (MotionPhase::Sliding.as_str(), "slipping along the wall as it goes round")
+        }
+        MotionPhase::OffWall => (p.as_str(), "not touching the wall"),
+        MotionPhase::Creeping => (p.as_str(), "rolling slowly up the wall without slip"),
+        MotionPhase::Rolling => (p.as_str(), "rolling round the wall without slip"),
+        MotionPhase::SlippingBack => (p.as_str(), "slipping back toward the low side"),
+        MotionPhase::Sliding => (p.as_str(), "slipping along the wall"),
+        MotionPhase::Impact => (p.as_str(), "hitting the wall"),
+        MotionPhase::Resting => (p.as_str(), "lying still on the wall"),
     }
 }
 
@@ -281,20 +360,131 @@ pub fn near_buckling(params: &Params, derived: &Derived, units: Units) -> Option
     if !derived.near_buckling {
         return None;
     }
-    let force = units.force();
     Some(format!(
-        "Near buckling: the WOB is {:.0} % of this {:.0} m span's Euler load ({:.0} {}), so the \
-         span has almost no lateral stiffness left and the collar is pressed into the wall",
+        "Near buckling: the WOB is {:.0} % of this {} span's Euler load ({}), so the span has \
+         almost no lateral stiffness left and the collar is pressed into the wall",
         100.0 * params.wob_kn * 1e3 / derived.euler_load,
-        params.span,
-        force.show(derived.euler_load),
-        force.unit
+        units.text(Quantity::Length, params.span),
+        units.text(Quantity::Force, derived.euler_load)
     ))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The sentences of `lateral` and `torsional` for metrics `m` at parameters `p`.
+    fn say(m: &Metrics, p: &Params, units: Units) -> String {
+        let d = Derived::new(p);
+        let c = Context {
+            metrics: m,
+            params: p,
+            derived: &d,
+            static_bit_torque: 8_600.0,
+            critical: CriticalSpeed::Rpm(38.0),
+            critical_stiff: CriticalSpeed::Rpm(38.0),
+            units,
+        };
+        format!("{} {}", lateral(m.lateral_state(), &c), torsional(m.torsional_state(), &c))
+    }
+
+    fn on_the_wall() -> Metrics {
+        Metrics {
+            samples: 5000,
+            contact_fraction: 1.0,
+            roll_fraction: 0.4,
+            fan_span_deg: 40.0,
+            mean_phi_dot: 6.0,
+            max_phi_dot: 7.0,
+            min_phi_dot: 5.0,
+            mean_abs_wall_torque: 450.0,
+            spin_revs: 5.0,
+            set_speed: 6.28,
+            ..Metrics::default()
+        }
+    }
+
+    /// Tumbling by the fan rule (always on the wall, sweeping over 90°) is not described as
+    /// contact that comes and goes.
+    #[test]
+    fn tumbling_on_the_wall_is_not_called_contact_that_comes_and_goes() {
+        let p = Params::default();
+        let m = Metrics { fan_span_deg: 140.0, ..on_the_wall() };
+        assert_eq!(m.lateral_state(), LateralState::Tumbling);
+        let text = say(&m, &p, Units::Si);
+        assert!(!text.contains("comes and goes") && text.contains("over 140°"), "{text}");
+        let m = Metrics { contact_fraction: 0.6, ..on_the_wall() };
+        assert!(say(&m, &p, Units::Si).contains("comes and goes"));
+    }
+
+    /// The unbalance's resonance is named only within ±15 % of the lateral frequency.
+    #[test]
+    fn the_resonance_is_named_only_near_the_lateral_frequency() {
+        let base = Params { alpha_deg: 0.0, ..Params::default() };
+        let lateral_rpm = Derived::new(&base).lateral_frequency() * 60.0 / core::f64::consts::TAU;
+        let whirl = Metrics {
+            contact_fraction: 0.0,
+            orbit_mean: 0.5,
+            whirl_ratio: 1.0,
+            roll_fraction: 0.0,
+            ..on_the_wall()
+        };
+        assert_eq!(whirl.lateral_state(), LateralState::ForwardWhirl);
+        let near = say(&whirl, &Params { rpm: lateral_rpm * 1.05, ..base }, Units::Si);
+        assert!(near.contains("this close to it"), "{near}");
+        for far in [0.6, 1.3] {
+            let text = say(&whirl, &Params { rpm: lateral_rpm * far, ..base }, Units::Si);
+            assert!(!text.contains("close to it") && !text.contains("near it"), "{far}: {text}");
+            assert!(text.contains("unbalance"), "{far}: names what drives it: {text}");
+        }
+    }
+
+    /// "What the driller wants" is said only when there is no dysfunction at all.
+    #[test]
+    fn a_smooth_bit_under_a_whirling_collar_is_not_what_the_driller_wants() {
+        let p = Params::default();
+        let smooth_sliding = Metrics { roll_fraction: 0.0, ssi: 0.05, ..on_the_wall() };
+        assert!(say(&smooth_sliding, &p, Units::Si).contains("what the driller wants"));
+        let whirling = Metrics { whirl_ratio: -3.0, roll_fraction: 1.0, ssi: 0.05, ..on_the_wall() };
+        assert_eq!(whirling.lateral_state(), LateralState::BackwardWhirl);
+        let text = say(&whirling, &p, Units::Si);
+        assert!(!text.contains("what the driller wants"), "{text}");
+    }
+
+    /// In field units no sentence of any state quotes an SI length, force or torque.
+    #[test]
+    fn field_units_sentences_quote_no_si_unit() {
+        let p = Params::default();
+        let cases = [
+            on_the_wall(),
+            Metrics { roll_fraction: 0.0, ..on_the_wall() },
+            Metrics { contact_fraction: 0.5, ..on_the_wall() },
+            Metrics { whirl_ratio: -3.0, roll_fraction: 1.0, ..on_the_wall() },
+            Metrics { contact_fraction: 0.0, orbit_mean: 0.5, whirl_ratio: 1.0, ..on_the_wall() },
+            Metrics { contact_fraction: 0.0, orbit_mean: 0.1, ..on_the_wall() },
+            Metrics { mean_phi_dot: 0.0, set_speed: 6.28, contact_fraction: 1.0, ..Metrics::default() },
+            Metrics { bit_stick_fraction: 0.3, ssi: 1.2, ..on_the_wall() },
+        ];
+        for m in cases {
+            let text = say(&m, &p, Units::Field);
+            for si in [" mm", " kN", "N·m", " m span"] {
+                assert!(!text.contains(si), "{:?}: '{si}' in {text}", m.lateral_state());
+            }
+        }
+        // And a small wall torque keeps its digits in SI.
+        let text = say(&Metrics { roll_fraction: 0.0, ..on_the_wall() }, &p, Units::Si);
+        assert!(text.contains("(450 N·m on average)"), "{text}");
+    }
+
+    /// While the collar whirls round the hole there is no fall back to the low side.
+    #[test]
+    fn slipping_back_is_not_named_while_the_collar_goes_round() {
+        let (name, _) = phase(MotionPhase::SlippingBack, LateralState::ForwardWhirl);
+        assert_eq!(name, "sliding");
+        let (name, text) = phase(MotionPhase::SlippingBack, LateralState::StickSlip);
+        assert_eq!((name, text), ("slipping back", "slipping back toward the low side"));
+        assert_eq!(phase(MotionPhase::Rolling, LateralState::BackwardWhirl).0, "rolling");
+    }
 
     /// The near-buckling warning appears exactly when the model flags it (WOB ≥ 0.95 P_cr),
     /// and quotes the share of the Euler load, the span and the load in the display unit.
@@ -309,7 +499,7 @@ mod tests {
         assert!(text.contains(&format!("({:.0} kN)", d.euler_load / 1e3)), "{text}");
         assert!(text.contains("this 15 m span"), "{text}");
         let field = near_buckling(&p, &d, Units::Field).expect("warning");
-        assert!(field.contains(" klbf)"), "{field}");
+        assert!(field.contains(" klbf)") && field.contains("this 49 ft span"), "{field}");
         let q = Params { wob_kn: 0.94 * d.euler_load / 1e3, ..p };
         assert_eq!(near_buckling(&q, &Derived::new(&q), Units::Si), None, "under 95 %");
         let def = Params::default();

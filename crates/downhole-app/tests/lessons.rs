@@ -25,7 +25,7 @@ fn take(id: &str, moves: &[Move], budget_s: f64) -> (LessonRun, f64) {
         let until = lab.time() + budget_s;
         while run.step() == k && !run.waiting() && lab.time() < until {
             lab.advance_steps((0.05 / lab.params().dt).round() as u64);
-            run.update(&Vars::of_lab(&lab));
+            run.update(&Vars::of_lab(&lab, downhole_app::units::Units::Si));
         }
         if run.waiting() {
             run.next();
@@ -66,11 +66,15 @@ fn every_lesson_is_completed_the_right_way_and_not_the_wrong_way() {
         ("whirl", &[|l| set(l, "rpm", 260.0)], &[|l| set(l, "rpm", 180.0)]),
         (
             "soft_torque",
-            &[nothing, |l| {
-                let (kp, ki) = DriveTuning::SoftTorque.gains(l.params());
-                set(l, "kp", kp);
-                set(l, "ki", ki);
-            }],
+            &[
+                nothing,
+                |l| {
+                    let (kp, ki) = DriveTuning::SoftTorque.gains(l.params());
+                    set(l, "kp", kp);
+                    set(l, "ki", ki);
+                },
+                nothing,
+            ],
             &[nothing, |l| set(l, "rpm", 50.0)],
         ),
     ];

@@ -1,11 +1,24 @@
 //! The drilling dysfunction a crew would name, from the classifier's two states.
 //!
 //! One rule, in this order (the first that applies wins; docs/MODEL-NOTES.md, "Dysfunction
-//! rule"): a **backward whirl** or a **forward whirl** of the collar (lateral state) comes
-//! first, because it damages the BHA fastest; then **stick-slip** (the bit stops: torsional
-//! state bit stick-slip) and **torsional oscillation** (the bit speed swings by more than
-//! ±20 % without stopping); then **tumbling** (contact comes and goes or sweeps the hole);
-//! anything else is **no dysfunction**: pure rotation, the collar sliding or creeping and
+//! rule"), each rank with its own reason:
+//! 1. **backward whirl** (lateral): the collar rolls round the wall at several times the rpm,
+//!    bending back and forth several times per turn and pressed hard into the wall: the
+//!    fastest fatigue of the BHA (PLAYBOOK.md: "the most damaging"); its procedure, the
+//!    off-bottom restart, also clears a stick-slip underneath it.
+//! 2. **stick-slip** (torsional: the bit stops): field measurements with in-bit sensors found
+//!    it, more than whirl, behind most PDC bit damage (Ledgerwood et al., SPE-134488), and its
+//!    slow sawtooth of surface torque is what the rig floor sees.
+//! 3. **forward whirl** (lateral): the centre goes round with the rotation; a synchronous
+//!    forward whirl bends the collar steadily (the same side faces out), so it wears that
+//!    side and the wall rather than fatiguing the collar, and little of it shows at surface.
+//! 4. **torsional oscillation** (the bit speed swings by more than ±20 % without stopping):
+//!    the step before stick-slip, seen as smaller torque swings.
+//! 5. **tumbling** (lateral: contact comes and goes, or sweeps round the hole): impacts, seen
+//!    as erratic torque spikes; named after the torsional states because a tumbling collar
+//!    over a swinging bit shows the bit's swing at surface.
+//!
+//! Anything else is **no dysfunction**: pure rotation, the collar sliding or creeping and
 //! slipping back on the low side with a smooth bit, or a string at rest.
 
 use crate::metrics::{LateralState, Metrics, TorsionalState};
@@ -72,8 +85,8 @@ impl Dysfunction {
     pub fn of(lateral: LateralState, torsional: TorsionalState) -> Self {
         match (lateral, torsional) {
             (LateralState::BackwardWhirl, _) => Self::BackwardWhirl,
-            (LateralState::ForwardWhirl, _) => Self::ForwardWhirl,
             (_, TorsionalState::BitStickSlip) => Self::StickSlip,
+            (LateralState::ForwardWhirl, _) => Self::ForwardWhirl,
             (_, TorsionalState::TorsionalOscillation) => Self::TorsionalOscillation,
             (LateralState::Tumbling, _) => Self::Tumbling,
             _ => Self::None,
@@ -99,11 +112,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn whirl_outranks_stick_slip_which_outranks_tumbling() {
+    fn backward_whirl_outranks_stick_slip_which_outranks_forward_whirl_and_tumbling() {
         use LateralState as L;
         use TorsionalState as T;
         assert_eq!(Dysfunction::of(L::BackwardWhirl, T::BitStickSlip), Dysfunction::BackwardWhirl);
-        assert_eq!(Dysfunction::of(L::ForwardWhirl, T::BitStickSlip), Dysfunction::ForwardWhirl);
+        assert_eq!(Dysfunction::of(L::ForwardWhirl, T::BitStickSlip), Dysfunction::StickSlip);
+        assert_eq!(
+            Dysfunction::of(L::ForwardWhirl, T::TorsionalOscillation),
+            Dysfunction::ForwardWhirl
+        );
         assert_eq!(Dysfunction::of(L::Tumbling, T::BitStickSlip), Dysfunction::StickSlip);
         assert_eq!(
             Dysfunction::of(L::Tumbling, T::TorsionalOscillation),

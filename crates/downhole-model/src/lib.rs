@@ -108,8 +108,9 @@ pub use params::{
     NameBuf, Num, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, RangeText, spec,
 };
 pub use phase::{
-    CREEP_MIN_SPEED, IMPACT_FORCE_RATIO, IMPACT_HOLD_S, IMPACT_MIN_FLIGHT_S, MotionPhase,
-    PhaseTracker, RESTING_MAX_SPIN, SLIP_BACK_MIN_SPEED,
+    CREEP_MAX_SPEED, CREEP_MIN_SPEED, IMPACT_FORCE_RATIO, IMPACT_HOLD_S, IMPACT_MIN_FLIGHT_S,
+    LOW_SIDE_MIN_INCLINATION_DEG, MotionPhase, PhaseTracker, RESTING_MAX_SPIN,
+    SLIP_BACK_MIN_SPEED,
 };
 pub use poly::Complex;
 pub use presets::{PRESETS, Preset, preset};

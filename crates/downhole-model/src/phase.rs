@@ -8,10 +8,12 @@
 //! | off the wall | F_n = 0 |
 //! | impact | contact regained after at least [`IMPACT_MIN_FLIGHT_S`] off the wall, for the first [`IMPACT_HOLD_S`] of contact, while F_n exceeds [`IMPACT_FORCE_RATIO`] × the quasi-static wall load (the normal-force spike) |
 //! | resting | on the wall, \|v_slip\| < 5 mm/s, \|φ̇\| < [`RESTING_MAX_SPIN`] and \|u\| < [`CREEP_MIN_SPEED`]: no slip because nothing moves (a stopped drive) |
-//! | creeping | on the wall, \|v_slip\| < 5 mm/s, otherwise: rolling without slip, toward the rolling side |
-//! | slipping back | on the wall, slipping, the centre moving back toward the low side (β·u < 0 with \|u\| ≥ [`SLIP_BACK_MIN_SPEED`], u the tangential centre speed) |
+//! | creeping | on the wall, \|v_slip\| < 5 mm/s, the centre moving along the wall slower than [`CREEP_MAX_SPEED`]: rolling up the wall without slip, slowly |
+//! | rolling | on the wall, \|v_slip\| < 5 mm/s, the centre moving along the wall at [`CREEP_MAX_SPEED`] or faster: rolling round the wall (a backward whirl rolls at about R Ω, metres per second) |
+//! | slipping back | on the wall, slipping, the centre moving back toward the low side (β·u < 0 with \|u\| ≥ [`SLIP_BACK_MIN_SPEED`], u the tangential centre speed), in a well that has a low side (inclination at least [`LOW_SIDE_MIN_INCLINATION_DEG`]) |
 //! | sliding | on the wall, slipping, not moving back |
 
+use crate::derived::Derived;
 use crate::dynamics::Sample;
 use crate::metrics::ROLL_SLIP_THRESHOLD;
 use core::fmt;
@@ -32,13 +34,21 @@ pub const CREEP_MIN_SPEED: f64 = 1e-4;
 /// Spin below which a collar on the wall that does not slip or move is resting (rad/s):
 /// 0.01 rpm.
 pub const RESTING_MAX_SPIN: f64 = 1e-3;
+/// Tangential centre speed from which a collar rolling on the wall without slip is rolling
+/// round it rather than creeping (m/s): 1 cm/s, ten times the fastest creep of the
+/// horizontal preset's stick phase (1 mm/s) and far below a backward whirl's roll (R Ω,
+/// about 2 m/s at 250 rpm).
+pub const CREEP_MAX_SPEED: f64 = 1e-2;
+/// Inclination below which the well has no low side for the collar to slip back to (°): the
+/// weight across the hole is under 9 % of the span's (sin 5°), and a vertical well has none.
+pub const LOW_SIDE_MIN_INCLINATION_DEG: f64 = 5.0;
 
 /// The instantaneous motion phase.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum MotionPhase {
     /// Not touching the wall.
     OffWall,
-    /// Rolling up the wall without slip.
+    /// Rolling up the wall without slip, slowly (centre speed under [`CREEP_MAX_SPEED`]).
     Creeping,
     /// Slipping and falling back toward the low side.
     SlippingBack,
@@ -49,11 +59,14 @@ pub enum MotionPhase {
     /// On the wall, not slipping, not turning and not moving (|φ̇| below
     /// [`RESTING_MAX_SPIN`], centre speed below [`CREEP_MIN_SPEED`]): no slip, no rolling.
     Resting,
+    /// Rolling round the wall without slip, fast (centre speed [`CREEP_MAX_SPEED`] or more):
+    /// the kinematics of a backward whirl.
+    Rolling,
 }
 
 impl MotionPhase {
     /// How many phases there are.
-    pub const COUNT: usize = 6;
+    pub const COUNT: usize = 7;
 
     /// Every phase, in the order of [`MotionPhase::index`].
     pub const ALL: [MotionPhase; Self::COUNT] = [
@@ -63,6 +76,7 @@ impl MotionPhase {
         Self::Sliding,
         Self::Impact,
         Self::Resting,
+        Self::Rolling,
     ];
 
     /// Label for display and output.
@@ -74,6 +88,7 @@ impl MotionPhase {
             Self::Sliding => "sliding",
             Self::Impact => "impact",
             Self::Resting => "resting",
+            Self::Rolling => "rolling",
         }
     }
 
@@ -94,6 +109,8 @@ impl fmt::Display for MotionPhase {
 pub struct PhaseTracker {
     /// Quasi-static wall load used to recognise a spike (N).
     reference_load: f64,
+    /// The well has a low side to slip back to.
+    low_side: bool,
     last_contact_end: f64,
     contact_start: Option<f64>,
     in_impact: bool,
@@ -105,20 +122,36 @@ impl PhaseTracker {
     pub fn new(reference_load: f64) -> Self {
         Self {
             reference_load: reference_load.max(1.0),
+            low_side: true,
             last_contact_end: f64::NEG_INFINITY,
             contact_start: None,
             in_impact: false,
         }
     }
 
-    /// Forget the contact history.
-    pub fn reset(&mut self) {
-        *self = Self::new(self.reference_load);
+    /// A tracker for the model with these derived quantities: the in-plane gravity load
+    /// W_s sin α as the reference, and a low side only from
+    /// [`LOW_SIDE_MIN_INCLINATION_DEG`].
+    pub fn for_model(d: &Derived) -> Self {
+        let mut t = Self::new(d.gravity_load);
+        t.low_side = has_low_side(d);
+        t
     }
 
-    /// Change the reference load (after a live parameter change), keeping the history.
+    /// Forget the contact history.
+    pub fn reset(&mut self) {
+        *self = Self { low_side: self.low_side, ..Self::new(self.reference_load) };
+    }
+
+    /// Change the reference load, keeping the history and the low side.
     pub fn set_reference_load(&mut self, reference_load: f64) {
         self.reference_load = reference_load.max(1.0);
+    }
+
+    /// Follow a live parameter change (reference load, low side), keeping the history.
+    pub fn set_model(&mut self, d: &Derived) {
+        self.set_reference_load(d.gravity_load);
+        self.low_side = has_low_side(d);
     }
 
     /// Classify the next sample (samples must come in time order).
@@ -158,12 +191,21 @@ impl PhaseTracker {
             if s.state.phi_dot.abs() < RESTING_MAX_SPIN && u.abs() < CREEP_MIN_SPEED {
                 return MotionPhase::Resting;
             }
+            if u.abs() >= CREEP_MAX_SPEED {
+                return MotionPhase::Rolling;
+            }
             return MotionPhase::Creeping;
         }
-        if s.beta * u < 0.0 && u.abs() >= SLIP_BACK_MIN_SPEED {
+        if self.low_side && s.beta * u < 0.0 && u.abs() >= SLIP_BACK_MIN_SPEED {
             MotionPhase::SlippingBack
         } else {
             MotionPhase::Sliding
         }
     }
+}
+
+/// Whether the well of `d` has a low side: inclination at least
+/// [`LOW_SIDE_MIN_INCLINATION_DEG`].
+fn has_low_side(d: &Derived) -> bool {
+    d.sin_alpha.abs() >= crate::math::sin_cos(LOW_SIDE_MIN_INCLINATION_DEG.to_radians()).0
 }

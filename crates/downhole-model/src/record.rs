@@ -91,7 +91,7 @@ impl Recorder {
     pub fn new(model: &Model, window_capacity: usize) -> Self {
         Self {
             model: *model,
-            tracker: PhaseTracker::new(model.derived.gravity_load),
+            tracker: PhaseTracker::for_model(&model.derived),
             window: window_for(model, window_capacity),
             phase: MotionPhase::OffWall,
             phase_counts: [0; MotionPhase::COUNT],
@@ -132,7 +132,7 @@ impl Recorder {
     /// phase tracker's reference load and the set point the metrics report.
     pub fn set_model(&mut self, model: &Model) {
         self.model = *model;
-        self.tracker.set_reference_load(model.derived.gravity_load);
+        self.tracker.set_model(&model.derived);
         self.window.set_scales(model.derived.clearance, model.derived.omega);
     }
 

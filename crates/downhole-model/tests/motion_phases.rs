@@ -7,14 +7,52 @@ mod common;
 use downhole_model::{MotionPhase, PhaseTracker, Simulation, preset};
 
 fn phase_counts(params: downhole_model::Params, seconds: f64) -> [u64; MotionPhase::COUNT] {
+    phase_counts_after(params, 0.0, seconds)
+}
+
+/// Phase counts of 1 ms samples from `skip_s` to `seconds`, with the tracker the recorder
+/// uses ([`PhaseTracker::for_model`]).
+fn phase_counts_after(
+    params: downhole_model::Params,
+    skip_s: f64,
+    seconds: f64,
+) -> [u64; MotionPhase::COUNT] {
+    let steps_per_ms = (1e-3 / params.dt).round() as u64;
     let mut sim = Simulation::new(params).unwrap();
-    let mut tracker = PhaseTracker::new(sim.model().derived.gravity_load);
+    let mut tracker = PhaseTracker::for_model(&sim.model().derived);
     let mut counts = [0u64; MotionPhase::COUNT];
-    for _ in 0..(seconds * 1000.0) as u64 {
-        sim.step_n(10).unwrap();
-        counts[tracker.update(&sim.sample()).index()] += 1;
+    for k in 0..(seconds * 1000.0) as u64 {
+        sim.step_n(steps_per_ms).unwrap();
+        let phase = tracker.update(&sim.sample());
+        if k as f64 >= skip_s * 1000.0 {
+            counts[phase.index()] += 1;
+        }
     }
     counts
+}
+
+/// Rolling round the wall at metres per second is not creep: once the `backward_whirl`
+/// preset whirls (second half of 10 s), its samples without slip are rolling, and hardly
+/// any creeping; the slow creep of the horizontal preset's stick phase stays creeping.
+#[test]
+fn a_backward_whirl_rolls_round_the_wall_it_does_not_creep() {
+    let c = phase_counts_after(preset("backward_whirl").unwrap().params(), 5.0, 10.0);
+    let n = |p: MotionPhase| c[p.index()];
+    assert!(n(MotionPhase::Rolling) > 4_000, "{c:?}");
+    assert!(n(MotionPhase::Creeping) < n(MotionPhase::Rolling) / 20, "{c:?}");
+    let h = phase_counts(preset("horizontal").unwrap().params(), 20.0);
+    assert!(h[MotionPhase::Creeping.index()] > 5_000, "{h:?}");
+}
+
+/// A vertical well has no low side: a collar rubbing round it (`swirl_whirl`, on the wall
+/// most of the time) never "slips back" to one.
+#[test]
+fn a_vertical_well_has_no_slipping_back() {
+    let p = preset("swirl_whirl").unwrap().params();
+    assert!(p.alpha_deg < downhole_model::LOW_SIDE_MIN_INCLINATION_DEG);
+    let c = phase_counts(p, 30.0);
+    assert!(c[MotionPhase::Sliding.index()] > 1_000, "it does rub the wall: {c:?}");
+    assert_eq!(c[MotionPhase::SlippingBack.index()], 0, "{c:?}");
 }
 
 #[test]

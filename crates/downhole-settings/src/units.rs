@@ -138,6 +138,70 @@ impl Units {
     }
 }
 
+/// A quantity that sentences quote (lesson texts, state explanations, quiz verdicts), so that
+/// every sentence words it in the display units through [`Units::text`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quantity {
+    /// A lateral displacement or a diameter (model unit: m): mm or in.
+    SmallLength,
+    /// A length along the string (model unit: m): m or ft.
+    Length,
+    /// A force (model unit: N): kN or klbf.
+    Force,
+    /// A torque (model unit: N·m): N·m under 1 kN·m, else kN·m; ft·lbf under 1 kft·lbf,
+    /// else kft·lbf.
+    Torque,
+}
+
+impl Quantity {
+    /// The quantity a unit written in a text stands for, and the factor from that unit to the
+    /// model unit (`"kN"` is a force, 1000 N per kN); `None` for a unit sentences need not
+    /// convert (rpm, °, %, s).
+    pub fn of_unit(unit: &str) -> Option<(Self, f64)> {
+        Some(match unit {
+            "mm" => (Self::SmallLength, 1e-3),
+            "in" => (Self::SmallLength, 0.0254),
+            "m" => (Self::Length, 1.0),
+            "ft" => (Self::Length, 0.3048),
+            "N" => (Self::Force, 1.0),
+            "kN" => (Self::Force, 1e3),
+            "klbf" => (Self::Force, 1e3 / KLBF_PER_KN),
+            "N·m" | "N m" => (Self::Torque, 1.0),
+            "kN·m" | "kN m" => (Self::Torque, 1e3),
+            "ft·lbf" | "ft lbf" => (Self::Torque, 1.0 / FTLBF_PER_NM),
+            _ => return None,
+        })
+    }
+}
+
+impl Units {
+    /// `value` (in the model unit of `q`) as a sentence quotes it: the number in the display
+    /// unit, with sensible decimals, a space and the unit ("25.4 mm", "1.00 in", "850 N·m",
+    /// "1.2 kN·m", "22 klbf"). A small torque keeps its digits: 0.1 kN·m reads "100 N·m".
+    pub fn text(self, q: Quantity, value: f64) -> String {
+        let (c, decimals) = match q {
+            Quantity::SmallLength => (self.small_length(), self.small_length_decimals()),
+            Quantity::Length => match self {
+                Self::Si => (Conv { factor: 1.0, unit: "m" }, 0),
+                Self::Field => (Conv { factor: FT_PER_M, unit: "ft" }, 0),
+            },
+            Quantity::Force => {
+                let c = self.force();
+                (c, if c.show(value).abs() < 10.0 { 1 } else { 0 })
+            }
+            Quantity::Torque => {
+                let big = self.torque();
+                if big.show(value).abs() < 1.0 {
+                    (self.small_torque(), 0)
+                } else {
+                    (big, 1)
+                }
+            }
+        };
+        format!("{:.*} {}", decimals, c.show(value), c.unit)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -168,5 +232,24 @@ mod tests {
             let same = ["deg", "rpm", "-", "s", "s/rad", "rad/s"];
             assert!(c.factor != 1.0 || same.contains(&s.unit), "{}: {}", s.name, s.unit);
         }
+    }
+
+    #[test]
+    fn sentences_quote_quantities_in_the_display_units() {
+        use Quantity as Q;
+        assert_eq!(Units::Si.text(Q::SmallLength, 0.0254), "25.4 mm");
+        assert_eq!(Units::Field.text(Q::SmallLength, 0.0254), "1.00 in");
+        assert_eq!(Units::Si.text(Q::Length, 12.0), "12 m");
+        assert_eq!(Units::Field.text(Q::Length, 12.0), "39 ft");
+        assert_eq!(Units::Si.text(Q::Force, 100e3), "100 kN");
+        assert_eq!(Units::Si.text(Q::Force, 8.67e3), "8.7 kN");
+        assert_eq!(Units::Field.text(Q::Force, 100e3), "22 klbf");
+        // A small torque is not rounded away: 0.1 kN·m reads in N·m.
+        assert_eq!(Units::Si.text(Q::Torque, 100.0), "100 N·m");
+        assert_eq!(Units::Si.text(Q::Torque, 1_234.0), "1.2 kN·m");
+        assert_eq!(Units::Field.text(Q::Torque, 100.0), "74 ft·lbf");
+        assert_eq!(Units::Field.text(Q::Torque, 13_558.18), "10.0 kft·lbf");
+        assert_eq!(Quantity::of_unit("kN"), Some((Q::Force, 1e3)));
+        assert_eq!(Quantity::of_unit("rpm"), None);
     }
 }

@@ -163,7 +163,7 @@ impl DownholeApp {
     /// Check the lesson against the simulation; a goal met is kept in the progress.
     pub(crate) fn update_lesson(&mut self) {
         let Some(run) = &mut self.lesson else { return };
-        run.update(&crate::lessons::vars::Vars::of_lab(&self.lab));
+        run.update(&crate::lessons::vars::Vars::of_lab(&self.lab, self.settings.units));
         if run.goal_met() && self.progress.complete(&run.lesson().id) {
             self.keeping = crate::platform::store_progress(&self.progress.to_json());
         }

@@ -82,7 +82,10 @@ impl eframe::App for DownholeApp {
 impl DownholeApp {
     /// The top bar, the banners and the layout; returns what was asked for.
     fn panels(&self, ui: &mut Ui) -> Vec<Action> {
-        let vars = self.lesson.as_ref().map(|_| crate::lessons::vars::Vars::of_lab(&self.lab));
+        let vars = self
+            .lesson
+            .as_ref()
+            .map(|_| crate::lessons::vars::Vars::of_lab(&self.lab, self.settings.units));
         let screen = Screen {
             lab: &self.lab,
             settings: &self.settings,

@@ -19,6 +19,8 @@ pub fn lesson_panel(
 ) -> Vec<Action> {
     let mut actions = Vec::new();
     let lesson = run.lesson();
+    // The lesson's own texts quote quantities in the display units too ({80 kN}).
+    let fill = |text: &str| crate::lessons::template::fill(text, vars);
     let accent = colors::text(colors::FAN, dark);
     egui::Frame::group(ui.style()).show(ui, |ui| {
         ui.set_width(ui.available_width());
@@ -28,23 +30,23 @@ pub fn lesson_panel(
                 actions.push(Action::CloseLesson);
             }
         });
-        ui.label(RichText::new(format!("Goal: {}", lesson.goal)).italics());
+        ui.label(RichText::new(format!("Goal: {}", fill(&lesson.goal))).italics());
         ui.add_space(4.0);
         let p = &lesson.prediction;
         match run.prediction() {
             None => {
                 ui.label(RichText::new("First, predict:").strong());
-                ui.label(&p.question);
+                ui.label(fill(&p.question));
                 for (i, choice) in p.choices.iter().enumerate() {
-                    if ui.button(choice).clicked() {
+                    if ui.button(fill(choice)).clicked() {
                         actions.push(Action::AnswerPrediction(i));
                     }
                 }
             }
             Some(i) => {
-                let said = p.choices.get(i).map_or("", String::as_str);
+                let said = p.choices.get(i).map_or(String::new(), |c| fill(c));
                 ui.label(RichText::new(format!("You predicted: {said}")).small());
-                ui.label(RichText::new(&p.reply).small());
+                ui.label(RichText::new(fill(&p.reply)).small());
             }
         }
         let n = lesson.steps.len();
@@ -74,7 +76,7 @@ pub fn lesson_panel(
         if run.goal_met() {
             ui.add_space(4.0);
             ui.label(RichText::new("Goal met: the simulation did it.").color(accent).strong());
-            let expected = p.choices.get(p.expected).map_or("", String::as_str);
+            let expected = p.choices.get(p.expected).map_or(String::new(), |c| fill(c));
             let verdict = if run.prediction() == Some(p.expected) {
                 "as you predicted".to_owned()
             } else {

@@ -77,13 +77,10 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
             ui.end_row();
         }
     });
+    let (phase, meaning) = teaching::phase(lab.phase(), m.lateral_state());
     ui.label(
-        RichText::new(format!(
-            "metrics over the last {METRICS_WINDOW_S} s · now: {} ({})",
-            lab.phase().as_str(),
-            teaching::phase(lab.phase())
-        ))
-        .small(),
+        RichText::new(format!("metrics over the last {METRICS_WINDOW_S} s · now: {phase} ({meaning})"))
+            .small(),
     );
     let model = lab.sim().model();
     let context = teaching::Context {

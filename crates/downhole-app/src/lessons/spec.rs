@@ -105,6 +105,9 @@ impl Lesson {
             p.set_unchecked_relations(name, *v).map_err(|e| err(e.to_string()))?;
         }
         let pr = &self.prediction;
+        for text in [&self.goal, &pr.question, &pr.reply].into_iter().chain(&pr.choices) {
+            template::check(text, known).map_err(err)?;
+        }
         if pr.choices.len() < 2 || pr.expected >= pr.choices.len() {
             return Err(err("the prediction needs two choices or more and an expected one".into()));
         }

@@ -7,6 +7,8 @@ use downhole_model::{
     TorsionalState,
 };
 
+use crate::units::{Quantity, Units};
+
 /// A value a lesson can read.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Value {
@@ -20,6 +22,8 @@ pub enum Value {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Vars {
     values: Vec<(&'static str, Value)>,
+    /// The display units a text shows its quantities in (`{name:u}`, `{80 kN}`).
+    units: Units,
 }
 
 /// What [`Vars::new`] is made from.
@@ -81,7 +85,36 @@ impl Vars {
         ]);
         v.push(("lateral_state", Value::Text(LateralState::classify(m).as_str())));
         v.push(("torsional_state", Value::Text(TorsionalState::classify(m).as_str())));
-        Self { values: v }
+        Self { values: v, units: Units::Si }
+    }
+
+    /// The same values, quoted in `units` by the texts.
+    pub fn with_units(self, units: Units) -> Self {
+        Self { units, ..self }
+    }
+
+    /// The display units of the texts.
+    pub fn units(&self) -> Units {
+        self.units
+    }
+
+    /// The quantity of the number called `name`, and the factor from its unit to the model
+    /// unit, when it is a length, force or torque (`sag_mm` is a small length in mm).
+    pub fn quantity(name: &str) -> Option<(Quantity, f64)> {
+        match name {
+            "sag_mm" | "clearance_mm" => Some((Quantity::SmallLength, 1e-3)),
+            "mean_abs_wall_torque" => Some((Quantity::Torque, 1.0)),
+            "span" => Some((Quantity::Length, 1.0)),
+            _ => {
+                let spec = PARAM_SPECS.iter().find(|p| p.name == name)?;
+                match Quantity::of_unit(spec.unit)? {
+                    // Diameters and the unbalance are small lengths; the span is the only
+                    // parameter in metres that is not.
+                    (Quantity::Length, f) => Some((Quantity::SmallLength, f)),
+                    q => Some(q),
+                }
+            }
+        }
     }
 
     /// The value called `name`.
@@ -94,8 +127,8 @@ impl Vars {
         self.values.iter().map(|(n, _)| *n)
     }
 
-    /// The values of the live run of `lab`.
-    pub fn of_lab(lab: &crate::lab::Lab) -> Self {
+    /// The values of the live run of `lab`, quoted in `units`.
+    pub fn of_lab(lab: &crate::lab::Lab, units: Units) -> Self {
         let model = lab.sim().model();
         Self::new(&Sources {
             t: lab.time(),
@@ -105,6 +138,7 @@ impl Vars {
             critical: (lab.critical_speed(), lab.critical_speed_with(DriveTuning::Stiff)),
             start: lab.start(),
         })
+        .with_units(units)
     }
 
     /// The values of a default run at t = 0 (for checking the names a lesson uses).
