@@ -445,7 +445,8 @@ mod tests {
         let p = Params::default();
         let smooth_sliding = Metrics { roll_fraction: 0.0, ssi: 0.05, ..on_the_wall() };
         assert!(say(&smooth_sliding, &p, Units::Si).contains("what the driller wants"));
-        let whirling = Metrics { whirl_ratio: -3.0, roll_fraction: 1.0, ssi: 0.05, ..on_the_wall() };
+        let whirling =
+            Metrics { whirl_ratio: -3.0, roll_fraction: 1.0, ssi: 0.05, ..on_the_wall() };
         assert_eq!(whirling.lateral_state(), LateralState::BackwardWhirl);
         let text = say(&whirling, &p, Units::Si);
         assert!(!text.contains("what the driller wants"), "{text}");
@@ -462,7 +463,12 @@ mod tests {
             Metrics { whirl_ratio: -3.0, roll_fraction: 1.0, ..on_the_wall() },
             Metrics { contact_fraction: 0.0, orbit_mean: 0.5, whirl_ratio: 1.0, ..on_the_wall() },
             Metrics { contact_fraction: 0.0, orbit_mean: 0.1, ..on_the_wall() },
-            Metrics { mean_phi_dot: 0.0, set_speed: 6.28, contact_fraction: 1.0, ..Metrics::default() },
+            Metrics {
+                mean_phi_dot: 0.0,
+                set_speed: 6.28,
+                contact_fraction: 1.0,
+                ..Metrics::default()
+            },
             Metrics { bit_stick_fraction: 0.3, ssi: 1.2, ..on_the_wall() },
         ];
         for m in cases {

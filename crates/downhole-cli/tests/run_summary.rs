@@ -48,7 +48,10 @@ fn default_30s_summary() {
     let phases = obj["phase_fractions"].as_object().unwrap();
     let mut keys: Vec<&str> = phases.keys().map(String::as_str).collect();
     keys.sort_unstable();
-    assert_eq!(keys, ["creeping", "impact", "off the wall", "resting", "sliding", "slipping back"]);
+    assert_eq!(
+        keys,
+        ["creeping", "impact", "off the wall", "resting", "rolling", "sliding", "slipping back"]
+    );
     let total: f64 = phases.values().map(|x| x.as_f64().unwrap()).sum();
     assert!((total - 1.0).abs() < 1e-9, "{total}");
 }

@@ -109,8 +109,7 @@ pub use params::{
 };
 pub use phase::{
     CREEP_MAX_SPEED, CREEP_MIN_SPEED, IMPACT_FORCE_RATIO, IMPACT_HOLD_S, IMPACT_MIN_FLIGHT_S,
-    LOW_SIDE_MIN_INCLINATION_DEG, MotionPhase, PhaseTracker, RESTING_MAX_SPIN,
-    SLIP_BACK_MIN_SPEED,
+    LOW_SIDE_MIN_INCLINATION_DEG, MotionPhase, PhaseTracker, RESTING_MAX_SPIN, SLIP_BACK_MIN_SPEED,
 };
 pub use poly::Complex;
 pub use presets::{PRESETS, Preset, preset};

@@ -301,7 +301,7 @@ fn states_and_phases_display_as_their_labels() {
     let phases: Vec<&str> = MotionPhase::ALL.iter().map(|p| p.as_str()).collect();
     assert_eq!(
         phases,
-        ["off the wall", "creeping", "slipping back", "sliding", "impact", "resting"]
+        ["off the wall", "creeping", "slipping back", "sliding", "impact", "resting", "rolling"]
     );
     seen.sort();
     seen.dedup();

@@ -191,11 +191,7 @@ impl Units {
             }
             Quantity::Torque => {
                 let big = self.torque();
-                if big.show(value).abs() < 1.0 {
-                    (self.small_torque(), 0)
-                } else {
-                    (big, 1)
-                }
+                if big.show(value).abs() < 1.0 { (self.small_torque(), 0) } else { (big, 1) }
             }
         };
         format!("{:.*} {}", decimals, c.show(value), c.unit)

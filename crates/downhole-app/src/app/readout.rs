@@ -79,8 +79,10 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
     });
     let (phase, meaning) = teaching::phase(lab.phase(), m.lateral_state());
     ui.label(
-        RichText::new(format!("metrics over the last {METRICS_WINDOW_S} s · now: {phase} ({meaning})"))
-            .small(),
+        RichText::new(format!(
+            "metrics over the last {METRICS_WINDOW_S} s · now: {phase} ({meaning})"
+        ))
+        .small(),
     );
     let model = lab.sim().model();
     let context = teaching::Context {

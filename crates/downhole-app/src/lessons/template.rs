@@ -22,9 +22,9 @@ fn literal(inner: &str) -> Option<Result<(Quantity, f64), String>> {
     let (number, unit) = inner.trim().split_once(' ')?;
     let value: f64 = number.parse().ok()?;
     Some(
-        Quantity::of_unit(unit.trim())
-            .map(|(q, to_model)| (q, value * to_model))
-            .ok_or_else(|| format!("'{{{inner}}}': '{unit}' is not a unit of length, force or torque")),
+        Quantity::of_unit(unit.trim()).map(|(q, to_model)| (q, value * to_model)).ok_or_else(
+            || format!("'{{{inner}}}': '{unit}' is not a unit of length, force or torque"),
+        ),
     )
 }
 
