@@ -215,6 +215,18 @@ impl Lab {
         &self.telemetry
     }
 
+    /// The telemetry frame length in use (s); [`downhole_model::TELEMETRY_FRAME_S`] unless
+    /// set.
+    pub fn telemetry_frame_s(&self) -> f64 {
+        self.telemetry.frame_s()
+    }
+
+    /// Measure telemetry frames of `frame_s` from now on (the frame being measured is
+    /// dropped; resets keep the length). See [`MudPulse::set_frame_s`].
+    pub fn set_telemetry_frame_s(&mut self, frame_s: f64) {
+        self.telemetry.set_frame_s(frame_s, self.sim.time());
+    }
+
     /// Stop running at simulated time `t` (and pause there), or never (`None`). Frame
     /// advances, [`Lab::advance_steps`] and [`Lab::single_step`] never step past it, so what
     /// happens at `t` does not depend on the frame rate or on when someone clicks.
@@ -563,14 +575,22 @@ mod tests {
     #[test]
     fn telemetry_reaches_the_lab_late_and_reset_clears_it() {
         let (mut lab, _) = Lab::new(Params::default());
-        lab.advance_steps(139_000); // 13.9 s: the first frame (0–10 s) is still on its way
+        lab.advance_steps(239_000); // 23.9 s: the first frame (0–20 s) is still on its way
         assert!(lab.telemetry().latest().is_none());
         lab.advance_steps(2_000);
-        let f = lab.telemetry().latest().expect("the 0–10 s frame arrives at 14 s");
-        assert_eq!(f.measured_to_s, 10.0);
+        let f = lab.telemetry().latest().expect("the 0–20 s frame arrives at 24 s");
+        assert_eq!(f.measured_to_s, 20.0);
         assert_eq!(f.stick_slip_level, Some(downhole_model::Severity::High), "{f:?}");
+        assert!(f.startup, "the run starts from rest");
         lab.reset();
         assert!(lab.telemetry().latest().is_none());
+        // A frame length set at t = 0 counts from 0 and outlives a reset.
+        lab.set_telemetry_frame_s(30.0);
+        lab.reset();
+        assert_eq!(lab.telemetry_frame_s(), 30.0);
+        lab.advance_steps(341_000);
+        let f = lab.telemetry().latest().expect("the 0–30 s frame arrives at 34 s");
+        assert_eq!((f.measured_from_s, f.measured_to_s), (0.0, 30.0));
     }
 
     #[test]

@@ -128,7 +128,8 @@ pub use steady_drilling::{
 pub use step_limit::{MAX_RATE_TIMES_DT, StepLimit, step_limit};
 pub use sweep::{inclusive_count, inclusive_values};
 pub use telemetry::{
-    LATERAL_HIGH_G, LATERAL_MEDIUM_G, MudPulse, Severity, TELEMETRY_DELAY_S, TELEMETRY_FRAME_S,
+    DRILLING_STARTUP_S, LATERAL_HIGH_G, LATERAL_MEDIUM_G, MudPulse, ON_BOTTOM_WOB_KN, Severity,
+    TELEMETRY_DELAY_S, TELEMETRY_FRAME_MAX_S, TELEMETRY_FRAME_MIN_S, TELEMETRY_FRAME_S,
     TELEMETRY_HISTORY, TelemetryFrame,
 };
 pub use top_drive::{DriveTuning, PIPE_INERTIA, STICK_SLIP_FREQUENCY, TopDrive};

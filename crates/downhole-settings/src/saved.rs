@@ -4,7 +4,9 @@
 //! back when they change.
 //!
 //! Format (version 1):
-//! `{"version":1,"params":{"alpha_deg":90,...},"prefs":{"units":"SI","dark":true,"projector":false}}`
+//! `{"version":1,"params":{"alpha_deg":90,...},"prefs":{"units":"SI","dark":true,"projector":false,"mwd":"vibration","mwd_frame_s":20}}`
+//! (each preference may be missing, then it keeps its default: entries written before
+//! `mwd` and `mwd_frame_s` existed still read).
 //!
 //! Reading is strict: anything that is not exactly this shape (not JSON, a wrong type, an
 //! unknown or missing parameter, a value out of range or contradicting another) rejects the
@@ -15,6 +17,7 @@
 use downhole_model::{PARAM_SPECS, Params, spec};
 
 use crate::units::Units;
+use crate::url::{MWD_FRAME_DEFAULT_S, Mwd, parse_mwd_frame_s};
 
 /// The `localStorage` key.
 pub const STORAGE_KEY: &str = "downhole.v1";
@@ -35,11 +38,22 @@ pub struct Prefs {
     pub dark: bool,
     /// Projector mode (larger text).
     pub projector: bool,
+    /// What the rig's MWD sends up to the driller's view.
+    pub mwd: Mwd,
+    /// The telemetry frame length (whole seconds, [`crate::url::MWD_FRAME_MIN_S`] to
+    /// [`crate::url::MWD_FRAME_MAX_S`]).
+    pub mwd_frame_s: u32,
 }
 
 impl Default for Prefs {
     fn default() -> Self {
-        Self { units: Units::Si, dark: true, projector: false }
+        Self {
+            units: Units::Si,
+            dark: true,
+            projector: false,
+            mwd: Mwd::default(),
+            mwd_frame_s: MWD_FRAME_DEFAULT_S,
+        }
     }
 }
 
@@ -66,11 +80,13 @@ pub fn to_json(saved: &Saved) -> String {
         PARAM_SPECS.iter().map(|s| format!("\"{}\":{}", s.name, s.get(&saved.params))).collect();
     format!(
         "{{\"version\":{VERSION},\"params\":{{{}}},\"prefs\":{{\"units\":\"{}\",\"dark\":{},\
-         \"projector\":{}}}}}",
+         \"projector\":{},\"mwd\":\"{}\",\"mwd_frame_s\":{}}}}}",
         params.join(","),
         units_name(saved.prefs.units),
         saved.prefs.dark,
-        saved.prefs.projector
+        saved.prefs.projector,
+        saved.prefs.mwd.id(),
+        saved.prefs.mwd_frame_s
     )
 }
 
@@ -128,6 +144,23 @@ pub fn parse(text: &str) -> Result<Saved, String> {
                 ("dark", json::Value::Bool(b)) => prefs.dark = b,
                 ("projector", json::Value::Bool(b)) => prefs.projector = b,
                 ("dark" | "projector", _) => return Err(format!("'{k}' is not true or false")),
+                ("mwd", json::Value::String(m)) => {
+                    prefs.mwd = Mwd::from_id(&m).ok_or_else(|| {
+                        format!(
+                            "preference 'mwd' = '{}' is not \"vibration\" or \"none\"",
+                            clip(&m)
+                        )
+                    })?;
+                }
+                ("mwd", _) => {
+                    return Err("preference 'mwd' is not \"vibration\" or \"none\"".into());
+                }
+                ("mwd_frame_s", json::Value::Number(n)) => {
+                    prefs.mwd_frame_s = parse_mwd_frame_s(&n)?
+                }
+                ("mwd_frame_s", _) => {
+                    return Err("preference 'mwd_frame_s' is not a whole number of seconds".into());
+                }
                 _ => return Err(format!("unknown preference '{}'", clip(k))),
             }
         }
@@ -231,7 +264,14 @@ mod tests {
         params.set("rpm", 123.5).unwrap();
         params.set("k_wall", 3.5e8).unwrap();
         params.set("dt", 2.5e-5).unwrap();
-        Saved { params, prefs: Prefs { units: Units::Field, dark: false, projector: true } }
+        let prefs = Prefs {
+            units: Units::Field,
+            dark: false,
+            projector: true,
+            mwd: Mwd::NoVibration,
+            mwd_frame_s: 30,
+        };
+        Saved { params, prefs }
     }
 
     #[test]
@@ -245,6 +285,52 @@ mod tests {
         // White space and missing prefs are fine.
         let spaced = to_json(&d).replace(',', " ,\n ").replace(",\n  \"prefs\"", "");
         assert!(parse(&spaced).is_ok(), "{spaced}: {:?}", parse(&spaced));
+    }
+
+    /// Invariant: the telemetry preferences round-trip, an entry written before they existed
+    /// still reads (with the defaults), and a bad value rejects the entry naming the key,
+    /// the value and what is allowed.
+    #[test]
+    fn the_telemetry_preferences_round_trip_and_bad_ones_are_named() {
+        let s = valid();
+        let text = to_json(&s);
+        assert!(text.ends_with(",\"mwd\":\"none\",\"mwd_frame_s\":30}}"), "{text}");
+        assert_eq!(parse(&text).map(|p| p.prefs), Ok(s.prefs));
+        let old = text.replace(",\"mwd\":\"none\",\"mwd_frame_s\":30", "");
+        let read = parse(&old).expect("an entry without the telemetry preferences reads");
+        assert_eq!((read.prefs.mwd, read.prefs.mwd_frame_s), (Mwd::Vibration, 20));
+        assert_eq!(read.prefs.units, Units::Field);
+        let cases = [
+            (
+                "\"mwd\":\"none\"",
+                "\"mwd\":\"sonic\"",
+                "preference 'mwd' = 'sonic' is not \"vibration\" or \"none\"",
+            ),
+            (
+                "\"mwd\":\"none\"",
+                "\"mwd\":true",
+                "preference 'mwd' is not \"vibration\" or \"none\"",
+            ),
+            (
+                "\"mwd_frame_s\":30",
+                "\"mwd_frame_s\":90",
+                "mwd_frame_s '90' is not a whole number of seconds from 5 to 60",
+            ),
+            (
+                "\"mwd_frame_s\":30",
+                "\"mwd_frame_s\":2.5",
+                "mwd_frame_s '2.5' is not a whole number of seconds from 5 to 60",
+            ),
+            (
+                "\"mwd_frame_s\":30",
+                "\"mwd_frame_s\":\"30\"",
+                "preference 'mwd_frame_s' is not a whole number of seconds",
+            ),
+        ];
+        for (from, to, want) in cases {
+            let e = parse(&text.replace(from, to)).unwrap_err();
+            assert_eq!(e, want, "{to}");
+        }
     }
 
     #[test]

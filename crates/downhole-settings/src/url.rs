@@ -1,9 +1,13 @@
 //! The URL query, read and written in this one place: the parameter set it asks for (plus
 //! the notices to show for anything that could not be used), the query that restores a
-//! parameter set, the `test_hooks` key, the origins allowed to drive an embedded app
-//! (`embed=`) and whether a query sets anything at all. Pure functions, tested natively.
+//! parameter set, the driller's view's telemetry (`mwd=`, `mwd_frame_s=`), the `test_hooks`
+//! key, the origins allowed to drive an embedded app (`embed=`) and whether a query sets
+//! anything at all. Pure functions, tested natively.
 
-use downhole_model::{PARAM_SPECS, Params, preset, spec};
+use downhole_model::{
+    PARAM_SPECS, Params, TELEMETRY_FRAME_MAX_S, TELEMETRY_FRAME_MIN_S, TELEMETRY_FRAME_S, preset,
+    spec,
+};
 
 /// What a URL query asked for.
 #[derive(Clone, Debug, PartialEq)]
@@ -18,13 +22,94 @@ pub struct Query {
     pub quiz: Option<u64>,
     /// The view named by `view=` (checked by the app, which knows the views).
     pub view: Option<String>,
+    /// What the rig's MWD sends up, `mwd=vibration|none`.
+    pub mwd: Option<Mwd>,
+    /// The telemetry frame length, `mwd_frame_s=` whole seconds from [`MWD_FRAME_MIN_S`] to
+    /// [`MWD_FRAME_MAX_S`].
+    pub mwd_frame_s: Option<u32>,
     /// One plain-language notice per key or value that was not used.
     pub notices: Vec<String>,
 }
 
 /// Query keys that are not parameters: what the app opens (`preset`, `lesson`, `quiz`,
-/// `view`) and the page's embedding allow-list (`embed`, read by [`embed_origins`]).
-pub const APP_KEYS: [&str; 5] = ["preset", "lesson", "quiz", "view", "embed"];
+/// `view`), the driller's view's telemetry (`mwd`, `mwd_frame_s`) and the page's embedding
+/// allow-list (`embed`, read by [`embed_origins`]).
+pub const APP_KEYS: [&str; 7] = ["preset", "lesson", "quiz", "view", "mwd", "mwd_frame_s", "embed"];
+
+/// What the rig's measurement-while-drilling tool sends up to the driller's view.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Mwd {
+    /// A vibration MWD tool: the mud-pulse frames of downhole vibration (stick-slip, lateral
+    /// vibration, whirl).
+    #[default]
+    Vibration,
+    /// No vibration MWD, the harder level: the crew reads the surface torque and rpm only.
+    NoVibration,
+}
+
+impl Mwd {
+    /// Every level, the default first.
+    pub const ALL: [Mwd; 2] = [Self::Vibration, Self::NoVibration];
+
+    /// The value of `mwd=` and of the saved settings: `vibration` or `none`.
+    pub const fn id(self) -> &'static str {
+        match self {
+            Self::Vibration => "vibration",
+            Self::NoVibration => "none",
+        }
+    }
+
+    /// The level called `id` ([`Mwd::id`]).
+    pub fn from_id(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.id() == id)
+    }
+}
+
+/// The telemetry frame length by default, whole seconds (the model's
+/// [`TELEMETRY_FRAME_S`]).
+pub const MWD_FRAME_DEFAULT_S: u32 = TELEMETRY_FRAME_S as u32;
+/// Shortest telemetry frame accepted (s).
+pub const MWD_FRAME_MIN_S: u32 = TELEMETRY_FRAME_MIN_S as u32;
+/// Longest telemetry frame accepted (s).
+pub const MWD_FRAME_MAX_S: u32 = TELEMETRY_FRAME_MAX_S as u32;
+
+/// Read an MWD level, `vibration` or `none`. The error names the key, the value and what is
+/// allowed.
+pub fn parse_mwd(v: &str) -> Result<Mwd, String> {
+    Mwd::from_id(v.trim()).ok_or_else(|| {
+        let ids: Vec<&str> = Mwd::ALL.iter().map(|m| m.id()).collect();
+        format!("mwd '{}' is not one of {}", clip(v), ids.join(", "))
+    })
+}
+
+/// Read a telemetry frame length: a whole number of seconds from [`MWD_FRAME_MIN_S`] to
+/// [`MWD_FRAME_MAX_S`]. The error names the key, the value and the range.
+pub fn parse_mwd_frame_s(v: &str) -> Result<u32, String> {
+    v.trim()
+        .parse::<u32>()
+        .ok()
+        .filter(|s| (MWD_FRAME_MIN_S..=MWD_FRAME_MAX_S).contains(s))
+        .ok_or_else(|| {
+            format!(
+                "mwd_frame_s '{}' is not a whole number of seconds from {MWD_FRAME_MIN_S} to \
+                 {MWD_FRAME_MAX_S}",
+                clip(v)
+            )
+        })
+}
+
+/// The query pairs (without `?`) that restore the driller's view's telemetry: only what
+/// differs from the default (vibration MWD, [`MWD_FRAME_DEFAULT_S`]), so empty by default.
+pub fn telemetry_query(mwd: Mwd, frame_s: u32) -> String {
+    let mut parts = Vec::new();
+    if mwd != Mwd::default() {
+        parts.push(format!("mwd={}", mwd.id()));
+    }
+    if frame_s != MWD_FRAME_DEFAULT_S {
+        parts.push(format!("mwd_frame_s={frame_s}"));
+    }
+    parts.join("&")
+}
 
 /// The origins allowed to drive the app through the embedding bridge: every `embed=` value,
 /// each a comma-separated list of origins such as `https://school.example` or
@@ -231,6 +316,20 @@ pub fn parse_query(query: &str) -> Query {
             None
         }
     });
+    let mwd = last("mwd").and_then(|v| match parse_mwd(&v) {
+        Ok(m) => Some(m),
+        Err(e) => {
+            notices.push(format!("URL: {e}; using {}", Mwd::default().id()));
+            None
+        }
+    });
+    let mwd_frame_s = last("mwd_frame_s").and_then(|v| match parse_mwd_frame_s(&v) {
+        Ok(s) => Some(s),
+        Err(e) => {
+            notices.push(format!("URL: {e}; using {MWD_FRAME_DEFAULT_S} s"));
+            None
+        }
+    });
     for (k, v) in pairs.iter().filter(|(k, _)| !APP_KEYS.contains(&k.as_str())) {
         let Some(s) = spec(k) else {
             notices.push(format!(
@@ -283,7 +382,7 @@ pub fn parse_query(query: &str) -> Query {
         }
     }
     let notices = notices.iter().map(|n| one_line(n)).collect();
-    Query { params, preset: preset_id, lesson, quiz, view, notices }
+    Query { params, preset: preset_id, lesson, quiz, view, mwd, mwd_frame_s, notices }
 }
 
 /// A notice as one line of visible text: every control character (a `%0A` newline of the
@@ -405,6 +504,54 @@ mod tests {
                 u64::MAX
             )]
         );
+    }
+
+    /// Invariant: the telemetry keys read back what [`telemetry_query`] writes, and a bad
+    /// value is named with its key, its value and what is allowed, and not used.
+    #[test]
+    fn the_telemetry_keys_round_trip_and_bad_values_are_named() {
+        for mwd in Mwd::ALL {
+            for frame_s in [MWD_FRAME_MIN_S, MWD_FRAME_DEFAULT_S, 24, MWD_FRAME_MAX_S] {
+                let text = telemetry_query(mwd, frame_s);
+                let q = parse_query(&text);
+                assert!(q.notices.is_empty(), "{text}: {:?}", q.notices);
+                assert_eq!(q.mwd.unwrap_or_default(), mwd, "{text}");
+                assert_eq!(q.mwd_frame_s.unwrap_or(MWD_FRAME_DEFAULT_S), frame_s, "{text}");
+                assert_eq!(q.params, Params::default(), "{text}: not parameters");
+            }
+        }
+        assert_eq!(telemetry_query(Mwd::Vibration, MWD_FRAME_DEFAULT_S), "");
+        assert_eq!(telemetry_query(Mwd::NoVibration, 30), "mwd=none&mwd_frame_s=30");
+        let q = parse_query("?mwd=none&mwd_frame_s=45&rpm=80");
+        assert_eq!((q.mwd, q.mwd_frame_s, q.params.rpm), (Some(Mwd::NoVibration), Some(45), 80.0));
+        assert!(q.notices.is_empty(), "{:?}", q.notices);
+        for (query, want) in [
+            ("mwd=acoustic", "URL: mwd 'acoustic' is not one of vibration, none; using vibration"),
+            ("mwd=", "URL: mwd '' is not one of vibration, none; using vibration"),
+            (
+                "mwd_frame_s=4",
+                "URL: mwd_frame_s '4' is not a whole number of seconds from 5 to 60; using 20 s",
+            ),
+            (
+                "mwd_frame_s=61",
+                "URL: mwd_frame_s '61' is not a whole number of seconds from 5 to 60; using 20 s",
+            ),
+            (
+                "mwd_frame_s=20.5",
+                "URL: mwd_frame_s '20.5' is not a whole number of seconds from 5 to 60; using \
+                 20 s",
+            ),
+            (
+                "mwd_frame_s=-20",
+                "URL: mwd_frame_s '-20' is not a whole number of seconds from 5 to 60; using 20 s",
+            ),
+        ] {
+            let q = parse_query(query);
+            assert_eq!(q.notices, [want], "{query}");
+            assert_eq!((q.mwd, q.mwd_frame_s), (None, None), "{query}");
+        }
+        assert_eq!(parse_mwd(" none "), Ok(Mwd::NoVibration));
+        assert_eq!(parse_mwd_frame_s("5"), Ok(5));
     }
 
     #[test]

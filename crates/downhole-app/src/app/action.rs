@@ -7,7 +7,7 @@ use crate::app::DownholeApp;
 use crate::app::settings::ViewMode;
 use crate::map::MapAction;
 use crate::quiz::{CrewAction, QuizRun};
-use crate::state::url::to_query;
+use crate::state::url::{Mwd, telemetry_query, to_query};
 use crate::units::Units;
 use crate::views::Projection;
 
@@ -81,6 +81,10 @@ pub enum Action {
     SetView(ViewMode),
     /// In the driller's view: show or hide the downhole views.
     SetRevealed(bool),
+    /// What the rig's MWD sends up (vibration frames, or nothing).
+    SetMwd(Mwd),
+    /// The telemetry frame length (whole seconds, checked here against the allowed range).
+    SetMwdFrame(u32),
     /// Show or hide the frame timings in the top bar.
     ToggleTimings,
     /// Open or close the narrow top bar's menu.
@@ -98,8 +102,9 @@ pub enum Action {
 }
 
 impl Action {
-    /// True for the requests that change the run's parameters or restart it: refused while
-    /// a quiz runs, whose questions must run as drawn.
+    /// True for the requests that change the run's parameters or restart it, or what the
+    /// rig floor receives of it: refused while a quiz runs, whose questions must run as
+    /// drawn.
     pub fn changes_the_run(&self) -> bool {
         matches!(
             self,
@@ -111,6 +116,8 @@ impl Action {
                 | Self::AllParamsToDefaults
                 | Self::StartLesson(_)
                 | Self::Map(MapAction::LoadCell(_))
+                | Self::SetMwd(_)
+                | Self::SetMwdFrame(_)
         )
     }
 }
@@ -241,7 +248,24 @@ impl DownholeApp {
         if let Some(run) = &self.lesson {
             q.push_str(&format!("&lesson={}", run.lesson().id));
         }
+        let telemetry = telemetry_query(self.settings.mwd, self.settings.mwd_frame_s);
+        if !telemetry.is_empty() {
+            q.push('&');
+            q.push_str(&telemetry);
+        }
         q
+    }
+
+    /// Set the telemetry frame length (s) in the settings and in the lab; a length outside
+    /// the allowed range is refused with a notice naming it and the range.
+    pub fn set_mwd_frame_s(&mut self, frame_s: u32) {
+        match crate::state::url::parse_mwd_frame_s(&frame_s.to_string()) {
+            Ok(s) => {
+                self.settings.mwd_frame_s = s;
+                self.lab.set_telemetry_frame_s(f64::from(s));
+            }
+            Err(e) => self.session.notices.push(e),
+        }
     }
 
     /// Apply the user's requests, in order.
@@ -331,6 +355,8 @@ impl DownholeApp {
                 let hidden = self.quiz.as_ref().is_some_and(|q| !q.revealed());
                 settings.revealed = on && !hidden;
             }
+            Action::SetMwd(m) => settings.mwd = m,
+            Action::SetMwdFrame(s) => self.set_mwd_frame_s(s),
             Action::ToggleTimings => settings.show_timings = !settings.show_timings,
             Action::ToggleMenu => settings.menu_open = !settings.menu_open,
             Action::StartQuiz(seed) => self.start_quiz(seed),

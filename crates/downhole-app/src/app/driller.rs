@@ -1,10 +1,11 @@
 //! The driller's view: what the rig floor shows. The surface readings and trends
 //! ([`views::surface_readings`], [`views::surface_trends`]), the mud-pulse telemetry
-//! ([`views::mud_pulse_readout`]) and the driller's controls; the downhole views (the
+//! ([`views::mud_pulse_readout`]; on the harder level, a rig without vibration MWD, none)
+//! and the driller's controls with the rig's telemetry settings; the downhole views (the
 //! cross-section and the classifier's states) only behind "Reveal downhole", and during a
 //! quiz question not before its verdict. Wide and narrow layouts, as the lab view's.
 
-use egui::{RichText, Ui, vec2};
+use egui::{RichText, Slider, Ui, vec2};
 
 use crate::app::action::Action;
 use crate::app::controls::{driller_controls, lesson};
@@ -12,7 +13,47 @@ use crate::app::layout::narrow_column;
 use crate::app::quiz_panel::quiz_panel;
 use crate::app::screen::Screen;
 use crate::colors;
+use crate::state::url::{MWD_FRAME_MAX_S, MWD_FRAME_MIN_S, Mwd};
 use crate::views;
+
+/// The label of an MWD level's choice.
+pub const fn mwd_label(mwd: Mwd) -> &'static str {
+    match mwd {
+        Mwd::Vibration => "vibration MWD",
+        Mwd::NoVibration => "no vibration MWD",
+    }
+}
+
+/// The rig's telemetry: whether it has a vibration MWD tool (without one, the harder level,
+/// the crew reads the surface only) and the length of its frames. Set before a quiz (or by
+/// the URL's `mwd=` and `mwd_frame_s=`); a quiz's questions run with what was set.
+fn telemetry_settings(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
+    let d = s.settings;
+    let mut actions = Vec::new();
+    ui.label(RichText::new("Rig telemetry").strong());
+    ui.horizontal_wrapped(|ui| {
+        for (mwd, hover) in [
+            (Mwd::Vibration, "A vibration MWD tool pulses its frames up the mud column"),
+            (Mwd::NoVibration, "The harder level: read the surface torque and rpm only"),
+        ] {
+            if ui.radio(d.mwd == mwd, mwd_label(mwd)).on_hover_text(hover).clicked() {
+                actions.push(Action::SetMwd(mwd));
+            }
+        }
+    });
+    let mut frame_s = d.mwd_frame_s;
+    let slider = Slider::new(&mut frame_s, MWD_FRAME_MIN_S..=MWD_FRAME_MAX_S)
+        .text("frame length")
+        .suffix(" s");
+    let r = ui.add_enabled(d.mwd == Mwd::Vibration, slider).on_hover_text(
+        "How long each telemetry frame measures downhole; a rig's mud pulses bring one every \
+         20–30 s",
+    );
+    if r.changed() {
+        actions.push(Action::SetMwdFrame(frame_s));
+    }
+    actions
+}
 
 /// The quiz panel (or the lesson panel) and the driller's controls, as the right panel has
 /// them; no controls while a quiz runs (its questions run as drawn).
@@ -25,6 +66,8 @@ fn side(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         None => {
             actions.extend(lesson(ui, s));
             actions.extend(driller_controls(ui, s));
+            ui.separator();
+            actions.extend(telemetry_settings(ui, s));
         }
     }
     actions
@@ -79,10 +122,12 @@ pub fn wide_driller(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         ui.horizontal_top(|ui| {
             ui.vertical(|ui| {
                 ui.set_width(left_w);
-                let trend_h = (avail.y * 0.55).max(200.0);
+                // Without vibration MWD the trends are all the rig floor has: give them the room.
+                let share = if d.mwd == Mwd::Vibration { 0.5 } else { 0.8 };
+                let trend_h = (avail.y * share).max(200.0);
                 views::surface_trends(ui, s.lab, d.units, vec2(left_w, trend_h));
                 ui.add_space(6.0);
-                views::mud_pulse_readout(ui, s.lab, d.dark);
+                views::mud_pulse_readout(ui, s.lab, d.units, d.dark, d.mwd);
             });
             if d.revealed {
                 ui.vertical(|ui| {
@@ -107,7 +152,7 @@ pub fn narrow_driller(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         let w = ui.available_width();
         views::surface_readings(ui, s.lab, d.units);
         views::surface_trends(ui, s.lab, d.units, vec2(w, 300.0));
-        views::mud_pulse_readout(ui, s.lab, d.dark);
+        views::mud_pulse_readout(ui, s.lab, d.units, d.dark, d.mwd);
         actions.extend(reveal_button(ui, s));
         if d.revealed {
             downhole(ui, s, w, w.min(420.0));
@@ -115,6 +160,8 @@ pub fn narrow_driller(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         if s.quiz.is_none() {
             ui.separator();
             actions.extend(driller_controls(ui, s));
+            ui.separator();
+            actions.extend(telemetry_settings(ui, s));
         }
     })
 }

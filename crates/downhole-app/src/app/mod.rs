@@ -142,6 +142,11 @@ impl DownholeApp {
                 )),
             }
         }
+        // The driller's view's telemetry: the URL's, else the saved one.
+        if let Some(m) = q.mwd {
+            app.settings.mwd = m;
+        }
+        app.set_mwd_frame_s(q.mwd_frame_s.unwrap_or(app.settings.mwd_frame_s));
         if let Some(id) = q.lesson {
             app.start_lesson(id);
         }

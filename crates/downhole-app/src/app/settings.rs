@@ -5,6 +5,7 @@
 use std::collections::BTreeMap;
 
 use crate::state::saved::Prefs;
+use crate::state::url::{MWD_FRAME_DEFAULT_S, Mwd};
 use crate::units::Units;
 use crate::views::{CrossOptions, Projection};
 
@@ -76,6 +77,12 @@ pub struct DisplaySettings {
     pub show_timings: bool,
     /// On a narrow screen: the top bar's menu is open.
     pub menu_open: bool,
+    /// What the rig's MWD sends up to the driller's view (vibration frames, or nothing: the
+    /// harder level).
+    pub mwd: Mwd,
+    /// The telemetry frame length (s), mirrored into the lab's [`crate::lab::Lab`]
+    /// telemetry wherever it is set.
+    pub mwd_frame_s: u32,
 }
 
 impl Default for DisplaySettings {
@@ -95,6 +102,8 @@ impl Default for DisplaySettings {
             lab_units: None,
             show_timings: false,
             menu_open: false,
+            mwd: Mwd::default(),
+            mwd_frame_s: MWD_FRAME_DEFAULT_S,
         }
     }
 }
@@ -102,7 +111,13 @@ impl Default for DisplaySettings {
 impl DisplaySettings {
     /// The preferences kept with the saved settings.
     pub fn prefs(&self) -> Prefs {
-        Prefs { units: self.units, dark: self.dark, projector: self.projector }
+        Prefs {
+            units: self.units,
+            dark: self.dark,
+            projector: self.projector,
+            mwd: self.mwd,
+            mwd_frame_s: self.mwd_frame_s,
+        }
     }
 
     /// Switch to `view`: the driller's view starts with the downhole hidden and in oilfield
@@ -131,6 +146,8 @@ impl DisplaySettings {
         self.units = p.units;
         self.dark = p.dark;
         self.projector = p.projector;
+        self.mwd = p.mwd;
+        self.mwd_frame_s = p.mwd_frame_s;
     }
 }
 
