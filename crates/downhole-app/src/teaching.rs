@@ -228,9 +228,11 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
         LateralState::StickSlip => {
             let bit = if m.bit_stick_fraction > 0.0 {
                 format!(
-                    " It stands still with the bit while the bit is stuck ({} of the time); \
-                     when the bit breaks free the collar rolls up the wall on the side opposite \
-                     the rotation, then slips and falls back.",
+                    " While the bit is stuck ({} of the time) the collar creeps slowly up the \
+                     wall without slipping, a few degrees, as the winding string turns it a \
+                     little; when the bit breaks free its surface slips over the wall and the \
+                     unbalance swings it to and fro while it spins fast; when the bit sticks \
+                     again it falls back and the creep starts over.",
                     Context::pct(m.bit_stick_fraction)
                 )
             } else {
@@ -239,8 +241,7 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
             format!(
                 "Stick-slip at the wall: the collar stays on the low side and its contact point \
                  alternately grips the wall ({} of the contact time without slip) and slips \
-                 over it.{bit} The blue arc is the range it covers: {:.0}°. The unbalance swings \
-                 it further while the collar spins fast.",
+                 over it.{bit} The blue arc is the range it covers: {:.0}°.",
                 Context::pct(m.roll_fraction),
                 m.fan_span_deg
             )

@@ -113,3 +113,43 @@ fn while_rolling_without_slip_the_collar_creeps() {
     assert!(creeping > 5_000, "the stick phases creep: {creeping}");
     assert!(resting < 1_000, "resting {resting}");
 }
+
+/// The order of the stick-slip cycle that the screen tells: while the bit is stuck the
+/// collar creeps up the wall without slip (β moving toward the rolling side, β < 0; the fall
+/// back comes at the restick, when the collar slips), and
+/// while the bit spins faster than the set speed its surface slips over the wall. Horizontal
+/// preset, second half of 30 s.
+#[test]
+fn the_collar_creeps_while_the_bit_is_stuck_and_slips_while_it_spins() {
+    let p = preset("horizontal").unwrap().params();
+    let omega = p.rpm * core::f64::consts::TAU / 60.0;
+    let mut sim = Simulation::new(p).unwrap();
+    let mut tracker = PhaseTracker::for_model(&sim.model().derived);
+    let (mut stuck, mut stuck_creeping, mut stuck_dbeta) = (0u32, 0u32, 0.0);
+    let (mut fast, mut fast_slipping) = (0u32, 0u32);
+    let mut last_beta: Option<f64> = None;
+    for k in 0..30_000 {
+        sim.step_n(10).unwrap();
+        let s = sim.sample();
+        let phase = tracker.update(&s);
+        let beta = last_beta.replace(s.beta);
+        if k < 15_000 || !s.in_contact() {
+            continue;
+        }
+        if s.state.phi_dot < downhole_model::BIT_STICK_THRESHOLD {
+            stuck += 1;
+            if phase == MotionPhase::Creeping {
+                stuck_creeping += 1;
+                stuck_dbeta += beta.map_or(0.0, |b| s.beta - b);
+            }
+        } else if s.state.phi_dot > omega {
+            fast += 1;
+            let slipping = matches!(phase, MotionPhase::Sliding | MotionPhase::SlippingBack);
+            fast_slipping += u32::from(slipping);
+        }
+    }
+    assert!(stuck > 3_000 && fast > 3_000, "stuck {stuck}, fast {fast}");
+    assert!(f64::from(stuck_creeping) > 0.9 * f64::from(stuck), "{stuck_creeping} of {stuck}");
+    assert!(stuck_dbeta < -1e-3, "the creep goes up the β < 0 wall: Δβ {stuck_dbeta} rad");
+    assert!(f64::from(fast_slipping) > 0.9 * f64::from(fast), "{fast_slipping} of {fast}");
+}
