@@ -79,8 +79,8 @@ fn view_switch(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
                               traces"
             }
             ViewMode::Driller => {
-                "What the rig floor shows: surface torque and speed, and the \
-                                  downhole telemetry, late"
+                "What the rig floor shows: surface torque and speed and, where \
+                                  the rig has vibration MWD, the downhole telemetry, late"
             }
         };
         if ui.selectable_label(view == v, v.label()).on_hover_text(hover).clicked() && view != v {
