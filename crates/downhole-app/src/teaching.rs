@@ -6,8 +6,8 @@
 //! "The states on screen").
 
 use downhole_model::{
-    CriticalSpeed, Derived, DriveTuning, LateralState, Metrics, MotionPhase, Params,
-    SET_SPEED_STOPPED, TorsionalState,
+    CONTACT_NONE, CriticalSpeed, Derived, DriveTuning, LateralState, MIN_SPIN_REVS, Metrics,
+    MotionPhase, OFF_WALL_WHIRL_RATIO_THRESHOLD, Params, SET_SPEED_STOPPED, TorsionalState,
 };
 
 use crate::units::Units;
@@ -97,14 +97,22 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
             )
         }
         LateralState::ForwardWhirl => {
+            // Off the wall the ratio is counted about the orbit's mean centre, which need not
+            // be the hole's axis (a sagging collar orbits below it); touching the wall, about
+            // the axis.
+            let round = if m.contact_fraction < CONTACT_NONE {
+                "goes round its mean position in the hole"
+            } else {
+                "circles the hole"
+            };
             let path = format!(
-                "The centre of the collar circles the hole in the same direction as the \
-                 rotation, {:.1} times per turn of the collar, at {} of the clearance from its \
-                 mean position",
+                "The centre of the collar {round} in the same direction as the rotation, \
+                 {:.1} times per turn of the collar, at {} of the clearance from its mean \
+                 position",
                 m.whirl_ratio,
                 Context::pct(m.orbit_mean)
             );
-            let contact = if m.contact_fraction < 0.01 {
+            let contact = if m.contact_fraction < CONTACT_NONE {
                 ", without touching the wall.".to_owned()
             } else {
                 format!(
@@ -152,6 +160,33 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
             c.derived.collar_r / c.derived.clearance,
             Context::pct(m.roll_fraction)
         ),
+        LateralState::LateralVibration => {
+            let motion = if m.spin_revs.abs() < MIN_SPIN_REVS {
+                format!(
+                    "Its centre moves {} of the clearance from its mean position while the \
+                     collar hardly turns (under a tenth of a turn in the window): this is motion \
+                     left from before, and with nothing turning to drive it the lateral damping \
+                     takes it out.",
+                    Context::pct(m.orbit_mean)
+                )
+            } else {
+                format!(
+                    "Its centre moves {} of the clearance from its mean position but does not go \
+                     round it: {:+.2} turns per turn of the collar, where a whirl goes round at \
+                     least {:.1} times, so it is neither a forward nor a backward whirl. The \
+                     span's lateral natural frequency is {} here; crews answer lateral \
+                     vibration by reducing the rotary speed.",
+                    Context::pct(m.orbit_mean),
+                    m.whirl_ratio,
+                    OFF_WALL_WHIRL_RATIO_THRESHOLD,
+                    c.rpm(c.derived.lateral_frequency())
+                )
+            };
+            format!(
+                "Lateral vibration: the collar swings across the hole without touching the \
+                 wall. {motion}"
+            )
+        }
         LateralState::Tumbling => format!(
             "Tumbling here means contact that comes and goes: the collar is thrown off the low \
              side and falls back onto it, on the wall {} of the time; each landing is an \

@@ -7,14 +7,16 @@ use downhole_model::LateralState;
 pub type Rgb = [u8; 3];
 
 /// One fixed colour per lateral state, in [`LateralState::ALL`] order.
-pub const LATERAL_COLORS: [(LateralState, Rgb); 7] = [
+pub const LATERAL_COLORS: [(LateralState, Rgb); 8] = [
     (LateralState::AtRest, [0x00, 0x9E, 0x73]), // bluish green
     (LateralState::PureRotation, [0x56, 0xB4, 0xE9]), // sky blue
     (LateralState::ForwardWhirl, [0x00, 0x72, 0xB2]), // blue
     (LateralState::BackwardWhirl, [0xD5, 0x5E, 0x00]), // vermillion
-    (LateralState::Tumbling, [0xE6, 0x9F, 0x00]), // orange
-    (LateralState::StickSlip, [0xCC, 0x79, 0xA7]), // reddish purple
-    (LateralState::Sliding, [0xF0, 0xE4, 0x42]), // yellow
+    // The eighth and last Okabe–Ito colour: a large orbit that does not go round.
+    (LateralState::LateralVibration, [0x00, 0x00, 0x00]), // black
+    (LateralState::Tumbling, [0xE6, 0x9F, 0x00]),         // orange
+    (LateralState::StickSlip, [0xCC, 0x79, 0xA7]),        // reddish purple
+    (LateralState::Sliding, [0xF0, 0xE4, 0x42]),          // yellow
 ];
 
 /// The colour of a cell whose run failed (diverged, or parameters rejected).
@@ -55,5 +57,7 @@ mod tests {
     fn marks_are_white_on_dark_fills_and_black_on_light_ones() {
         assert_eq!(marker_color(lateral_color(Some(LateralState::ForwardWhirl))), [0xFF; 3]);
         assert_eq!(marker_color(lateral_color(Some(LateralState::Sliding))), [0; 3]);
+        let black = lateral_color(Some(LateralState::LateralVibration));
+        assert_eq!(marker_color(black), [0xFF; 3], "white marks on the black fill");
     }
 }

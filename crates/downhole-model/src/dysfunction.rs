@@ -4,8 +4,9 @@
 //! rule"): a **backward whirl** or a **forward whirl** of the collar (lateral state) comes
 //! first, because it damages the BHA fastest; then **stick-slip** (the bit stops: torsional
 //! state bit stick-slip) and **torsional oscillation** (the bit speed swings by more than
-//! ±20 % without stopping); then **tumbling** (contact comes and goes or sweeps the hole);
-//! anything else is **no dysfunction**: pure rotation, the collar sliding or creeping and
+//! ±20 % without stopping); then **lateral vibration** (off the wall, the collar swings
+//! over a large orbit without going round) and **tumbling** (contact comes and goes or
+//! sweeps the hole), the lateral shocks a crew meets with a lower rotary speed; anything else is **no dysfunction**: pure rotation, the collar sliding or creeping and
 //! slipping back on the low side with a smooth bit, or a string at rest.
 
 use crate::metrics::{LateralState, Metrics, TorsionalState};
@@ -26,17 +27,20 @@ pub enum Dysfunction {
     BackwardWhirl,
     /// Wall contact comes and goes, or sweeps round the hole (lateral).
     Tumbling,
+    /// Off the wall, the collar swings across the hole without going round (lateral).
+    LateralVibration,
 }
 
 impl Dysfunction {
     /// Every dysfunction, none first.
-    pub const ALL: [Dysfunction; 6] = [
+    pub const ALL: [Dysfunction; 7] = [
         Self::None,
         Self::StickSlip,
         Self::TorsionalOscillation,
         Self::ForwardWhirl,
         Self::BackwardWhirl,
         Self::Tumbling,
+        Self::LateralVibration,
     ];
 
     /// The name a crew would use.
@@ -48,6 +52,7 @@ impl Dysfunction {
             Self::ForwardWhirl => "forward whirl",
             Self::BackwardWhirl => "backward whirl",
             Self::Tumbling => "tumbling",
+            Self::LateralVibration => "lateral vibration",
         }
     }
 
@@ -60,6 +65,7 @@ impl Dysfunction {
             Self::ForwardWhirl => "forward_whirl",
             Self::BackwardWhirl => "backward_whirl",
             Self::Tumbling => "tumbling",
+            Self::LateralVibration => "lateral_vibration",
         }
     }
 
@@ -75,6 +81,7 @@ impl Dysfunction {
             (LateralState::ForwardWhirl, _) => Self::ForwardWhirl,
             (_, TorsionalState::BitStickSlip) => Self::StickSlip,
             (_, TorsionalState::TorsionalOscillation) => Self::TorsionalOscillation,
+            (LateralState::LateralVibration, _) => Self::LateralVibration,
             (LateralState::Tumbling, _) => Self::Tumbling,
             _ => Self::None,
         }
@@ -110,6 +117,13 @@ mod tests {
             Dysfunction::TorsionalOscillation
         );
         assert_eq!(Dysfunction::of(L::Tumbling, T::Smooth), Dysfunction::Tumbling);
+        // A large orbit off the wall that does not go round is not a whirl: it ranks with
+        // tumbling, after what the bit does.
+        assert_eq!(Dysfunction::of(L::LateralVibration, T::Smooth), Dysfunction::LateralVibration);
+        assert_eq!(
+            Dysfunction::of(L::LateralVibration, T::TorsionalOscillation),
+            Dysfunction::TorsionalOscillation
+        );
         assert_eq!(Dysfunction::of(L::PureRotation, T::BitStickSlip), Dysfunction::StickSlip);
         for l in [L::AtRest, L::PureRotation, L::StickSlip, L::Sliding] {
             assert_eq!(Dysfunction::of(l, T::Smooth), Dysfunction::None, "{l}");

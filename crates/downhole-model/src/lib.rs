@@ -101,8 +101,9 @@ pub use integrate::{
 pub use integrate::{BDF_MAX_STEP_S, Bdf};
 pub use metrics::{
     AT_REST_SPEED, BIT_STICK_THRESHOLD, CONTACT_FULL, CONTACT_NONE, FAN_TUMBLING_DEG, LateralState,
-    MIN_SPIN_REVS, Metrics, MetricsWindow, ORBIT_THRESHOLD, ROLL_SLIDING, ROLL_SLIP_THRESHOLD,
-    SET_SPEED_STOPPED, SSI_SMOOTH, TorsionalState, WHIRL_RATIO_THRESHOLD,
+    MIN_SPIN_REVS, Metrics, MetricsWindow, OFF_WALL_WHIRL_RATIO_THRESHOLD, ORBIT_THRESHOLD,
+    ROLL_SLIDING, ROLL_SLIP_THRESHOLD, SET_SPEED_STOPPED, SSI_SMOOTH, TorsionalState,
+    WHIRL_RATIO_THRESHOLD,
 };
 pub use params::{
     NameBuf, Num, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, RangeText, spec,

@@ -5,14 +5,15 @@
 //! length, and [`MetricsWindow::metrics`] summarises the samples currently held.
 
 use crate::dynamics::Sample;
-use crate::math::{floor, sqrt, wrap_deg};
+use crate::math::{atan2, floor, sqrt, wrap_deg};
 use alloc::vec::Vec;
 use core::f64::consts::PI;
 use core::fmt;
 
 /// |slip velocity| below which a contact sample counts as rolling without slip (m/s).
 pub const ROLL_SLIP_THRESHOLD: f64 = 5e-3;
-/// Spin revolutions in a window below which [`Metrics::whirl_ratio`] is 0.
+/// Spin revolutions in a window below which [`Metrics::whirl_ratio`] and
+/// [`Metrics::whirl_ratio_axis`] are 0.
 pub const MIN_SPIN_REVS: f64 = 0.1;
 /// Bit speed below which a sample counts as bit stick (rad/s).
 pub const BIT_STICK_THRESHOLD: f64 = 0.1;
@@ -67,7 +68,12 @@ pub struct Metrics {
     pub fan_low_deg: f64,
     /// 98th percentile of β over contact samples (°; 0 without contact): the fan's high edge.
     pub fan_high_deg: f64,
-    /// Net change of unwrapped ψ / 2π, positive with the spin.
+    /// Net whirl revolutions of the centre, positive with the spin, counted the way the
+    /// classifier counts them: off the wall (contact under [`CONTACT_NONE`]) the turns of the
+    /// centre about its own mean position over the window, which is where an orbit that never
+    /// touches the wall goes round (a sagging collar's orbit does not enclose the hole axis);
+    /// otherwise the net change of the unwrapped angle ψ about the hole axis / 2π, the
+    /// rolling kinematics of motion on the wall.
     pub whirl_revs: f64,
     /// Share of samples with φ̇ < 0.1 rad/s.
     pub bit_stick_fraction: f64,
@@ -90,8 +96,14 @@ pub struct Metrics {
     /// Whirl revolutions per spin revolution, `whirl_revs / |spin_revs|`: + with the spin
     /// (1 for a synchronous forward whirl, about −R/δ for rolling backward whirl); 0 when the
     /// collar turns less than [`MIN_SPIN_REVS`] in the window (a ratio of two small numbers
-    /// would be noise).
+    /// would be noise). The ratio the classifier reads: about the orbit's mean centre off the
+    /// wall, about the hole axis otherwise (see [`Metrics::whirl_revs`]).
     pub whirl_ratio: f64,
+    /// Turns of the centre about the hole axis (ψ) per spin revolution, whatever the contact,
+    /// with the same sign and guard as [`Metrics::whirl_ratio`] (equal to it unless the collar
+    /// is off the wall). Off the wall this is about 0 for an orbit round a sagged rest position,
+    /// which does not go round the axis.
+    pub whirl_ratio_axis: f64,
     /// The top drive's speed set point Ω when the window was summarised (rad/s).
     pub set_speed: f64,
 }
@@ -187,6 +199,26 @@ impl MetricsWindow {
         (0..self.len).map(move |i| &self.buf[(self.head + i) % self.capacity])
     }
 
+    /// Net turns (counter-clockwise positive) of the centre about the point (`mx`, `my`) from
+    /// the oldest sample held to the newest: the angle between consecutive samples' offsets
+    /// from that point, each taken in (−π, π] and summed (samples 1 ms apart move far less
+    /// than half a turn). A sample exactly at the point has no angle and is skipped.
+    fn turns_about(&self, mx: f64, my: f64) -> f64 {
+        let mut last: Option<(f64, f64)> = None;
+        let mut angle = 0.0;
+        for w in self.iter() {
+            let (dx, dy) = (f64::from(w.x) - mx, f64::from(w.y) - my);
+            if dx == 0.0 && dy == 0.0 {
+                continue;
+            }
+            if let Some((px, py)) = last {
+                angle += atan2(px * dy - py * dx, px * dx + py * dy);
+            }
+            last = Some((dx, dy));
+        }
+        angle / (2.0 * PI)
+    }
+
     /// Summarise the samples held. Allocates one scratch buffer for the percentiles.
     pub fn metrics(&self) -> Metrics {
         if self.len == 0 {
@@ -228,9 +260,18 @@ impl MetricsWindow {
         let (first, last) =
             (&self.buf[self.head], &self.buf[(self.head + self.len - 1) % self.capacity]);
         let spin_sign = if mean_w < 0.0 { -1.0 } else { 1.0 };
-        let whirl_revs = spin_sign * (last.psi_unwrapped - first.psi_unwrapped) / (2.0 * PI);
+        let axis_revs = spin_sign * (last.psi_unwrapped - first.psi_unwrapped) / (2.0 * PI);
         let spin_revs = (last.phi - first.phi) / (2.0 * PI);
         let (mx, my) = (sum_x / n, sum_y / n);
+        let contact_fraction = contact as f64 / n;
+        let whirl_revs = if contact_fraction < CONTACT_NONE {
+            spin_sign * self.turns_about(mx, my)
+        } else {
+            axis_revs
+        };
+        let per_spin_rev = |revs: f64| {
+            if spin_revs.abs() >= MIN_SPIN_REVS { revs / spin_revs.abs() } else { 0.0 }
+        };
         let distance = |w: &WindowSample| {
             let (dx, dy) = (f64::from(w.x) - mx, f64::from(w.y) - my);
             sqrt(dx * dx + dy * dy)
@@ -246,7 +287,7 @@ impl MetricsWindow {
         };
         Metrics {
             samples: self.len,
-            contact_fraction: contact as f64 / n,
+            contact_fraction,
             roll_fraction: if contact > 0 { rolling as f64 / contact as f64 } else { 0.0 },
             turning_roll_fraction: if contact > 0 {
                 turning_rolling as f64 / contact as f64
@@ -266,11 +307,8 @@ impl MetricsWindow {
             mean_abs_wall_torque: sum_wall / n,
             orbit_mean: orbit / self.clearance,
             spin_revs,
-            whirl_ratio: if spin_revs.abs() >= MIN_SPIN_REVS {
-                whirl_revs / spin_revs.abs()
-            } else {
-                0.0
-            },
+            whirl_ratio: per_spin_rev(whirl_revs),
+            whirl_ratio_axis: per_spin_rev(axis_revs),
             set_speed: self.set_speed,
         }
     }
@@ -314,12 +352,17 @@ fn percentile_sorted(sorted: &[f32], q: f64) -> f32 {
 pub const AT_REST_SPEED: f64 = BIT_STICK_THRESHOLD;
 /// [`Metrics::orbit_mean`] from which the centre orbits rather than turning in place.
 pub const ORBIT_THRESHOLD: f64 = 0.3;
-/// |[`Metrics::whirl_ratio`]| from which the centre whirls. A synchronous forward whirl
-/// (unbalance) is 1, the fluid-driven whirl above the swirl threshold is sub-synchronous
-/// (0.37–0.44: the centre goes round at the span's natural frequency), rolling backward whirl
-/// is about −R/δ (−3.25 with the default geometry); stick-slip, sliding and tumbling stay
-/// under 0.01.
+/// |[`Metrics::whirl_ratio`]| from which the centre whirls, with the collar on the wall or
+/// touching it (contact from [`CONTACT_NONE`] on). A synchronous forward whirl (unbalance) is
+/// 1, the fluid-driven whirl above the swirl threshold is sub-synchronous (0.37–0.44: the
+/// centre goes round at the span's natural frequency), rolling backward whirl is about −R/δ
+/// (−3.25 with the default geometry); stick-slip, sliding and tumbling stay under 0.01.
 pub const WHIRL_RATIO_THRESHOLD: f64 = 0.2;
+/// |[`Metrics::whirl_ratio`]| (about the orbit's mean centre) from which an orbit off the wall
+/// is a whirl; a large orbit off the wall that goes round less than this is
+/// [`LateralState::LateralVibration`]. The unbalance whirl off the wall goes round at about
+/// 1; docs/MODEL-NOTES.md gives the orbits that do not go round.
+pub const OFF_WALL_WHIRL_RATIO_THRESHOLD: f64 = 0.3;
 /// [`Metrics::contact_fraction`] below which the collar is off the wall.
 pub const CONTACT_NONE: f64 = 0.01;
 /// [`Metrics::contact_fraction`] from which the collar stays on the wall.
@@ -340,11 +383,17 @@ pub enum LateralState {
     /// Off the wall (contact < 0.01) and the centre stays near its mean position
     /// (orbit < 0.3 of the clearance): the collar turns in place.
     PureRotation,
-    /// The centre orbits with the spin: whirl ratio ≥ 0.2, or an orbit of at least 0.3 of
-    /// the clearance off the wall.
+    /// The centre goes round with the spin: off the wall, an orbit of at least 0.3 of the
+    /// clearance turning at least 0.3 times per spin turn about its mean centre; touching the
+    /// wall, a whirl ratio about the hole axis of at least 0.2.
     ForwardWhirl,
-    /// The centre orbits against the spin: whirl ratio ≤ −0.2 (rolling round the wall).
+    /// The centre goes round against the spin: the same rules with the ratio at most −0.3 off
+    /// the wall or −0.2 touching it (rolling round the wall).
     BackwardWhirl,
+    /// Off the wall, the centre swings over at least 0.3 of the clearance about its mean
+    /// position without going round (|whirl ratio about that centre| under 0.3): an orbit with
+    /// no sense of circling, which names neither whirl.
+    LateralVibration,
     /// Contact comes and goes (0.01 ≤ contact < 0.9), or sweeps more than 90°.
     Tumbling,
     /// On the wall, the contact point sticks (rolls, or stands still with a stuck bit) for
@@ -356,11 +405,12 @@ pub enum LateralState {
 
 impl LateralState {
     /// Every lateral state, in classification order.
-    pub const ALL: [LateralState; 7] = [
+    pub const ALL: [LateralState; 8] = [
         Self::AtRest,
         Self::PureRotation,
         Self::ForwardWhirl,
         Self::BackwardWhirl,
+        Self::LateralVibration,
         Self::Tumbling,
         Self::StickSlip,
         Self::Sliding,
@@ -373,6 +423,7 @@ impl LateralState {
             Self::PureRotation => "pure rotation",
             Self::ForwardWhirl => "forward whirl",
             Self::BackwardWhirl => "backward whirl",
+            Self::LateralVibration => "lateral vibration",
             Self::Tumbling => "tumbling",
             Self::StickSlip => "stick-slip",
             Self::Sliding => "sliding",
@@ -390,12 +441,15 @@ impl LateralState {
         if m.mean_phi_dot.abs() < AT_REST_SPEED && m.orbit_mean < ORBIT_THRESHOLD {
             Self::AtRest
         } else if m.contact_fraction < CONTACT_NONE {
+            // Off the wall `whirl_ratio` is about the orbit's own mean centre.
             if m.orbit_mean < ORBIT_THRESHOLD {
                 Self::PureRotation
-            } else if m.whirl_ratio < 0.0 {
+            } else if m.whirl_ratio >= OFF_WALL_WHIRL_RATIO_THRESHOLD {
+                Self::ForwardWhirl
+            } else if m.whirl_ratio <= -OFF_WALL_WHIRL_RATIO_THRESHOLD {
                 Self::BackwardWhirl
             } else {
-                Self::ForwardWhirl
+                Self::LateralVibration
             }
         } else if m.whirl_ratio >= WHIRL_RATIO_THRESHOLD {
             Self::ForwardWhirl
@@ -617,7 +671,7 @@ mod tests {
             ..Metrics::default()
         };
         let off = Metrics { contact_fraction: 0.0, roll_fraction: 0.0, fan_span_deg: 0.0, ..wall };
-        let rows: [(&str, Metrics, LateralState); 22] = [
+        let rows: [(&str, Metrics, LateralState); 26] = [
             ("on the wall", wall, StickSlip),
             ("bit speed just under 0.1", Metrics { mean_phi_dot: 0.1 - E, ..wall }, AtRest),
             ("bit speed at 0.1", Metrics { mean_phi_dot: 0.1, ..wall }, StickSlip),
@@ -625,7 +679,7 @@ mod tests {
             (
                 "still but orbiting",
                 Metrics { mean_phi_dot: 0.0, orbit_mean: 0.3, ..off },
-                ForwardWhirl,
+                LateralVibration,
             ),
             (
                 "still, orbit under 0.3",
@@ -634,11 +688,35 @@ mod tests {
             ),
             ("off the wall", off, PureRotation),
             ("off, orbit just under 0.3", Metrics { orbit_mean: 0.3 - E, ..off }, PureRotation),
-            ("off, orbit 0.3", Metrics { orbit_mean: 0.3, ..off }, ForwardWhirl),
             (
-                "off, orbit 0.3 backward",
-                Metrics { orbit_mean: 0.3, whirl_ratio: -E, ..off },
+                "off, orbit 0.3, not going round",
+                Metrics { orbit_mean: 0.3, ..off },
+                LateralVibration,
+            ),
+            (
+                "off, orbit 0.3, ratio 0.3",
+                Metrics { orbit_mean: 0.3, whirl_ratio: 0.3, ..off },
+                ForwardWhirl,
+            ),
+            (
+                "off, orbit 0.3, ratio under 0.3",
+                Metrics { orbit_mean: 0.3, whirl_ratio: 0.3 - E, ..off },
+                LateralVibration,
+            ),
+            (
+                "off, orbit 0.3, ratio -0.3",
+                Metrics { orbit_mean: 0.3, whirl_ratio: -0.3, ..off },
                 BackwardWhirl,
+            ),
+            (
+                "off, orbit 0.3, ratio over -0.3",
+                Metrics { orbit_mean: 0.3, whirl_ratio: -0.3 + E, ..off },
+                LateralVibration,
+            ),
+            (
+                "off, orbit under 0.3, ratio 1",
+                Metrics { orbit_mean: 0.3 - E, whirl_ratio: 1.0, ..off },
+                PureRotation,
             ),
             (
                 "contact just under 0.01",
@@ -696,6 +774,77 @@ mod tests {
         assert_eq!(frac(0.0, 1.0, false).0, 0.0, "no contact, no rolling");
     }
 
+    /// A sample off the wall with the centre at `theta` on a circle of radius `r` about
+    /// (`cx`, `cy`), the spin angle `phi` turning at `phi_dot`; ψ is the centre's angle about
+    /// the hole axis, as the model gives it.
+    fn orbiting(cx: f64, cy: f64, r: f64, theta: f64, phi: f64, phi_dot: f64) -> Sample {
+        let (x, y) = (cx + r * theta.cos(), cy + r * theta.sin());
+        let psi = y.atan2(x);
+        Sample {
+            psi,
+            beta: psi + PI / 2.0,
+            state: State { x, y, phi, phi_dot, ..State::default() },
+            ..Sample::default()
+        }
+    }
+
+    /// Invariant: off the wall a whirl is named only when the centre goes round its own mean
+    /// position at least 0.3 times per spin turn. A large orbit (0.5 of the clearance) that
+    /// goes round 5 times forward and 5.1 times back in 10 spin turns, net −0.01 times per
+    /// turn, reads −0.01 and is a lateral vibration, not a backward whirl (the sign of a ratio
+    /// that small names nothing).
+    #[test]
+    fn an_off_wall_orbit_turning_minus_a_hundredth_per_turn_is_no_backward_whirl() {
+        let (clearance, r, n) = (0.02, 0.01, 20_000);
+        let mut w = MetricsWindow::new(n + 1);
+        w.set_scales(clearance, 6.0);
+        for k in 0..=n {
+            let u = k as f64 / n as f64; // 0..1 over the window
+            let phi = 2.0 * PI * 10.0 * u; // 10 spin turns
+            // 5 turns forward over the first half, then 5.1 turns back.
+            let turns = if u <= 0.5 { 10.0 * u } else { 5.0 - 10.2 * (u - 0.5) };
+            w.push(&orbiting(0.0, 0.0, r, 2.0 * PI * turns, phi, 6.0));
+        }
+        let m = w.metrics();
+        assert_eq!(m.contact_fraction, 0.0);
+        assert!((m.orbit_mean - 0.5).abs() < 0.01, "{m:?}");
+        assert!((m.whirl_ratio + 0.01).abs() < 1e-3, "{m:?}");
+        assert!((m.whirl_revs + 0.1).abs() < 1e-2, "{m:?}");
+        assert_eq!(m.lateral_state(), LateralState::LateralVibration, "{m:?}");
+    }
+
+    /// Invariant: off the wall the whirl ratio is counted about the orbit's mean centre, on the
+    /// wall about the hole axis, and `whirl_ratio_axis` is always about the axis. A collar
+    /// sagged 15 mm below the axis whose centre circles that point once per spin turn (radius
+    /// 8 mm, clearance 20 mm) never goes round the axis: the ratio is +1 (forward whirl) about
+    /// its centre and 0 about the axis. The same orbit touching the wall is counted about the
+    /// axis.
+    #[test]
+    fn off_the_wall_the_ratio_is_about_the_orbit_centre_and_on_it_about_the_axis() {
+        let n = 10_000;
+        let window = |contact: bool| {
+            let mut w = MetricsWindow::new(n + 1);
+            w.set_scales(0.02, 6.0);
+            for k in 0..=n {
+                let a = 2.0 * PI * 8.0 * k as f64 / n as f64; // 8 spin and 8 orbit turns
+                let mut s = orbiting(0.0, -0.015, 0.008, a, a, 6.0);
+                if contact {
+                    s.normal_force = 10.0;
+                }
+                w.push(&s);
+            }
+            w.metrics()
+        };
+        let off = window(false);
+        assert!((off.whirl_ratio - 1.0).abs() < 1e-6, "{off:?}");
+        assert!((off.whirl_revs - 8.0).abs() < 1e-5, "{off:?}");
+        assert!(off.whirl_ratio_axis.abs() < 1e-6, "{off:?}");
+        assert_eq!(off.lateral_state(), LateralState::ForwardWhirl);
+        let on = window(true);
+        assert_eq!(on.whirl_ratio, on.whirl_ratio_axis);
+        assert!(on.whirl_ratio.abs() < 1e-6, "{on:?}");
+    }
+
     #[test]
     fn labels_are_spelled_as_in_model_md() {
         let lat: Vec<_> = LateralState::ALL.iter().map(|s| s.as_str()).collect();
@@ -706,6 +855,7 @@ mod tests {
                 "pure rotation",
                 "forward whirl",
                 "backward whirl",
+                "lateral vibration",
                 "tumbling",
                 "stick-slip",
                 "sliding"

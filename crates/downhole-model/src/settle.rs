@@ -158,8 +158,9 @@ pub fn windows_agree(a: &WindowStats, b: &WindowStats, speed_scale: f64, steps: 
 /// metric's nearest threshold divided by `steps` (at least 1): carried on at the same rate
 /// for `steps` more windows, the change would still not cross a threshold. A slow drift (an
 /// orbit growing by 0.005 clearances a second, 30 s before the end) is no settled state even
-/// when each step is within tolerance. The whirl ratio counts only where it is defined, and
-/// for an orbit off the wall its sign is a threshold too (it names the orbit's direction).
+/// when each step is within tolerance. The whirl ratio counts only where it is defined and
+/// the classifier reads it ([`whirl_read`]), against the classifier's thresholds for `n`
+/// (±0.3 off the wall, where it is about the orbit's mean centre; ±0.2 otherwise).
 pub fn no_drift_across(m: &Metrics, n: &Metrics, steps: f64) -> bool {
     use crate::metrics::{AT_REST_SPEED, SSI_SMOOTH};
     let steps = drift_steps(steps);
@@ -179,7 +180,9 @@ pub fn no_lateral_drift_across(m: &Metrics, n: &Metrics, steps: f64) -> bool {
         && within(m.roll_fraction, n.roll_fraction, &[ROLL_SLIDING])
         && within(m.fan_span_deg, n.fan_span_deg, &[FAN_TUMBLING_DEG])
         && within(m.orbit_mean, n.orbit_mean, &[ORBIT_THRESHOLD])
-        && (!whirl_defined(m, n) || within(m.whirl_ratio, n.whirl_ratio, whirl_thresholds(n)))
+        && (!whirl_defined(m, n)
+            || !whirl_read(n)
+            || within(m.whirl_ratio, n.whirl_ratio, whirl_thresholds(n)))
 }
 
 /// The number of windows left, as the drift rule reads it: at least 1 (also for NaN).
@@ -201,12 +204,22 @@ fn whirl_defined(m: &Metrics, n: &Metrics) -> bool {
     m.spin_revs.abs() >= MIN_SPIN_REVS && n.spin_revs.abs() >= MIN_SPIN_REVS
 }
 
-/// The whirl-ratio thresholds the classifier applies to `n`: ±0.2, and the sign (0) too for
-/// an orbit off the wall, whose direction alone names the whirl.
+/// True when the classifier reads the whirl ratio of `m`: not off the wall with an orbit
+/// under [`crate::ORBIT_THRESHOLD`] (pure rotation, or at rest), where only the orbit and the
+/// contact name the state. There the ratio about the small orbit's mean centre may wander
+/// from one window to the next without meaning anything; the orbit's and the contact's own
+/// checks see a crossing into a state that reads it.
+fn whirl_read(m: &Metrics) -> bool {
+    use crate::metrics::{CONTACT_NONE, ORBIT_THRESHOLD};
+    !(m.contact_fraction < CONTACT_NONE && m.orbit_mean < ORBIT_THRESHOLD)
+}
+
+/// The whirl-ratio thresholds the classifier applies to `n`: ±0.3 off the wall (the ratio
+/// about the orbit's mean centre), ±0.2 otherwise (about the hole axis).
 fn whirl_thresholds(n: &Metrics) -> &'static [f64] {
-    use crate::metrics::{CONTACT_NONE, ORBIT_THRESHOLD, WHIRL_RATIO_THRESHOLD};
-    if n.contact_fraction < CONTACT_NONE && n.orbit_mean >= ORBIT_THRESHOLD {
-        &[-WHIRL_RATIO_THRESHOLD, 0.0, WHIRL_RATIO_THRESHOLD]
+    use crate::metrics::{CONTACT_NONE, OFF_WALL_WHIRL_RATIO_THRESHOLD, WHIRL_RATIO_THRESHOLD};
+    if n.contact_fraction < CONTACT_NONE {
+        &[-OFF_WALL_WHIRL_RATIO_THRESHOLD, OFF_WALL_WHIRL_RATIO_THRESHOLD]
     } else {
         &[-WHIRL_RATIO_THRESHOLD, WHIRL_RATIO_THRESHOLD]
     }
@@ -221,7 +234,8 @@ fn lateral_agree(m: &Metrics, n: &Metrics) -> bool {
         && close(m.fan_span_deg, n.fan_span_deg, FAN_TOL_DEG)
         && close(m.fan_center_deg, n.fan_center_deg, FAN_TOL_DEG)
         && close(m.orbit_mean, n.orbit_mean, ORBIT_TOL)
-        && close(m.whirl_ratio, n.whirl_ratio, WHIRL_RATIO_TOL)
+        && ((!whirl_read(m) && !whirl_read(n))
+            || close(m.whirl_ratio, n.whirl_ratio, WHIRL_RATIO_TOL))
         && m.lateral_state() == n.lateral_state()
 }
 

@@ -18,15 +18,20 @@
 //!   frame, in g, from the equations of motion (gravity's static pull is not in it: a collar
 //!   lying still on the wall reads 0). Levels: **low** under
 //!   [`LATERAL_MEDIUM_G`], **high** from [`LATERAL_HIGH_G`].
-//! - **whirl ratio**: whirl turns of the centre per spin turn over the frame, as in
-//!   [`crate::Metrics::whirl_ratio`] (about +1: forward whirl, about −R/δ: backward whirl),
-//!   sent only when the lateral level is medium or high: below that the centre barely moves
-//!   (a vertical well's collar wobbling a millimetre round the axis reads +1.6 to +2) and
-//!   the ratio of its wobble would only mislead.
+//! - **whirl ratio**: whirl turns of the centre per spin turn over the frame, counted as
+//!   [`crate::Metrics::whirl_ratio`] counts them (about +1: forward whirl, about −R/δ:
+//!   backward whirl): about the hole axis when the collar touched the wall in the frame
+//!   (contact share from [`CONTACT_NONE`] on), and off the wall about the centre's mean
+//!   position, which the tool knows only as the mean *so far* in the frame (it cannot wait for
+//!   the frame's end to unwrap): for a steady orbit that differs from the count about the
+//!   frame's final mean by under half a turn in the frame. Sent only when the lateral level is
+//!   medium or high: below that the centre barely moves (a vertical well's collar wobbling a
+//!   millimetre round the axis reads +1.6 to +2) and the ratio of its wobble would only
+//!   mislead.
 
 use crate::dynamics::{Model, Sample};
-use crate::math::{floor, sqrt};
-use crate::metrics::{AT_REST_SPEED, BIT_STICK_THRESHOLD, MIN_SPIN_REVS, SSI_SMOOTH};
+use crate::math::{atan2, floor, sqrt};
+use crate::metrics::{AT_REST_SPEED, BIT_STICK_THRESHOLD, CONTACT_NONE, MIN_SPIN_REVS, SSI_SMOOTH};
 use core::f64::consts::PI;
 use core::fmt;
 
@@ -116,6 +121,15 @@ struct Accumulator {
     psi_start: f64,
     phi_start: f64,
     phi_last: f64,
+    /// Samples in contact with the wall.
+    contact: u64,
+    /// Sums of the centre's position, for its mean so far.
+    sum_x: f64,
+    sum_y: f64,
+    /// The last offset of the centre from the mean so far that was not zero.
+    last_offset: Option<(f64, f64)>,
+    /// Net turns of the centre about the mean so far (counter-clockwise positive).
+    turns_about_mean: f64,
 }
 
 impl Accumulator {
@@ -131,6 +145,11 @@ impl Accumulator {
             psi_start: psi_unwrapped,
             phi_start: s.state.phi,
             phi_last: s.state.phi,
+            contact: 0,
+            sum_x: 0.0,
+            sum_y: 0.0,
+            last_offset: None,
+            turns_about_mean: 0.0,
         }
     }
 }
@@ -224,6 +243,17 @@ impl MudPulse {
             a.stopped |= w < BIT_STICK_THRESHOLD;
             a.sum_a2 += rate.vx * rate.vx + rate.vy * rate.vy;
             a.phi_last = s.state.phi;
+            a.contact += u64::from(s.in_contact());
+            a.sum_x += s.state.x;
+            a.sum_y += s.state.y;
+            let n = a.n as f64;
+            let (dx, dy) = (s.state.x - a.sum_x / n, s.state.y - a.sum_y / n);
+            if dx != 0.0 || dy != 0.0 {
+                if let Some((px, py)) = a.last_offset {
+                    a.turns_about_mean += atan2(px * dy - py * dx, px * dx + py * dy) / (2.0 * PI);
+                }
+                a.last_offset = Some((dx, dy));
+            }
         }
     }
 
@@ -254,7 +284,13 @@ impl MudPulse {
         };
         let spin_revs = (a.phi_last - a.phi_start) / (2.0 * PI);
         let spin_sign = if mean_w < 0.0 { -1.0 } else { 1.0 };
-        let whirl_revs = spin_sign * (self.psi_unwrapped - a.psi_start) / (2.0 * PI);
+        let off_wall = (a.contact as f64) < CONTACT_NONE * n;
+        let whirl_revs = spin_sign
+            * if off_wall {
+                a.turns_about_mean
+            } else {
+                (self.psi_unwrapped - a.psi_start) / (2.0 * PI)
+            };
         let to = (a.index + 1) as f64 * self.frame_s;
         self.in_transit = Some(TelemetryFrame {
             measured_from_s: a.index as f64 * self.frame_s,

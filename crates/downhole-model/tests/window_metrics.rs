@@ -133,14 +133,15 @@ fn capacity_length_clear_and_scales() {
     assert_eq!((w.len(), w.is_empty(), w.capacity()), (0, true, 3));
     assert_eq!(w.metrics().samples, 0);
     // After clear, the first ψ starts the unwrapping afresh: no whirl from the old samples.
-    w.push(&at(170.0, 0.0, 0.0, 0.0, 1.0, false, 0.0, 0.0));
-    w.push(&at(-170.0, 0.0, 0.0, 0.0, 1.0, false, 0.0, 0.0));
+    // (On the wall, so that the whirl is counted about the hole axis, from ψ.)
+    w.push(&at(170.0, 0.0, 0.0, 0.0, 1.0, true, 0.0, 0.0));
+    w.push(&at(-170.0, 0.0, 0.0, 0.0, 1.0, true, 0.0, 0.0));
     assert!((w.metrics().whirl_revs - 20.0 / 360.0).abs() < 1e-9, "{}", w.metrics().whirl_revs);
     // A step of ψ under half a turn is taken as it is, either way (172° forward, 172° back).
     for step in [172.0, -172.0] {
         let mut w = MetricsWindow::new(4);
-        w.push(&at(0.0, 0.0, 0.0, 0.0, 1.0, false, 0.0, 0.0));
-        w.push(&at(step, 0.0, 0.0, 0.0, 1.0, false, 0.0, 0.0));
+        w.push(&at(0.0, 0.0, 0.0, 0.0, 1.0, true, 0.0, 0.0));
+        w.push(&at(step, 0.0, 0.0, 0.0, 1.0, true, 0.0, 0.0));
         let revs = w.metrics().whirl_revs;
         assert!((revs - step / 360.0).abs() < 1e-9, "step {step}°: {revs} revolutions");
     }
@@ -206,14 +207,16 @@ fn without_contact_the_shares_over_contact_samples_are_zero() {
 /// The whirl ratio is whirl over |spin| revolutions only from 0.1 spin revolutions on (0
 /// below: a ratio of small numbers); the whirl is counted with the spin's sign, so a
 /// backward-spinning collar whose centre goes the same way whirls forward; the SSI is 0
-/// unless the mean bit speed is positive.
+/// unless the mean bit speed is positive. (On the wall: the whirl about the hole axis, ψ.)
 #[test]
 fn whirl_ratio_threshold_spin_sign_and_ssi_guard() {
     let ratio = |spin_revs: f64, phi_dot: f64| {
         let mut w = MetricsWindow::new(4);
-        w.push(&at(0.0, 0.0, 0.0, 0.0, phi_dot, false, 0.0, 0.0));
-        w.push(&at(36.0, 0.0, 0.0, spin_revs * 2.0 * PI, phi_dot, false, 0.0, 0.0));
-        w.metrics()
+        w.push(&at(0.0, 0.0, 0.0, 0.0, phi_dot, true, 0.0, 0.0));
+        w.push(&at(36.0, 0.0, 0.0, spin_revs * 2.0 * PI, phi_dot, true, 0.0, 0.0));
+        let m = w.metrics();
+        assert_eq!(m.whirl_ratio, m.whirl_ratio_axis, "on the wall both count about the axis");
+        m
     };
     assert_eq!(ratio(0.1 - 1e-6, 1.0).whirl_ratio, 0.0);
     assert!((ratio(0.1, 1.0).whirl_ratio - 1.0).abs() < 1e-9, "0.1 whirl rev per 0.1 spin rev");
@@ -342,7 +345,7 @@ fn model_values_follow_model_names() {
 
 /// A rolling contact sample turns from φ̇ = 0.1 rad/s on (the bit-stick threshold), and a
 /// window whose mean bit speed is exactly 0 counts its whirl as forward (the spin's sign is
-/// taken as + there).
+/// taken as + there), on the wall and off it.
 #[test]
 fn turning_roll_threshold_and_the_sign_of_a_still_window() {
     let turning = |phi_dot: f64| {
@@ -354,10 +357,20 @@ fn turning_roll_threshold_and_the_sign_of_a_still_window() {
     assert_eq!(turning(5.0), 1.0);
     assert_eq!(turning(0.1 - 1e-9), 0.0);
     assert_eq!(turning(-5.0), 0.0);
+    // On the wall (the whirl about the hole axis, ψ) ...
     let mut w = MetricsWindow::new(4);
-    w.push(&at(0.0, 0.0, 0.0, 0.0, 0.0, false, 0.0, 0.0));
-    w.push(&at(36.0, 0.0, 0.0, 0.0, 0.0, false, 0.0, 0.0));
+    w.push(&at(0.0, 0.0, 0.0, 0.0, 0.0, true, 0.0, 0.0));
+    w.push(&at(36.0, 0.0, 0.0, 0.0, 0.0, true, 0.0, 0.0));
     assert!((w.metrics().whirl_revs - 0.1).abs() < 1e-9, "{}", w.metrics().whirl_revs);
+    // ... and off it, about the mean centre: three points 120° apart on a circle, visited
+    // counter-clockwise, are two thirds of a turn about their mean (whatever ψ says).
+    let mut w = MetricsWindow::new(4);
+    for k in 0..3 {
+        let a = (120.0 * f64::from(k)).to_radians();
+        w.push(&at(0.0, 0.01 * a.cos(), 0.01 * a.sin(), 0.0, 0.0, false, 0.0, 0.0));
+    }
+    let m = w.metrics();
+    assert!((m.whirl_revs - 2.0 / 3.0).abs() < 1e-6, "{m:?}");
 }
 
 /// The spin revolutions are the net change of φ between the oldest and the newest sample

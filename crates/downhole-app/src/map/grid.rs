@@ -12,8 +12,9 @@ use crate::map::panel::CellChoice;
 
 /// Below this width (points) the legend goes under the grid instead of beside it.
 pub const NARROW_MAP_W: f32 = 560.0;
-/// Height of the two-column legend under the grid (9 rows).
-pub const NARROW_LEGEND_H: f32 = 10.0 * LEGEND_ROW_H + 12.0;
+/// Height of the two-column legend under the grid (10 rows: 8 lateral states, failed, not
+/// computed yet; one row to spare).
+pub const NARROW_LEGEND_H: f32 = 11.0 * LEGEND_ROW_H + 12.0;
 
 /// Draw the grid, ticks, legend and operating point; returns the parameters of a clicked
 /// cell.

@@ -105,6 +105,9 @@ pub fn playbook(d: Dysfunction) -> &'static [CrewAction] {
         Dysfunction::ForwardWhirl => &[A::ReduceRpm],
         Dysfunction::BackwardWhirl => &[A::OffBottomRestart],
         Dysfunction::Tumbling => &[A::ReduceRpm, A::ReduceWob],
+        // PLAYBOOK.md, "Lateral shocks" and "Forward whirl near a lateral critical speed":
+        // reduce the rotary speed.
+        Dysfunction::LateralVibration => &[A::ReduceRpm],
     }
 }
 

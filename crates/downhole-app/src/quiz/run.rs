@@ -354,6 +354,12 @@ fn evidence(r: &Reading) -> String {
             100.0 * m.contact_fraction,
             m.fan_span_deg
         ),
+        Dysfunction::LateralVibration => format!(
+            "the centre swinging {:.0} % of the clearance off the wall without going round \
+             ({:+.2} turns per turn of the collar)",
+            100.0 * m.orbit_mean,
+            m.whirl_ratio
+        ),
         Dysfunction::None => format!(
             "bit speed steady within ±{:.0} %, the centre moving {:.0} % of the clearance",
             100.0 * m.ssi,
@@ -470,6 +476,11 @@ fn why_it_stayed(o: &Reading) -> String {
         Dysfunction::Tumbling => format!(
             "the collar still leaves and meets the wall ({:.0} % contact).",
             100.0 * m.contact_fraction
+        ),
+        Dysfunction::LateralVibration => format!(
+            "at {:.0} rpm the collar still swings {:.0} % of the clearance off the wall.",
+            o.rpm,
+            100.0 * m.orbit_mean
         ),
         Dysfunction::None => String::new(),
     }
