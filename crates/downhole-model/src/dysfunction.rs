@@ -14,9 +14,11 @@
 //!    side and the wall rather than fatiguing the collar, and little of it shows at surface.
 //! 4. **torsional oscillation** (the bit speed swings by more than ±20 % without stopping):
 //!    the step before stick-slip, seen as smaller torque swings.
-//! 5. **tumbling** (lateral: contact comes and goes, or sweeps round the hole): impacts, seen
-//!    as erratic torque spikes; named after the torsional states because a tumbling collar
-//!    over a swinging bit shows the bit's swing at surface.
+//! 5. **lateral vibration** (off the wall, the collar swings over a large orbit without going
+//!    round) and **tumbling** (lateral: contact comes and goes, or sweeps round the hole): the
+//!    lateral shocks a crew meets with a lower rotary speed, seen as erratic torque spikes;
+//!    named after the torsional states because a collar shaking over a swinging bit shows
+//!    the bit's swing at surface.
 //!
 //! Anything else is **no dysfunction**: pure rotation, the collar sliding or creeping and
 //! slipping back on the low side with a smooth bit, or a string at rest.
@@ -39,17 +41,20 @@ pub enum Dysfunction {
     BackwardWhirl,
     /// Wall contact comes and goes, or sweeps round the hole (lateral).
     Tumbling,
+    /// Off the wall, the collar swings across the hole without going round (lateral).
+    LateralVibration,
 }
 
 impl Dysfunction {
     /// Every dysfunction, none first.
-    pub const ALL: [Dysfunction; 6] = [
+    pub const ALL: [Dysfunction; 7] = [
         Self::None,
         Self::StickSlip,
         Self::TorsionalOscillation,
         Self::ForwardWhirl,
         Self::BackwardWhirl,
         Self::Tumbling,
+        Self::LateralVibration,
     ];
 
     /// The name a crew would use.
@@ -61,6 +66,7 @@ impl Dysfunction {
             Self::ForwardWhirl => "forward whirl",
             Self::BackwardWhirl => "backward whirl",
             Self::Tumbling => "tumbling",
+            Self::LateralVibration => "lateral vibration",
         }
     }
 
@@ -73,6 +79,7 @@ impl Dysfunction {
             Self::ForwardWhirl => "forward_whirl",
             Self::BackwardWhirl => "backward_whirl",
             Self::Tumbling => "tumbling",
+            Self::LateralVibration => "lateral_vibration",
         }
     }
 
@@ -88,6 +95,7 @@ impl Dysfunction {
             (_, TorsionalState::BitStickSlip) => Self::StickSlip,
             (LateralState::ForwardWhirl, _) => Self::ForwardWhirl,
             (_, TorsionalState::TorsionalOscillation) => Self::TorsionalOscillation,
+            (LateralState::LateralVibration, _) => Self::LateralVibration,
             (LateralState::Tumbling, _) => Self::Tumbling,
             _ => Self::None,
         }
@@ -127,6 +135,13 @@ mod tests {
             Dysfunction::TorsionalOscillation
         );
         assert_eq!(Dysfunction::of(L::Tumbling, T::Smooth), Dysfunction::Tumbling);
+        // A large orbit off the wall that does not go round is not a whirl: it ranks with
+        // tumbling, after what the bit does.
+        assert_eq!(Dysfunction::of(L::LateralVibration, T::Smooth), Dysfunction::LateralVibration);
+        assert_eq!(
+            Dysfunction::of(L::LateralVibration, T::TorsionalOscillation),
+            Dysfunction::TorsionalOscillation
+        );
         assert_eq!(Dysfunction::of(L::PureRotation, T::BitStickSlip), Dysfunction::StickSlip);
         for l in [L::AtRest, L::PureRotation, L::StickSlip, L::Sliding] {
             assert_eq!(Dysfunction::of(l, T::Smooth), Dysfunction::None, "{l}");
