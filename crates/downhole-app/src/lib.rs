@@ -2,7 +2,7 @@
 //!
 //! The Downhole teaching lab: an eframe/egui app that runs natively and in the browser
 //! (Trunk, WebGL2 or WebGPU). It shows what the `downhole-model` crate computes: a
-//! cross-section of the hole (looking downhole, high side up, +x to the right), a phase
+//! cross-section of the hole (looking downhole, high side up, +x to the left), a phase
 //! portrait, torque and speed traces, the window metrics and the motion state, with the
 //! operating parameters on live sliders, and a regime map over two of them.
 //!

@@ -110,6 +110,27 @@ fn the_views_and_the_state_are_in_the_accessibility_tree() {
     }
 }
 
+/// Invariant: a screen reader hears which wall the collar climbs, as the picture shows it
+/// (looking downhole, β < 0 is the right wall): in the horizontal case after 15 s the
+/// cross-section's node names the right wall, and never the left one.
+#[test]
+fn the_cross_section_names_the_wall_the_collar_climbs() {
+    let mut h = harness();
+    h.run_steps(2);
+    h.state_mut().lab.advance_steps(150_000);
+    h.run_steps(2);
+    assert!(h.state().lab.metrics().fan_center_deg < 0.0, "the fan leans to β < 0");
+    let node = h
+        .query_by(|n| {
+            n.role() == Role::Image
+                && n.label().is_some_and(|l| l.starts_with("Cross-section looking downhole: "))
+        })
+        .expect("the cross-section's node");
+    let label = node.accesskit_node().label().unwrap_or_default();
+    assert!(label.contains("climbing the right wall, looking downhole"), "{label}");
+    assert!(!label.contains("left wall"), "{label}");
+}
+
 #[test]
 fn the_dom_mirror_of_the_app_holds_named_controls_and_sets_a_slider() {
     let rec = Recorder::default();

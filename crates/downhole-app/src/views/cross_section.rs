@@ -3,8 +3,10 @@
 //! contact forces, the whirl direction and gravity.
 //!
 //! **View convention** (also written in the UI): the cross-section is seen *looking
-//! downhole*, with the high side up (+y of the model up) and +x to the right. The drilling
-//! rotation (positive φ) then turns counter-clockwise on screen.
+//! downhole*, with the high side up (+y of the model up) and +x to the viewer's left, as a
+//! crew pictures it from the rig floor. The drilling rotation (positive φ) turns clockwise on
+//! screen, and a collar climbing on the β < 0 side climbs the right wall. Every point and
+//! angle goes on screen through [`crate::views::downhole_view`], the one mapping.
 
 use std::f64::consts::{PI, TAU};
 
@@ -12,6 +14,7 @@ use egui::{Align2, Color32, FontId, Sense, Shape, Stroke, Ui, Vec2, pos2, vec2};
 
 use crate::colors;
 use crate::lab::{Lab, WEAR_SECTORS};
+use crate::views::downhole_view::{VIEW_CAPTION, screen_dir, screen_offset};
 use crate::views::shapes::{arc, arc_arrow, arrow};
 use crate::views::{reduced_motion, summary};
 
@@ -65,7 +68,7 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     let c = rect.center() + vec2(0.0, 10.0);
     let radius_px = (0.34 * rect.width()).min((rect.height() - 120.0) / 2.5).max(30.0);
     let k = radius_px as f64 / hole_r; // px per metre (of the hole)
-    let to_screen = |x: f64, y: f64| c + vec2((x * k) as f32, -(y * k) as f32);
+    let to_screen = |x: f64, y: f64| c + screen_offset(x, y, k);
 
     // Wall wear: friction work per sector, drawn outward from the wall.
     if opts.show_wear {
@@ -102,7 +105,7 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
         p.add(Shape::line(arc(c, r_fan, a0, a1), Stroke::new(FAN_WIDTH_PX, colors::FAN)));
         // End ticks across the wall mark the extent even where arrows cover the arc.
         for a in [a0, a1] {
-            let d = vec2(a.cos() as f32, -a.sin() as f32);
+            let d = screen_dir(a);
             p.line_segment(
                 [c + d * (radius_px - 6.0), c + d * (r_fan + 0.5 * FAN_WIDTH_PX + 3.0)],
                 Stroke::new(2.5, colors::FAN),
@@ -111,9 +114,10 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
         // Label beside the wall at the height of the arc end farthest from the vertical axis,
         // on that side (on the left for a fan around the low or high side: the gravity arrow
         // is on the right), clear of the wear bars, the side labels and the whirl arrow.
-        let end = if a1.cos().abs() > a0.cos().abs() { a1 } else { a0 };
-        let right = end.cos() > 0.2;
-        let y = c.y - (radius_px * 0.85) * (end.sin() as f32).clamp(-1.0, 1.0);
+        let (d0, d1) = (screen_dir(a0), screen_dir(a1));
+        let end = if d1.x.abs() > d0.x.abs() { d1 } else { d0 };
+        let right = end.x > 0.2;
+        let y = c.y + (radius_px * 0.85) * end.y.clamp(-1.0, 1.0);
         let x = if right { c.x + radius_px * 1.12 } else { c.x - radius_px * 1.12 };
         let align = if right { Align2::LEFT_CENTER } else { Align2::RIGHT_CENTER };
         p.text(
@@ -144,18 +148,17 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     let rr = (shown_collar * k) as f32;
     let rotor_fill = if dark { Color32::from_gray(60) } else { Color32::from_gray(200) };
     p.circle(rc, rr, rotor_fill.gamma_multiply(0.9), Stroke::new(2.0, colors::LATERAL));
-    // Spin marker: a diameter line turning with φ; the unbalance mass sits at angle φ.
-    let ph = st.phi;
-    let u = vec2(ph.cos() as f32, -ph.sin() as f32);
+    // Spin marker: a diameter line turning with φ, and the unbalance mass on it at angle φ
+    // (the centrifugal force of the model points along (cos φ, sin φ)).
+    let u = screen_dir(st.phi);
     p.line_segment(
         [rc - u * rr * 0.9, rc + u * rr * 0.9],
         Stroke::new(2.0, text.gamma_multiply(0.7)),
     );
-    let ub = vec2((ph + PI / 2.0).cos() as f32, -(ph + PI / 2.0).sin() as f32);
-    p.circle_filled(rc + ub * rr * 0.6, (rr * 0.13).max(4.0), colors::BIT);
+    p.circle_filled(rc + u * rr * 0.6, (rr * 0.13).max(4.0), colors::BIT);
     p.circle_filled(rc, 3.0, colors::LATERAL);
 
-    // Spin direction (drilling rotation, counter-clockwise in this view).
+    // Spin direction (the drilling rotation, a growing φ: clockwise in this view).
     arc_arrow(&p, rc, rr * 0.45, 0.3, 2.0, Stroke::new(2.5, colors::BIT));
 
     // Whirl direction: angular velocity of the centre about the hole axis.
@@ -188,8 +191,8 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     // Contact point with normal and friction force arrows (forces on the rotor).
     if latest.normal_force > 0.0 {
         let psi = latest.psi;
-        let nrm = vec2(psi.cos() as f32, -psi.sin() as f32);
-        let tan = vec2(-psi.sin() as f32, -psi.cos() as f32); // direction of increasing ψ on screen
+        let nrm = screen_dir(psi);
+        let tan = screen_dir(psi + PI / 2.0); // direction of increasing ψ on screen
         let cp = c + nrm * radius_px;
         let scale_ref = d.gravity_load.max(0.05 * d.buoyed_weight).max(1.0);
         let len = |f: f64| 0.55 * radius_px * (f / (f + scale_ref)) as f32;
@@ -225,8 +228,7 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     }
     p.text(g0 + vec2(-8.0, 0.0), Align2::RIGHT_TOP, "g", big.clone(), text);
 
-    let titles =
-        [(6.0, "Cross-section", 16.0, text), (26.0, "looking downhole, high side up", 12.0, weak)];
+    let titles = [(6.0, "Cross-section", 16.0, text), (26.0, VIEW_CAPTION, 12.0, weak)];
     for (dy, title, size, colour) in titles {
         p.text(
             rect.left_top() + vec2(8.0, dy),
@@ -279,5 +281,176 @@ mod motion_tests {
         let (plain, still) = (shapes(false), shapes(true));
         // A second of trail at 1 ms samples is hundreds of segments.
         assert!(still + 100 < plain, "{still} shapes with less motion, {plain} without");
+    }
+}
+
+/// The drawing as it is painted: the shapes of the real view function, read back. Screen y
+/// points down, so a positive cross product `a × b = a.x b.y − a.y b.x` of two directions
+/// from a centre means the turn from `a` to `b` is clockwise on screen.
+#[cfg(test)]
+mod drawing_tests {
+    use super::*;
+    use egui::epaint::{ColorMode, PathShape};
+    use egui::{Pos2, Rect};
+
+    /// A lab of preset `id` run for `seconds` of simulated time.
+    fn lab_after(id: &str, seconds: f64) -> Lab {
+        let params = downhole_model::preset(id).expect("preset").params();
+        let (mut lab, _) = Lab::new(params);
+        lab.advance_steps((seconds / params.dt).round() as u64);
+        lab
+    }
+
+    /// Every shape the cross-section paints for `lab` in a 400 × 400 square (nested shapes
+    /// flattened).
+    fn painted(lab: &Lab) -> Vec<Shape> {
+        let ctx = egui::Context::default();
+        let input = egui::RawInput {
+            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, vec2(600.0, 600.0))),
+            ..Default::default()
+        };
+        let out = ctx.run_ui(input, |ui| {
+            cross_section(ui, lab, &CrossOptions::default(), vec2(400.0, 400.0));
+        });
+        let mut shapes = Vec::new();
+        let mut todo: Vec<Shape> = out.shapes.iter().map(|c| c.shape.clone()).collect();
+        while let Some(shape) = todo.pop() {
+            match shape {
+                Shape::Vec(v) => todo.extend(v),
+                other => shapes.push(other),
+            }
+        }
+        out.drop_without_applying_deltas();
+        shapes
+    }
+
+    fn cross(a: Vec2, b: Vec2) -> f32 {
+        a.x * b.y - a.y * b.x
+    }
+
+    /// The centre of the hole: the wall, the one unfilled circle drawn 3 px wide.
+    fn hole_centre(shapes: &[Shape]) -> Pos2 {
+        let walls: Vec<Pos2> = shapes
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Circle(c) if c.fill == Color32::TRANSPARENT && c.stroke.width == 3.0 => {
+                    Some(c.center)
+                }
+                _ => None,
+            })
+            .collect();
+        assert_eq!(walls.len(), 1, "one wall circle");
+        walls[0]
+    }
+
+    /// The centre of the collar (its circle, outlined in the lateral colour).
+    fn collar_centre(shapes: &[Shape]) -> Pos2 {
+        let collars: Vec<Pos2> = shapes
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Circle(c) if c.stroke.color == colors::LATERAL && c.radius > 20.0 => {
+                    Some(c.center)
+                }
+                _ => None,
+            })
+            .collect();
+        assert_eq!(collars.len(), 1, "one collar circle");
+        collars[0]
+    }
+
+    /// The unbalance mass on the spin marker (the one circle filled in the bit colour).
+    fn unbalance_dot(shapes: &[Shape]) -> Pos2 {
+        let dots: Vec<Pos2> = shapes
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Circle(c) if c.fill == colors::BIT => Some(c.center),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(dots.len(), 1, "one unbalance dot");
+        dots[0]
+    }
+
+    /// The open polylines stroked in `colour` (`width` px wide).
+    fn lines(shapes: &[Shape], colour: Color32, width: f32) -> Vec<&PathShape> {
+        shapes
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Path(p)
+                    if !p.closed
+                        && p.stroke.width == width
+                        && p.stroke.color == ColorMode::Solid(colour) =>
+                {
+                    Some(p)
+                }
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Invariant: looking downhole, the drilling rotation is clockwise (MODEL.md section 1,
+    /// "The view"). Between two frames 10 ms apart of a collar spinning at 150 rpm, the spin
+    /// marker's unbalance dot turns clockwise about the collar's centre by the angle φ
+    /// turned, and the spin arrow runs clockwise. (The old drawing, +x to the right, turned
+    /// both counter-clockwise.)
+    #[test]
+    fn the_spin_marker_turns_clockwise() {
+        let mut lab = lab_after("smooth", 3.0);
+        let phi0 = lab.latest().state.phi;
+        assert!(
+            lab.latest().state.phi_dot > 5.0,
+            "the collar spins: {}",
+            lab.latest().state.phi_dot
+        );
+        let first = painted(&lab);
+        lab.advance_steps(100);
+        let second = painted(&lab);
+        let turned_model = lab.latest().state.phi - phi0;
+        assert!(turned_model > 0.05 && turned_model < 1.0, "φ turned {turned_model} rad");
+        let a = unbalance_dot(&first) - collar_centre(&first);
+        let b = unbalance_dot(&second) - collar_centre(&second);
+        let turned_screen = cross(a, b).atan2(a.dot(b)) as f64;
+        assert!(turned_screen > 0.0, "the spin marker turns counter-clockwise: {turned_screen}");
+        assert!(
+            (turned_screen - turned_model).abs() < 0.01,
+            "the marker turns {turned_screen} rad on screen, φ {turned_model} rad"
+        );
+        // The spin arrow, from its tail to its head, about the collar's centre.
+        let rc = collar_centre(&second);
+        let arrows = lines(&second, colors::BIT, 2.5);
+        assert_eq!(arrows.len(), 1, "one spin arrow");
+        let pts = &arrows[0].points;
+        let turn = cross(pts[0] - rc, pts[pts.len() - 1] - rc);
+        assert!(turn > 0.0, "the spin arrow runs counter-clockwise: {turn}");
+    }
+
+    /// Invariant: a collar rolling on the wall climbs the β < 0 side, drawn as the right wall
+    /// looking downhole. In the horizontal case after 15 s the fan arc (its points) has its
+    /// centroid to the right of the low side, which is straight below the hole's centre, and
+    /// below the centre. (The old drawing put it on the left.)
+    #[test]
+    fn the_horizontal_fan_is_right_of_the_low_side() {
+        let lab = lab_after("horizontal", 15.0);
+        let m = lab.metrics();
+        assert!(m.fan_center_deg < 0.0, "the model's fan is on the β < 0 side: {m:?}");
+        let shapes = painted(&lab);
+        let c = hole_centre(&shapes);
+        let fans = lines(&shapes, colors::FAN, FAN_WIDTH_PX);
+        assert_eq!(fans.len(), 1, "one fan arc");
+        let pts = &fans[0].points;
+        let centroid = pts.iter().fold(Vec2::ZERO, |acc, p| acc + p.to_vec2()) / pts.len() as f32;
+        let low_side_x = c.x;
+        assert!(
+            centroid.x > low_side_x + 2.0,
+            "fan centroid at x = {}, the low side at x = {low_side_x}",
+            centroid.x
+        );
+        assert!(centroid.y > c.y, "the fan is on the low side of the hole");
+        // The collar is drawn on the side its β names: β < 0 right of the low side.
+        let beta = lab.latest().beta;
+        if beta.abs() > 1f64.to_radians() {
+            let right = collar_centre(&shapes).x > c.x;
+            assert_eq!(right, beta < 0.0, "collar at β = {beta} rad drawn on the wrong side");
+        }
     }
 }

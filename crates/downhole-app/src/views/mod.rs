@@ -4,10 +4,13 @@
 //! display units and its options) and only draws: the choices around it (projection, trace
 //! window, clearance exaggeration) are the control panel's. Each also names its node in the
 //! accessibility tree with a one-line summary of what it shows ([`summary`]), and the fading
-//! trails stand still when the user asked for less motion ([`reduced_motion`]).
+//! trails stand still when the user asked for less motion ([`reduced_motion`]). Every picture
+//! of the hole (the cross-section, the orbit) puts the model's x and y on screen through one
+//! mapping, [`downhole_view`]: looking downhole, high side up, +x to the viewer's left.
 
 pub mod cross_section;
 pub mod decimate;
+pub mod downhole_view;
 pub mod mud_pulse;
 pub mod phase_portrait;
 pub mod rig_floor;

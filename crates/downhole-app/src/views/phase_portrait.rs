@@ -1,5 +1,7 @@
 //! The phase portrait (egui_plot): one of four projections of the lateral motion, with a
-//! fading tail of the last [`PORTRAIT_TAIL_S`] seconds and the current point.
+//! fading tail of the last [`PORTRAIT_TAIL_S`] seconds and the current point. The orbit
+//! (x against y) is drawn like the cross-section, looking downhole with the high side up
+//! ([`crate::views::downhole_view`]): its x axis is inverted, +x to the left.
 
 use std::f64::consts::TAU;
 
@@ -9,6 +11,7 @@ use egui_plot::{Line, Plot, PlotPoints, Points};
 use crate::colors;
 use crate::lab::Lab;
 use crate::units::Units;
+use crate::views::downhole_view::x_points_left;
 use crate::views::{reduced_motion, summary};
 
 /// Projection of the phase portrait.
@@ -18,7 +21,7 @@ pub enum Projection {
     XVx,
     /// Lateral y (toward the high side) against its velocity.
     YVy,
-    /// The orbit of the centre, x against y.
+    /// The orbit of the centre, x against y, looking downhole (+x to the left, high side up).
     #[default]
     Orbit,
     /// Angle from the low side against the contact slip velocity.
@@ -46,7 +49,13 @@ pub fn portrait_axis_labels(proj: Projection, units: Units) -> (String, String) 
     match proj {
         Projection::XVx => (format!("x ({})", len.unit), format!("vx ({})", spd.unit)),
         Projection::YVy => (format!("y ({})", len.unit), format!("vy ({})", spd.unit)),
-        Projection::Orbit => (format!("x ({})", len.unit), format!("y ({})", len.unit)),
+        Projection::Orbit => {
+            let x_dir = if x_points_left() { "left" } else { "right" };
+            (
+                format!("x ({}, + to the {x_dir}, looking downhole)", len.unit),
+                format!("y ({}, + to the high side)", len.unit),
+            )
+        }
         Projection::BetaSlip => {
             (format!("β from low side ({})", angle.unit), format!("slip velocity ({})", spd.unit))
         }
@@ -90,7 +99,13 @@ pub fn phase_portrait(ui: &mut Ui, lab: &Lab, proj: Projection, units: Units, si
         .allow_zoom(false);
     if proj == Projection::Orbit {
         let c = len.show(clearance) * 1.1;
-        plot = plot.data_aspect(1.0).include_x(-c).include_x(c).include_y(-c).include_y(c);
+        plot = plot
+            .data_aspect(1.0)
+            .include_x(-c)
+            .include_x(c)
+            .include_y(-c)
+            .include_y(c)
+            .invert_x(x_points_left());
     }
     let still = reduced_motion(ui.ctx());
     let out = plot.show(ui, |pu| {
@@ -123,4 +138,63 @@ pub fn phase_portrait(ui: &mut Ui, lab: &Lab, proj: Projection, units: Units, si
         pu.points(Points::new("now", vec![f(&latest)]).radius(6.0).color(colors::LATERAL));
     });
     summary::describe(ui, out.response.id, || summary::portrait_summary(lab, proj, units));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use egui::{Pos2, Rect, Shape, vec2};
+
+    /// Invariant: the orbit is drawn like the cross-section, looking downhole with the high
+    /// side up (+x to the left). In the horizontal case, once the collar has crept 5 mm up
+    /// the β < 0 side of the wall (x < −5 mm, y < 0) after 5 s, the current point is painted
+    /// right of and below the centre of the clearance circle. (The old plot, +x to the
+    /// right, painted it left.)
+    #[test]
+    fn the_orbit_is_drawn_looking_downhole() {
+        let params = downhole_model::preset("horizontal").expect("preset").params();
+        let (mut lab, _) = Lab::new(params);
+        lab.advance_steps((5.0 / params.dt).round() as u64);
+        while lab.latest().state.x > -5e-3 && lab.time() < 20.0 {
+            lab.advance_steps(10);
+        }
+        let s = lab.latest().state;
+        assert!(s.x < -5e-3 && s.y < 0.0, "the centre is toward −x on the low side: {s:?}");
+        let ctx = egui::Context::default();
+        let input = egui::RawInput {
+            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, vec2(500.0, 500.0))),
+            ..Default::default()
+        };
+        let out = ctx.run_ui(input, |ui| {
+            phase_portrait(ui, &lab, Projection::Orbit, Units::Si, vec2(400.0, 400.0));
+        });
+        let shapes: Vec<Shape> = out.shapes.iter().map(|c| c.shape.clone()).collect();
+        out.drop_without_applying_deltas();
+        let now: Vec<Pos2> = shapes
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Circle(c) if c.fill == colors::LATERAL => Some(c.center),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(now.len(), 1, "one current point");
+        let circle: Vec<Pos2> = shapes
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Path(p)
+                    if p.stroke.color == egui::epaint::ColorMode::Solid(Color32::GRAY) =>
+                {
+                    Some(p.points.clone())
+                }
+                _ => None,
+            })
+            .flatten()
+            .collect();
+        assert!(circle.len() > 100, "the clearance circle");
+        let (lo, hi) =
+            circle.iter().fold((circle[0], circle[0]), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        let centre = lo + (hi - lo) / 2.0;
+        assert!(now[0].x > centre.x + 5.0, "current point {:?}, circle centre {centre:?}", now[0]);
+        assert!(now[0].y > centre.y, "the low side is down");
+    }
 }

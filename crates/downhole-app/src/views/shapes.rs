@@ -1,17 +1,20 @@
 //! The arrows and arcs the cross-section is drawn with (screen points; angles as in the
-//! model, counter-clockwise from +x, so screen y is flipped).
+//! model, counter-clockwise from +x toward +y in the model's frame, put on screen by
+//! [`screen_dir`]: looking downhole, so a growing angle turns clockwise on screen).
 
 use std::f64::consts::TAU;
 
 use egui::{Pos2, Shape, Stroke, Vec2, vec2};
 
-/// Points of an arc (model angles, counter-clockwise from +x) around `c`.
+use crate::views::downhole_view::screen_dir;
+
+/// Points of an arc of radius `r` (px) around `c` from model angle `a0` to `a1` (rad).
 pub fn arc(c: Pos2, r: f32, a0: f64, a1: f64) -> Vec<Pos2> {
     let n = (((a1 - a0).abs() / TAU) * 96.0).ceil().max(4.0) as usize;
     (0..=n)
         .map(|i| {
             let a = a0 + (a1 - a0) * i as f64 / n as f64;
-            c + vec2(r * a.cos() as f32, -r * a.sin() as f32)
+            c + screen_dir(a) * r
         })
         .collect()
 }

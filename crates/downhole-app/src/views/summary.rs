@@ -4,8 +4,11 @@
 
 use egui::accesskit::Role;
 
+use downhole_model::LateralState;
+
 use crate::lab::Lab;
 use crate::units::{Conv, Units};
+use crate::views::downhole_view::wall_side;
 use crate::views::{PORTRAIT_TAIL_S, Projection, portrait_axis_labels};
 
 /// Make the node of `id` an image named `summary()` (computed only when the accessibility
@@ -53,10 +56,68 @@ pub fn traces_summary(lab: &Lab, units: Units, window_s: f64) -> String {
     format!("Traces over the last {window_s:.0} s: {what}; bit: {}", lab.torsional_state().as_str())
 }
 
-/// The cross-section: where the collar is in the hole, how much it touches the wall, its
-/// whirl and the state, e.g. "Cross-section looking downhole: collar centre at 95 % of the
-/// clearance, 20° from the low side, on the wall 100 % of the last 5 s, whirl +0.01 per turn;
-/// state: sliding on the low side".
+/// Where the wall point `beta_deg` (° from the low side, the model's β) is drawn, in words:
+/// "at the low side", "at the high side", or "20° right of the low side" (looking downhole,
+/// [`wall_side`]).
+fn from_low_side(beta_deg: f64) -> String {
+    let a = beta_deg.abs();
+    match wall_side(beta_deg.to_radians()) {
+        Some(side) if (0.5..179.5).contains(&a) => {
+            format!("{a:.0}° {} of the low side", side.as_str())
+        }
+        _ if a < 90.0 => "at the low side".to_owned(),
+        _ => "at the high side".to_owned(),
+    }
+}
+
+/// Fan centres closer than this to the low side (°) name no wall: the collar swings about the
+/// low side, up neither wall more than the other.
+const LOW_SIDE_FAN_DEG: f64 = 2.0;
+
+/// Inclinations below this (°) have no low side for the collar to climb from.
+const CLIMB_MIN_INCLINATION_DEG: f64 = 1.0;
+
+/// Which wall the collar climbs over the metrics window, in words (with a leading ", "), or
+/// nothing: ", climbing the right wall, looking downhole, up to 28° from the low side (fan 38°
+/// around 4° right of the low side)", ", at the low side (fan 14°)", ", all round the wall
+/// (fan 345°)". The wall climbed is the side of the fan's centre (β < 0: the right wall), its
+/// height the fan's edge on that side. No wall is named without contact, without a low side
+/// (a vertical well) or for an orbit round the hole.
+fn wall_climbed(lab: &Lab) -> String {
+    let m = lab.metrics();
+    let span = m.fan_span_deg;
+    if m.contact_fraction <= 0.0 {
+        return String::new();
+    }
+    if span >= 180.0 {
+        return format!(", all round the wall (fan {span:.0}°)");
+    }
+    let whirl =
+        matches!(lab.lateral_state(), LateralState::ForwardWhirl | LateralState::BackwardWhirl);
+    if whirl || lab.params().alpha_deg < CLIMB_MIN_INCLINATION_DEG {
+        return String::new();
+    }
+    let centre = m.fan_center_deg;
+    match wall_side(centre.to_radians()) {
+        Some(side) if centre.abs() >= LOW_SIDE_FAN_DEG => {
+            let up_to = if centre < 0.0 { -m.fan_low_deg } else { m.fan_high_deg };
+            format!(
+                ", climbing the {} wall, looking downhole, up to {up_to:.0}° from the low side \
+                 (fan {span:.0}° around {})",
+                side.as_str(),
+                from_low_side(centre)
+            )
+        }
+        _ => format!(", at the low side (fan {span:.0}°)"),
+    }
+}
+
+/// The cross-section: where the collar is in the hole, how much it touches the wall and which
+/// wall it climbs (looking downhole: β < 0 is the right wall), its whirl and the state, e.g.
+/// "Cross-section looking downhole: collar centre at 101 % of the clearance, 11° right of the
+/// low side (β -11°), on the wall 100 % of the last 5 s, climbing the right wall, looking
+/// downhole, up to 28° from the low side (fan 38° around 4° right of the low side), whirl
+/// +0.00 per turn; state: stick-slip".
 pub fn cross_section_summary(lab: &Lab) -> String {
     let s = lab.latest();
     let m = lab.metrics();
@@ -65,12 +126,14 @@ pub fn cross_section_summary(lab: &Lab) -> String {
     let where_ = if off < 2.0 {
         "centred".to_owned()
     } else {
-        format!("at {off:.0} % of the clearance, {:.0}° from the low side", s.beta.to_degrees())
+        let beta = s.beta.to_degrees();
+        format!("at {off:.0} % of the clearance, {} (β {beta:.0}°)", from_low_side(beta))
     };
     format!(
         "Cross-section looking downhole: collar centre {where_}, on the wall {:.0} % of the last \
-         5 s, whirl {:+.2} per turn; state: {}",
+         5 s{}, whirl {:+.2} per turn; state: {}",
         100.0 * m.contact_fraction,
+        wall_climbed(lab),
         m.whirl_ratio,
         lab.lateral_state().as_str()
     )
@@ -158,5 +221,52 @@ mod tests {
         }
         assert_eq!(range([f64::NAN, 2.0, -1.0].into_iter()), Some((-1.0, 2.0)));
         assert_eq!(range(std::iter::empty()), None);
+    }
+
+    /// A lab of preset `id` run for `seconds` of simulated time.
+    fn lab_after(id: &str, seconds: f64) -> Lab {
+        let params = downhole_model::preset(id).expect("preset").params();
+        let (mut lab, _) = Lab::new(params);
+        lab.advance_steps((seconds / params.dt).round() as u64);
+        lab
+    }
+
+    /// Invariant: the summary names the wall the collar climbs as the picture shows it,
+    /// looking downhole: in the horizontal case (fan centred on the β < 0 side, MODEL.md
+    /// section 1) that is the right wall; no wall is named where the collar climbs none.
+    #[test]
+    fn the_summary_names_the_wall_the_collar_climbs() {
+        let lab = lab_after("horizontal", 15.0);
+        let m = lab.metrics();
+        assert!(m.fan_center_deg <= -LOW_SIDE_FAN_DEG, "the fan leans to β < 0: {m:?}");
+        let c = cross_section_summary(&lab);
+        assert!(c.contains("climbing the right wall, looking downhole"), "{c}");
+        assert!(!c.contains("left wall"), "{c}");
+        let around = format!(
+            "up to {:.0}° from the low side (fan {:.0}° around {:.0}° right of the low side)",
+            -m.fan_low_deg, m.fan_span_deg, -m.fan_center_deg
+        );
+        assert!(c.contains(&around), "{c} ({m:?})");
+
+        // A vertical well: off the wall, no wall named.
+        let vertical = cross_section_summary(&lab_after("vertical", 6.0));
+        assert!(vertical.contains(", on the wall 0 % of the last 5 s, whirl"), "{vertical}");
+        assert!(!vertical.contains("right wall") && !vertical.contains("left wall"), "{vertical}");
+
+        // A whirl round the whole hole climbs no one wall.
+        let whirl = lab_after("backward_whirl", 10.0);
+        assert!(whirl.metrics().fan_span_deg >= 180.0, "{:?}", whirl.metrics());
+        let w = cross_section_summary(&whirl);
+        assert!(w.contains("all round the wall") && !w.contains(" wall, looking downhole"), "{w}");
+        assert!(!w.contains("right wall") && !w.contains("left wall"), "{w}");
+    }
+
+    /// The words for a point β from the low side follow the mapping: β < 0 right.
+    #[test]
+    fn angles_from_the_low_side_in_words() {
+        assert_eq!(from_low_side(-20.4), "20° right of the low side");
+        assert_eq!(from_low_side(35.0), "35° left of the low side");
+        assert_eq!(from_low_side(0.2), "at the low side");
+        assert_eq!(from_low_side(-179.9), "at the high side");
     }
 }
