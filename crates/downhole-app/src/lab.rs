@@ -48,7 +48,9 @@ pub struct Advance {
     pub budget_hit: bool,
 }
 
-/// The experiment.
+/// The experiment. Cloning it forks the run: both copies carry on from the same state (the
+/// quiz's pool test answers one question several ways from the same decision).
+#[derive(Clone)]
 pub struct Lab {
     sim: Simulation,
     recorder: Recorder,

@@ -1,6 +1,8 @@
-//! The crew quiz panel: where the question stands, the two answers (what is happening
-//! downhole, what to do), the verdict with the numbers of the run, the score. It draws a
-//! [`QuizRun`] and returns actions; only the simulation decides what worked.
+//! The crew quiz panel: the scenario's story and where the question stands, the two answers
+//! (what is happening downhole, what to do), the procedure's steps as they run, the verdict
+//! with the three-part score (the name, the playbook's action, the outcome in the model) and
+//! the numbers of the run, the score. It draws a [`QuizRun`] and returns actions; only the
+//! simulation decides what worked.
 
 use downhole_model::Dysfunction;
 use egui::{RichText, Ui};
@@ -8,7 +10,7 @@ use egui::{RichText, Ui};
 use crate::app::action::Action;
 use crate::colors;
 use crate::lab::Lab;
-use crate::quiz::{CrewAction, DECISION_S, OUTCOME_S, QuizRun, Stage};
+use crate::quiz::{CrewAction, Procedure, QuizRun, Stage, StepState};
 
 /// Draw the quiz panel; returns what was asked for.
 pub fn quiz_panel(
@@ -22,6 +24,7 @@ pub fn quiz_panel(
     let accent = colors::text(colors::FAN, dark);
     let (index, total) = quiz.position();
     let (score, max) = quiz.score();
+    let timing = quiz.timing();
     egui::Frame::group(ui.style()).show(ui, |ui| {
         ui.set_width(ui.available_width());
         ui.horizontal_wrapped(|ui| {
@@ -40,19 +43,22 @@ pub fn quiz_panel(
             .weak(),
         );
         ui.add_space(4.0);
+        story(ui, quiz);
         match quiz.stage() {
             Stage::Observing => {
                 ui.label(
                     "You are on the rig floor: watch the surface trends and the downhole \
                      telemetry.",
                 );
-                let frac = (lab.time() / DECISION_S).clamp(0.0, 1.0) as f32;
+                let frac = (lab.time() / timing.decision_s).clamp(0.0, 1.0) as f32;
                 ui.add(egui::ProgressBar::new(frac).text(format!(
-                    "{:.0} of {DECISION_S:.0} s: the run stops for your call",
-                    lab.time()
+                    "{:.0} of {:.0} s: the run stops for your call once two telemetry frames \
+                     after the change have arrived",
+                    lab.time(),
+                    timing.decision_s
                 )));
             }
-            Stage::Answering => answering(ui, named, &mut actions),
+            Stage::Answering => answering(ui, timing.decision_s, named, &mut actions),
             Stage::Acting => {
                 if let Some(a) = quiz.current_answer() {
                     ui.label(format!(
@@ -60,27 +66,40 @@ pub fn quiz_panel(
                         a.named.as_str(),
                         a.action.label()
                     ));
+                    steps(ui, &a.procedure, accent);
+                    if let Some(v) = a.verdict_s {
+                        let end = a.procedure.finished_s().unwrap_or(v);
+                        let frac = ((lab.time() - end) / (v - end).max(1e-9)).clamp(0.0, 1.0);
+                        ui.add(egui::ProgressBar::new(frac as f32).text(format!(
+                            "watching the motion settle: {:.0} of {:.0} s to the verdict",
+                            (lab.time() - end).max(0.0),
+                            v - end
+                        )));
+                    }
                 }
-                let frac = ((lab.time() - DECISION_S) / OUTCOME_S).clamp(0.0, 1.0) as f32;
-                ui.add(egui::ProgressBar::new(frac).text(format!(
-                    "{:.0} of {OUTCOME_S:.0} s after the decision",
-                    (lab.time() - DECISION_S).max(0.0)
-                )));
             }
             Stage::Verdict => {
                 if let Some(a) = quiz.current_answer() {
+                    let tick = |b: bool| if b { "✓" } else { "✗" };
                     let pts = a.points();
                     ui.label(
                         RichText::new(format!(
-                            "{pts} point{} · the downhole views are revealed",
+                            "name {} · playbook's action {} · outcome in the model {} · {pts} \
+                             point{} · the downhole views are revealed",
+                            tick(a.named_right()),
+                            tick(a.playbook_action()),
+                            tick(a.cured() == Some(true)),
                             if pts == 1 { "" } else { "s" }
                         ))
                         .color(accent)
                         .strong(),
                     );
-                }
-                for line in quiz.explanation() {
-                    ui.label(line);
+                    for line in quiz.explanation() {
+                        ui.label(line);
+                    }
+                    egui::CollapsingHeader::new("The procedure, step by step")
+                        .id_salt(("quiz_steps", index))
+                        .show(ui, |ui| steps(ui, &a.procedure, accent));
                 }
                 let last = index + 1 == total;
                 let next = if last { "See the score" } else { "Next question" };
@@ -94,10 +113,51 @@ pub fn quiz_panel(
     actions
 }
 
+/// What the crew knows of the question: how the run started and what changed.
+fn story(ui: &mut Ui, quiz: &QuizRun) {
+    if quiz.stage() == Stage::Finished {
+        return;
+    }
+    let q = quiz.question();
+    let p = &q.params;
+    let timing = quiz.timing();
+    ui.label(format!(
+        "Steady drilling: {:.0}° inclination, {:.0} rpm, {:.0} kN on bit. At {:.0} s: {}.",
+        p.alpha_deg, p.rpm, p.wob_kn, timing.change_s, q.scenario.change.what
+    ));
+    if quiz.revealed() {
+        ui.label(RichText::new(format!("scenario: {}", q.scenario.title)).small().weak());
+    }
+}
+
+/// The steps of a procedure: done (with their time and what a check found), running, to
+/// come.
+fn steps(ui: &mut Ui, procedure: &Procedure, accent: egui::Color32) {
+    for s in procedure.steps() {
+        let at = |t: Option<f64>| t.map_or(String::new(), |t| format!("{t:.0} s "));
+        match s.state {
+            StepState::Done => {
+                let note = s.note.as_ref().map_or(String::new(), |n| format!(" — {n}"));
+                ui.label(RichText::new(format!("✓ {}{}{note}", at(s.started_s), s.text)).small());
+            }
+            StepState::Running => {
+                ui.label(
+                    RichText::new(format!("▶ {}{}", at(s.started_s), s.text))
+                        .color(accent)
+                        .strong(),
+                );
+            }
+            StepState::Pending => {
+                ui.label(RichText::new(format!("○ {}", s.text)).small().weak());
+            }
+        }
+    }
+}
+
 /// The two questions at the decision time.
-fn answering(ui: &mut Ui, named: Option<Dysfunction>, actions: &mut Vec<Action>) {
+fn answering(ui: &mut Ui, decision_s: f64, named: Option<Dysfunction>, actions: &mut Vec<Action>) {
     ui.label(
-        RichText::new(format!("Stopped at {DECISION_S:.0} s. What is happening downhole?"))
+        RichText::new(format!("Stopped at {decision_s:.0} s. What is happening downhole?"))
             .strong(),
     );
     ui.horizontal_wrapped(|ui| {
@@ -121,21 +181,23 @@ fn answering(ui: &mut Ui, named: Option<Dysfunction>, actions: &mut Vec<Action>)
     }
 }
 
-/// The score and every answer.
+/// The score and every answer, the three parts apart.
 fn finished(ui: &mut Ui, quiz: &QuizRun, actions: &mut Vec<Action>, accent: egui::Color32) {
     let (score, max) = quiz.score();
     ui.label(RichText::new(format!("Score: {score} of {max}")).size(20.0).strong().color(accent));
-    egui::Grid::new("quiz_answers").num_columns(4).striped(true).show(ui, |ui| {
-        for h in ["", "the run showed", "you named", "your action"] {
+    let tick = |b: bool| if b { "✓" } else { "✗" };
+    egui::Grid::new("quiz_answers").num_columns(5).striped(true).show(ui, |ui| {
+        for h in ["", "the run showed", "you named", "your action", "outcome in the model"] {
             ui.label(RichText::new(h).small().strong());
         }
         ui.end_row();
         for (i, a) in quiz.answers().iter().enumerate() {
             ui.label(format!("{}", i + 1));
             ui.label(a.found.dysfunction.as_str());
-            ui.label(format!("{} {}", a.named.as_str(), if a.named_right() { "✓" } else { "✗" }));
-            let worked = a.action_worked() == Some(true);
-            ui.label(format!("{} {}", a.action.label(), if worked { "✓" } else { "✗" }));
+            ui.label(format!("{} {}", a.named.as_str(), tick(a.named_right())));
+            ui.label(format!("{} {}", a.action.label(), tick(a.playbook_action())));
+            let outcome = a.outcome.map_or("", |o| o.dysfunction.as_str());
+            ui.label(format!("{outcome} {}", tick(a.cured() == Some(true))));
             ui.end_row();
         }
     });

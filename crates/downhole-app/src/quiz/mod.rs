@@ -1,13 +1,17 @@
 //! The dysfunction quiz for crew training: scenarios drawn by a seeded generator
 //! ([`pool`]), shown only through the driller's view; the trainee names the dysfunction and
-//! picks a corrective action from the playbook ([`mod@playbook`]); the simulation runs it from a
-//! fixed simulated time and the model's classifier scores both ([`run`]). `?quiz=SEED` gives
-//! a class the same questions.
+//! picks a corrective action from the playbook ([`mod@playbook`]), which is carried out as a
+//! procedure of timed steps and ramps ([`procedure`]); the quiz's stages run on the lab's
+//! stop times ([`run`]) and the verdict explains the outcome ([`verdict`]). `?quiz=SEED`
+//! gives a class the same questions.
 
 pub mod playbook;
 pub mod pool;
+pub mod procedure;
 pub mod run;
+pub mod verdict;
 
-pub use playbook::{CrewAction, RESTART_PAUSE_S, playbook};
+pub use playbook::{CrewAction, playbook};
 pub use pool::{POOL, Question, Scenario, draw};
-pub use run::{DECISION_S, OUTCOME_S, QUESTIONS, QuizRun, QuizStatus, Stage};
+pub use procedure::{Procedure, Step, StepKind, StepState};
+pub use run::{QUESTIONS, QUIZ_SPEED, QuizRun, QuizStatus, Stage, Timing};

@@ -1,26 +1,38 @@
-//! A quiz being taken: each question runs its scenario to [`DECISION_S`] and stops there;
-//! the trainee, who sees only the driller's view, names the dysfunction and picks an
-//! action; the action is applied at exactly [`DECISION_S`] (whenever the answer comes) and
-//! the run goes on for [`OUTCOME_S`]; then the downhole views are revealed with the verdict.
-//! Both answers are scored against the classifier on this run: the dysfunction it names at
-//! the decision, and whether that dysfunction is gone at the end.
+//! A quiz being taken: the stage machine. Each question starts in steady drilling; its
+//! scenario's change comes after the first telemetry frame ([`Timing::change_s`]) and the
+//! run stops for the answer once two more frames have reached the surface
+//! ([`Timing::decision_s`]: 34 s with 10 s frames). The trainee, who sees only the driller's
+//! view, names the dysfunction and picks an action; the action's procedure
+//! ([`Procedure::for_action`]) starts at exactly the decision time, whenever the answer
+//! comes, and its steps run on the lab's stop times; the verdict comes [`VERDICT_WAIT_S`]
+//! after its last step (and no sooner than [`START_UP_S`] after the bit tagged bottom), once
+//! the motion after it has settled. Then the downhole views are revealed with the verdict
+//! ([`crate::quiz::verdict`]).
+//!
+//! The score separates three things, a point each: the **name** (the classifier's
+//! dysfunction on this run at the decision), the **playbook's action** (the action is one of
+//! PLAYBOOK.md's responses to that dysfunction) and the **outcome in the model** (no
+//! dysfunction at the verdict).
 
 use downhole_model::{CriticalSpeed, Dysfunction, Metrics, Params};
 use serde::Serialize;
 
 use crate::lab::Lab;
 use crate::quiz::playbook::{CrewAction, playbook};
-use crate::quiz::pool::{Question, draw};
+use crate::quiz::pool::{Question, Scenario, draw};
+use crate::quiz::procedure::{Procedure, StepState};
 
 /// Questions in a quiz.
 pub const QUESTIONS: usize = 5;
-/// Simulated time at which the trainee decides (s): two telemetry frames have arrived.
-pub const DECISION_S: f64 = 25.0;
-/// Simulated time from the decision to the verdict (s).
-pub const OUTCOME_S: f64 = 20.0;
+/// Simulated time from the end of the procedure to the verdict (s): every scenario of the
+/// pool has settled by then, whatever the action (docs/MODEL-NOTES.md, "The crew quiz").
+pub const VERDICT_WAIT_S: f64 = 30.0;
+/// PLAYBOOK.md: the first minute after tagging bottom is a start-up, not scored; a verdict
+/// after a tag-bottom comes no sooner than this (s).
+pub const START_UP_S: f64 = 60.0;
 /// Simulation speed the quiz runs at (simulated s per wall-clock s); the trainee may
 /// change it, which changes nothing but the wait.
-pub const QUIZ_SPEED: f64 = 4.0;
+pub const QUIZ_SPEED: f64 = 5.0;
 
 /// Where a question stands.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -30,12 +42,30 @@ pub enum Stage {
     Observing,
     /// Stopped at the decision time, waiting for the answer.
     Answering,
-    /// The chosen action runs.
+    /// The chosen procedure runs, then the motion settles.
     Acting,
     /// The verdict is shown and the downhole views revealed.
     Verdict,
     /// Every question answered.
     Finished,
+}
+
+/// The times of a question, from the telemetry's frame length and delay.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Timing {
+    /// The scenario's change starts (s): one frame of steady drilling has been measured.
+    pub change_s: f64,
+    /// The run stops for the answer (s): two frames after the change have reached the
+    /// surface.
+    pub decision_s: f64,
+}
+
+impl Timing {
+    /// The times for telemetry frames of `frame_s` that reach the surface `delay_s` after
+    /// they close: the change at `frame_s`, the decision at `3 frame_s + delay_s`.
+    pub fn of(frame_s: f64, delay_s: f64) -> Self {
+        Self { change_s: frame_s, decision_s: 3.0 * frame_s + delay_s }
+    }
 }
 
 /// The classifier's reading of the run at one time.
@@ -47,44 +77,46 @@ pub struct Reading {
     pub dysfunction: Dysfunction,
     /// The window metrics behind it.
     pub metrics: Metrics,
-    /// The rotary speed set then (rpm).
-    pub rpm: f64,
+    /// The parameters then.
+    pub params: Params,
     /// The critical speed of steady drilling at the parameters then.
     pub critical: CriticalSpeed,
-    /// The unbalance's rotating force m e Ω² at the set speed (N).
-    pub unbalance_force_n: f64,
-    /// Well inclination (°).
-    pub alpha_deg: f64,
+    /// The lateral critical speed at the parameters then (rpm).
+    pub lateral_critical_rpm: f64,
 }
 
 impl Reading {
-    fn of(lab: &Lab) -> Self {
-        let d = &lab.sim().model().derived;
+    /// The reading of `lab` now.
+    pub fn of(lab: &Lab) -> Self {
+        let p = *lab.params();
         Self {
             t: lab.time(),
             dysfunction: lab.metrics().dysfunction(),
             metrics: *lab.metrics(),
-            rpm: lab.params().rpm,
+            params: p,
             critical: lab.critical_speed(),
-            unbalance_force_n: d.me * d.omega * d.omega,
-            alpha_deg: lab.params().alpha_deg,
+            lateral_critical_rpm: crate::quiz::procedure::lateral_critical_rpm(&p, p.wob_kn),
         }
     }
 }
 
 /// One answered question.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Answer {
+    /// The scenario asked.
+    pub scenario: &'static Scenario,
     /// What the trainee named.
     pub named: Dysfunction,
     /// What the trainee did.
     pub action: CrewAction,
     /// The classifier at the decision.
     pub found: Reading,
-    /// The classifier at the end (once the action has run).
+    /// The procedure carried out (its steps, done and to come).
+    pub procedure: Procedure,
+    /// The verdict's time, once the procedure has ended (s).
+    pub verdict_s: Option<f64>,
+    /// The classifier at the verdict.
     pub outcome: Option<Reading>,
-    /// The parameters before the action.
-    pub before: Params,
 }
 
 impl Answer {
@@ -93,14 +125,26 @@ impl Answer {
         self.named == self.found.dysfunction
     }
 
-    /// The action left no dysfunction at the end (`None` while it runs).
-    pub fn action_worked(&self) -> Option<bool> {
+    /// The action is one of the playbook's responses to what the run showed.
+    pub fn playbook_action(&self) -> bool {
+        playbook(self.found.dysfunction).contains(&self.action)
+    }
+
+    /// The action is the playbook's first response.
+    pub fn first_response(&self) -> bool {
+        playbook(self.found.dysfunction).first() == Some(&self.action)
+    }
+
+    /// No dysfunction at the verdict (`None` before it).
+    pub fn cured(&self) -> Option<bool> {
         self.outcome.map(|o| o.dysfunction == Dysfunction::None)
     }
 
-    /// Points: one for the name, one for an action that worked.
+    /// Points: one for the name, one for the playbook's action, one for the outcome.
     pub fn points(&self) -> u32 {
-        u32::from(self.named_right()) + u32::from(self.action_worked() == Some(true))
+        u32::from(self.named_right())
+            + u32::from(self.playbook_action())
+            + u32::from(self.cured() == Some(true))
     }
 }
 
@@ -112,8 +156,9 @@ pub struct QuizRun {
     index: usize,
     stage: Stage,
     answers: Vec<Answer>,
-    /// Parameter changes still to come: (simulated time, parameters).
-    pending: Vec<(f64, Params)>,
+    timing: Timing,
+    /// The current question's change (a procedure of the scenario's, run while observing).
+    change: Procedure,
     /// The classifier at the decision of the current question.
     found: Option<Reading>,
 }
@@ -140,25 +185,72 @@ impl QuizRun {
             index: 0,
             stage: Stage::Observing,
             answers: Vec::new(),
-            pending: Vec::new(),
+            timing: Timing::of(lab.telemetry().frame_s(), lab.telemetry().delay_s()),
+            change: Procedure::of_steps(Vec::new()),
             found: None,
         };
         quiz.begin(lab)?;
         Ok(quiz)
     }
 
-    /// Put `lab` at the start of the current question, running towards the decision.
+    /// Put `lab` at the start of the current question, running towards its change.
     fn begin(&mut self, lab: &mut Lab) -> Result<(), String> {
-        let q = &self.questions[self.index];
+        let q = self.questions[self.index];
         lab.set_stop_at(None);
         lab.set_params(q.params)?;
         lab.set_start(q.start)?;
-        lab.set_stop_at(Some(DECISION_S));
+        self.timing = Timing::of(lab.telemetry().frame_s(), lab.telemetry().delay_s());
+        let c = &q.scenario.change;
+        self.change = Procedure::change(self.timing.change_s, c.to, c.over_s, c.what.to_owned());
         lab.speed = QUIZ_SPEED;
-        lab.paused = false;
         self.stage = Stage::Observing;
-        self.pending.clear();
         self.found = None;
+        self.observe(lab)
+    }
+
+    /// While observing, at a stop: the change's next step, else the decision.
+    fn observe(&mut self, lab: &mut Lab) -> Result<(), String> {
+        let decision = self.timing.decision_s;
+        if lab.time() + 0.5 * lab.params().dt >= decision {
+            self.found = Some(Reading::of(lab));
+            self.stage = Stage::Answering;
+            return Ok(());
+        }
+        let next = self.change.advance(lab)?.map_or(decision, |t| t.min(decision));
+        lab.set_stop_at(Some(next));
+        lab.paused = false;
+        Ok(())
+    }
+
+    /// While acting, at a stop: the procedure's next step, then the wait for the verdict,
+    /// then the verdict.
+    fn act(&mut self, lab: &mut Lab) -> Result<(), String> {
+        let Some(a) = self.answers.last_mut() else { return Ok(()) };
+        let verdict_s = match a.verdict_s {
+            Some(v) => v,
+            None => match a.procedure.advance(lab)? {
+                Some(t) => {
+                    lab.set_stop_at(Some(t));
+                    lab.paused = false;
+                    return Ok(());
+                }
+                None => {
+                    let end = a.procedure.finished_s().unwrap_or(lab.time());
+                    let after_tag = a.procedure.tagged_bottom_s().map_or(0.0, |t| t + START_UP_S);
+                    let v = (end + VERDICT_WAIT_S).max(after_tag);
+                    a.verdict_s = Some(v);
+                    v
+                }
+            },
+        };
+        if lab.time() + 0.5 * lab.params().dt >= verdict_s {
+            a.outcome = Some(Reading::of(lab));
+            lab.set_stop_at(None);
+            self.stage = Stage::Verdict;
+        } else {
+            lab.set_stop_at(Some(verdict_s));
+            lab.paused = false;
+        }
         Ok(())
     }
 
@@ -172,6 +264,11 @@ impl QuizRun {
         self.stage
     }
 
+    /// The current question's times.
+    pub fn timing(&self) -> Timing {
+        self.timing
+    }
+
     /// The current question (0-based) and how many there are.
     pub fn position(&self) -> (usize, usize) {
         (self.index, self.questions.len())
@@ -180,6 +277,11 @@ impl QuizRun {
     /// The current question.
     pub fn question(&self) -> &Question {
         &self.questions[self.index.min(self.questions.len() - 1)]
+    }
+
+    /// The current question's change, as it runs while observing.
+    pub fn change(&self) -> &Procedure {
+        &self.change
     }
 
     /// The answers so far.
@@ -192,9 +294,9 @@ impl QuizRun {
         (self.answers.len() > self.index).then(|| &self.answers[self.index])
     }
 
-    /// Points so far and the most there can be.
+    /// Points so far and the most there can be (three a question).
     pub fn score(&self) -> (u32, u32) {
-        (self.answers.iter().map(Answer::points).sum(), 2 * self.questions.len() as u32)
+        (self.answers.iter().map(Answer::points).sum(), 3 * self.questions.len() as u32)
     }
 
     /// True when the downhole views may be shown (the verdict and after).
@@ -202,42 +304,23 @@ impl QuizRun {
         matches!(self.stage, Stage::Verdict | Stage::Finished)
     }
 
-    /// Follow the simulation (call every frame after stepping): stop for the answer at the
-    /// decision, apply the action's later changes at their times, read the verdict at the
-    /// end. The lab must not be changed by anyone else meanwhile.
+    /// Follow the simulation (call every frame after stepping): at each stop, the change's
+    /// or the procedure's next step, the decision, the verdict. The lab must not be changed
+    /// by anyone else meanwhile.
     pub fn update(&mut self, lab: &mut Lab) -> Result<(), String> {
         if !lab.at_stop() {
             return Ok(());
         }
         match self.stage {
-            Stage::Observing => {
-                self.found = Some(Reading::of(lab));
-                self.stage = Stage::Answering;
-            }
-            Stage::Acting => {
-                if let Some((_, p)) = (!self.pending.is_empty()).then(|| self.pending.remove(0)) {
-                    lab.set_params(p)?;
-                    self.schedule_next(lab);
-                } else if let Some(a) = self.answers.last_mut() {
-                    a.outcome = Some(Reading::of(lab));
-                    lab.set_stop_at(None);
-                    self.stage = Stage::Verdict;
-                }
-            }
-            _ => {}
+            Stage::Observing => self.observe(lab),
+            Stage::Acting => self.act(lab),
+            _ => Ok(()),
         }
-        Ok(())
-    }
-
-    /// Stop at the next change, or at the end of the outcome time; run on.
-    fn schedule_next(&mut self, lab: &mut Lab) {
-        let next = self.pending.first().map_or(DECISION_S + OUTCOME_S, |&(t, _)| t);
-        lab.set_stop_at(Some(next));
-        lab.paused = false;
     }
 
     /// Answer the current question: `named` the dysfunction, `action` what to do. Only
-    /// while [`Stage::Answering`]; the action starts at [`DECISION_S`] whenever this comes.
+    /// while [`Stage::Answering`]; the procedure starts at the decision time whenever this
+    /// comes.
     pub fn answer(
         &mut self,
         lab: &mut Lab,
@@ -253,16 +336,17 @@ impl QuizRun {
                 ));
             }
         };
-        let before = *lab.params();
-        let mut changes = action.changes(&before);
-        if changes.first().is_some_and(|&(dt, _)| dt <= 0.0) {
-            lab.set_params(changes.remove(0).1)?;
-        }
-        self.pending = changes.into_iter().map(|(dt, p)| (DECISION_S + dt, p)).collect();
-        self.answers.push(Answer { named, action, found, outcome: None, before });
+        self.answers.push(Answer {
+            scenario: self.questions[self.index].scenario,
+            named,
+            action,
+            found,
+            procedure: Procedure::for_action(action, lab.params()),
+            verdict_s: None,
+            outcome: None,
+        });
         self.stage = Stage::Acting;
-        self.schedule_next(lab);
-        Ok(())
+        self.act(lab)
     }
 
     /// After a verdict: the next question, or the end of the quiz.
@@ -283,20 +367,63 @@ impl QuizRun {
 
     /// The verdict of the current question in sentences quoting the run (empty before).
     pub fn explanation(&self) -> Vec<String> {
-        let Some(a) = self.current_answer() else { return Vec::new() };
-        explain(a)
+        match self.current_answer() {
+            Some(a) if a.outcome.is_some() => crate::quiz::verdict::explain(a),
+            _ => Vec::new(),
+        }
+    }
+
+    /// The step running now: the procedure's while acting, the change's while observing.
+    pub fn running_step(&self) -> Option<&str> {
+        match self.stage {
+            Stage::Observing => self.change.current().map(|s| s.text.as_str()),
+            Stage::Acting => {
+                let a = self.current_answer()?;
+                match a.procedure.current() {
+                    Some(s) => Some(s.text.as_str()),
+                    None => a.verdict_s.map(|_| WATCH_TEXT),
+                }
+            }
+            _ => None,
+        }
     }
 
     /// The JS API's view of the quiz.
     pub fn status(&self) -> QuizStatus {
         let (score, max_score) = self.score();
+        let q = self.question();
+        let current = self.current_answer();
         QuizStatus {
             seed: self.seed,
             question: self.index + 1,
             questions: self.questions.len(),
             stage: self.stage,
-            decision_s: DECISION_S,
-            verdict_s: DECISION_S + OUTCOME_S,
+            scenario: q.scenario.id,
+            start: q.start.name(),
+            change: q.scenario.change.what,
+            change_s: self.timing.change_s,
+            decision_s: self.timing.decision_s,
+            verdict_s: current.and_then(|a| a.verdict_s),
+            step: self.running_step().map(str::to_owned),
+            steps: current
+                .map(|a| {
+                    a.procedure
+                        .steps()
+                        .iter()
+                        .map(|s| StepStatus {
+                            text: s.text.clone(),
+                            state: match s.state {
+                                StepState::Pending => "pending",
+                                StepState::Running => "running",
+                                StepState::Done => "done",
+                            },
+                            started_s: s.started_s,
+                            ended_s: s.ended_s,
+                            note: s.note.clone(),
+                        })
+                        .collect()
+                })
+                .unwrap_or_default(),
             score,
             max_score,
             revealed: self.revealed(),
@@ -304,6 +431,7 @@ impl QuizRun {
                 .answers
                 .iter()
                 .map(|a| AnswerStatus {
+                    scenario: a.scenario.id,
                     named: a.named.id(),
                     action: a.action.id(),
                     found: a.found.dysfunction.id(),
@@ -311,173 +439,49 @@ impl QuizRun {
                     found_torsional: a.found.metrics.torsional_state().as_str(),
                     outcome: a.outcome.map(|o| o.dysfunction.id()),
                     named_right: a.named_right(),
-                    action_worked: a.action_worked(),
+                    playbook_action: a.playbook_action(),
+                    cured: a.cured(),
                     points: a.points(),
+                    verdict_s: a.verdict_s,
                 })
                 .collect(),
         }
     }
 }
 
+/// The step shown while the motion settles after the procedure.
+pub const WATCH_TEXT: &str = "watch the motion settle before the verdict";
+
 fn stage_name(s: Stage) -> &'static str {
     match s {
         Stage::Observing => "still running towards the decision time",
         Stage::Answering => "waiting for an answer",
-        Stage::Acting => "running the chosen action",
+        Stage::Acting => "running the chosen procedure",
         Stage::Verdict => "showing a verdict",
         Stage::Finished => "finished",
     }
 }
 
-/// The numbers behind a reading, in a clause.
-fn evidence(r: &Reading) -> String {
-    let m = &r.metrics;
-    let states =
-        format!("collar: {}, bit: {}", m.lateral_state().as_str(), m.torsional_state().as_str());
-    let numbers = match r.dysfunction {
-        Dysfunction::StickSlip => format!(
-            "the bit stood still {:.0} % of the last 5 s, stick-slip index {:.2}",
-            100.0 * m.bit_stick_fraction,
-            m.ssi
-        ),
-        Dysfunction::TorsionalOscillation => {
-            format!("bit speed swinging by ±{:.0} % without stopping", 100.0 * m.ssi)
-        }
-        Dysfunction::ForwardWhirl | Dysfunction::BackwardWhirl => format!(
-            "whirl ratio {:+.2} turns of the centre per turn of the collar, orbit {:.0} % of \
-             the clearance",
-            m.whirl_ratio,
-            100.0 * m.orbit_mean
-        ),
-        Dysfunction::Tumbling => format!(
-            "wall contact {:.0} % of the time, sweeping {:.0}°",
-            100.0 * m.contact_fraction,
-            m.fan_span_deg
-        ),
-        Dysfunction::None => format!(
-            "bit speed steady within ±{:.0} %, the centre moving {:.0} % of the clearance",
-            100.0 * m.ssi,
-            100.0 * m.orbit_mean
-        ),
-    };
-    format!("{states}; {numbers}")
-}
-
-/// The verdict of answer `a` in sentences.
-fn explain(a: &Answer) -> Vec<String> {
-    let f = &a.found;
-    let mut out = vec![format!(
-        "At {:.0} s the classifier named {} ({}). You named {}: {}.",
-        f.t,
-        f.dysfunction.as_str(),
-        evidence(f),
-        a.named.as_str(),
-        if a.named_right() { "right" } else { "not what the run shows" }
-    )];
-    let book = playbook(f.dysfunction);
-    let in_book = book.contains(&a.action);
-    let book_text: Vec<&str> = book.iter().map(|b| b.label()).collect();
-    out.push(format!(
-        "You chose: {}. The playbook's answer to {}: {}.",
-        a.action.label(),
-        f.dysfunction.as_str(),
-        book_text.join("; or ")
-    ));
-    if let Some(o) = &a.outcome {
-        let worked = o.dysfunction == Dysfunction::None;
-        out.push(format!(
-            "At {:.0} s, {:.0} s after the action, the classifier finds {} ({}): {}.",
-            o.t,
-            o.t - f.t,
-            o.dysfunction.as_str(),
-            evidence(o),
-            match (f.dysfunction == Dysfunction::None, worked) {
-                (true, true) => "drilling stayed free of dysfunction",
-                (true, false) => "the action brought it on",
-                (false, true) => "the action worked",
-                (false, false) => "the action did not cure it",
-            }
-        ));
-        if in_book && !worked && f.dysfunction != Dysfunction::None {
-            out.push(format!(
-                "Here the model and the playbook disagree, and the model wins: {}",
-                why_it_stayed(o)
-            ));
-        } else if !in_book && worked {
-            out.push(
-                "Not the playbook's answer, but in this run it worked: the model is the judge."
-                    .to_owned(),
-            );
-        }
-    }
-    out
-}
-
-/// Why the run still shows a dysfunction at reading `o`, from what the model knows of it.
-fn why_it_stayed(o: &Reading) -> String {
-    let m = &o.metrics;
-    match o.dysfunction {
-        Dysfunction::StickSlip => match o.critical {
-            CriticalSpeed::Rpm(c) if o.rpm < c => format!(
-                "at {:.0} rpm the drive runs below the critical speed of these parameters \
-                 ({c:.0} rpm), where even steady drilling is unstable, so the bit keeps \
-                 sticking ({:.0} % of the last 5 s).",
-                o.rpm,
-                100.0 * m.bit_stick_fraction
-            ),
-            CriticalSpeed::Rpm(c) => format!(
-                "{:.0} rpm is above the critical speed of these parameters ({c:.0} rpm), \
-                 where steady drilling, once reached, stays smooth; but this string was \
-                 already stick-slipping, and stick-slip that is running keeps going above \
-                 the critical speed (the hysteresis lesson): the bit still stood still {:.0} % \
-                 of the last 5 s.",
-                o.rpm,
-                100.0 * m.bit_stick_fraction
-            ),
-            CriticalSpeed::AboveRange => format!(
-                "steady drilling is unstable at every speed the top drive has with these \
-                 parameters, and the bit still stood still {:.0} % of the last 5 s.",
-                100.0 * m.bit_stick_fraction
-            ),
-            CriticalSpeed::Never => format!(
-                "steady drilling is stable at these parameters, but the stick-slip already \
-                 running had not died out within {OUTCOME_S:.0} s (the bit stood still {:.0} % \
-                 of the last 5 s).",
-                100.0 * m.bit_stick_fraction
-            ),
-        },
-        Dysfunction::TorsionalOscillation => format!(
-            "the bit no longer stops, but its speed still swings by ±{:.0} %: the oscillation \
-             had not died out within {OUTCOME_S:.0} s.",
-            100.0 * m.ssi
-        ),
-        Dysfunction::ForwardWhirl | Dysfunction::BackwardWhirl => {
-            let push = if o.alpha_deg.abs() < 1.0 {
-                "in a vertical well nothing holds the collar to one side, and"
-            } else {
-                "even with gravity holding it to the low side,"
-            };
-            format!(
-                "{push} the collar's unbalance still turns with it at {:.0} rpm, a rotating \
-                 push of {:.1} kN, and the collar still whirls (whirl ratio {:+.2}, wall contact \
-                 {:.0} % of the time).",
-                o.rpm,
-                o.unbalance_force_n / 1e3,
-                m.whirl_ratio,
-                100.0 * m.contact_fraction
-            )
-        }
-        Dysfunction::Tumbling => format!(
-            "the collar still leaves and meets the wall ({:.0} % contact).",
-            100.0 * m.contact_fraction
-        ),
-        Dysfunction::None => String::new(),
-    }
+/// One step of a procedure as the JS API reports it.
+#[derive(Clone, Debug, Serialize)]
+pub struct StepStatus {
+    /// What it does, in words.
+    pub text: String,
+    /// `pending`, `running` or `done`.
+    pub state: &'static str,
+    /// When it started (s).
+    pub started_s: Option<f64>,
+    /// When it ended (s).
+    pub ended_s: Option<f64>,
+    /// What a check found.
+    pub note: Option<String>,
 }
 
 /// One answer as the JS API reports it.
 #[derive(Clone, Debug, Serialize)]
 pub struct AnswerStatus {
+    /// The scenario's id.
+    pub scenario: &'static str,
     /// The dysfunction named (id).
     pub named: &'static str,
     /// The action chosen (id).
@@ -488,14 +492,18 @@ pub struct AnswerStatus {
     pub found_lateral: &'static str,
     /// The torsional state behind it.
     pub found_torsional: &'static str,
-    /// The classifier's dysfunction at the end (id), once the action has run.
+    /// The classifier's dysfunction at the verdict (id), once it has come.
     pub outcome: Option<&'static str>,
-    /// The name was right.
+    /// The name was the classifier's: a point.
     pub named_right: bool,
-    /// The action worked (`None` while it runs).
-    pub action_worked: Option<bool>,
-    /// Points for this answer.
+    /// The action is one of the playbook's responses to what the run showed: a point.
+    pub playbook_action: bool,
+    /// No dysfunction at the verdict (`None` before it): a point.
+    pub cured: Option<bool>,
+    /// Points for this answer (0 to 3).
     pub points: u32,
+    /// Simulated time of the verdict, once the procedure has ended (s).
+    pub verdict_s: Option<f64>,
 }
 
 /// The quiz as the JS API reports it.
@@ -509,13 +517,25 @@ pub struct QuizStatus {
     pub questions: usize,
     /// Where it stands.
     pub stage: Stage,
-    /// Simulated time of each decision (s).
+    /// The current question's scenario id.
+    pub scenario: &'static str,
+    /// How its run started: `steady` (steady drilling) or `rest`.
+    pub start: &'static str,
+    /// What changes while drilling, in words.
+    pub change: &'static str,
+    /// Simulated time of the change (s).
+    pub change_s: f64,
+    /// Simulated time of the decision (s).
     pub decision_s: f64,
-    /// Simulated time of each verdict (s).
-    pub verdict_s: f64,
+    /// Simulated time of the verdict, once the procedure has ended (s).
+    pub verdict_s: Option<f64>,
+    /// The step running now (the change's, the procedure's, or the wait for the verdict).
+    pub step: Option<String>,
+    /// The current answer's procedure, step by step (empty before the answer).
+    pub steps: Vec<StepStatus>,
     /// Points so far.
     pub score: u32,
-    /// The most there can be.
+    /// The most there can be (three a question).
     pub max_score: u32,
     /// The downhole views are shown.
     pub revealed: bool,

@@ -19,7 +19,16 @@
 //!   `lesson_answer(choice)`, `lesson_next()`.
 //! - `view(name)`, `reveal(on)`.
 //! - `quiz_start(seed)`, `quiz_status()` (`null` without a quiz), `quiz_answer(state,
-//!   action)`, `quiz_next()`.
+//!   action)`, `quiz_next()`. `quiz_status()` is [`crate::quiz::QuizStatus`]: `seed`,
+//!   `question`, `questions`, `stage` (`observing`, `answering`, `acting`, `verdict`,
+//!   `finished`), the current question's `scenario` (its id), `start` (`steady`: how its run
+//!   started), `change` (what changes while drilling), `change_s`, `decision_s` and
+//!   `verdict_s` (`null` until the procedure has ended), `step` (the step running now),
+//!   `steps` (the procedure's: `text`, `state` `pending`/`running`/`done`, `started_s`,
+//!   `ended_s`, `note`), `score`, `max_score` (three a question), `revealed`, and `answers`
+//!   (`scenario`, `named`, `action`, `found`, `found_lateral`, `found_torsional`, `outcome`,
+//!   and the three parts of the score apart: `named_right`, `playbook_action`, `cured`; then
+//!   `points` and `verdict_s`).
 //!
 //! Test hook, installed only when the page is opened with `?test_hooks=1` (the key is taken
 //! out of the query before the app reads it):

@@ -1,0 +1,263 @@
+//! The verdict of an answered question, in sentences a trainee and a driller can check
+//! against the run: what the classifier named at the decision and why, whether the action
+//! is the playbook's, what the procedure did, and what the run showed at the verdict.
+//!
+//! The verdict never says that the playbook is wrong. Where the run does not show a
+//! playbook response working, it says what the run shows, with its numbers, and where that
+//! is one of the limits PLAYBOOK.md lists ("What this model cannot show"), it names that
+//! limit in plain words ([`model_limit`]).
+
+use downhole_model::{CriticalSpeed, Dysfunction};
+
+use crate::quiz::playbook::{CrewAction, playbook};
+use crate::quiz::procedure::{StepKind, StepState};
+use crate::quiz::run::{Answer, Reading};
+
+/// The numbers behind a reading, in a clause.
+pub fn evidence(r: &Reading) -> String {
+    let m = &r.metrics;
+    let states =
+        format!("collar: {}, bit: {}", m.lateral_state().as_str(), m.torsional_state().as_str());
+    let numbers = match r.dysfunction {
+        Dysfunction::StickSlip => format!(
+            "the bit stood still {:.0} % of the last 5 s, stick-slip index {:.2}",
+            100.0 * m.bit_stick_fraction,
+            m.ssi
+        ),
+        Dysfunction::TorsionalOscillation => {
+            format!("bit speed swinging by ±{:.0} % without stopping", 100.0 * m.ssi)
+        }
+        Dysfunction::ForwardWhirl | Dysfunction::BackwardWhirl => format!(
+            "the collar's centre goes round the hole {:+.2} times per turn of the collar, orbit \
+             {:.0} % of the clearance, touching the wall {:.0} % of the time",
+            m.whirl_ratio,
+            100.0 * m.orbit_mean,
+            100.0 * m.contact_fraction
+        ),
+        Dysfunction::Tumbling => format!(
+            "the collar touches the wall {:.0} % of the time, its centre moving {:.0} % of the \
+             clearance",
+            100.0 * m.contact_fraction,
+            100.0 * m.orbit_mean
+        ),
+        Dysfunction::None => format!(
+            "bit speed steady within ±{:.0} %, the centre moving {:.0} % of the clearance",
+            100.0 * m.ssi,
+            100.0 * m.orbit_mean
+        ),
+    };
+    format!("{states}; {numbers}")
+}
+
+/// The playbook's responses to `d`, in words: the first, then the others.
+fn book_text(d: Dysfunction) -> String {
+    let book = playbook(d);
+    let first = book[0].label();
+    if book.len() == 1 {
+        format!("the playbook's response to {}: {first}", d.as_str())
+    } else {
+        let rest: Vec<&str> = book[1..].iter().map(|a| a.label()).collect();
+        format!(
+            "the playbook's first response to {}: {first}; then: {}",
+            d.as_str(),
+            rest.join("; ")
+        )
+    }
+}
+
+/// What the procedure did, in a sentence: each step that changed something, with its time.
+fn procedure_text(a: &Answer) -> String {
+    let done: Vec<String> = a
+        .procedure
+        .steps()
+        .iter()
+        .filter(|s| s.state == StepState::Done && !matches!(s.kind, StepKind::Hold(_)))
+        .map(|s| {
+            let at = s.started_s.unwrap_or(0.0);
+            match &s.note {
+                Some(n) => format!("{at:.0} s: {} ({n})", s.text),
+                None => format!("{at:.0} s: {}", s.text),
+            }
+        })
+        .collect();
+    if done.is_empty() {
+        "Nothing was changed.".to_owned()
+    } else {
+        format!("What was done: {}.", done.join("; "))
+    }
+}
+
+/// The limit of the model PLAYBOOK.md lists that bears on `action` against `d`, in plain
+/// words, when the run did not show it working.
+pub fn model_limit(action: CrewAction, d: Dysfunction) -> Option<&'static str> {
+    let lateral =
+        matches!(d, Dysfunction::ForwardWhirl | Dysfunction::BackwardWhirl | Dysfunction::Tumbling);
+    match action {
+        CrewAction::IncreaseWob if lateral => Some(
+            "This model cannot show it: it has one BHA span between two stabilisers and no \
+             lateral hold at the bit, so more WOB acts on the collar only by softening the \
+             span; it does not damp the lateral motion the way bit engagement does in a well.",
+        ),
+        CrewAction::SoftTorque
+            if matches!(d, Dysfunction::StickSlip | Dysfunction::TorsionalOscillation) =>
+        {
+            Some(
+                "This model cannot show all of it: its drill pipe is one torsional spring, so \
+                 the torsional waves along the string that a soft-torque system absorbs are \
+                 outside it; its soft-torque tuning is the lumped equivalent.",
+            )
+        }
+        _ => None,
+    }
+}
+
+/// Why the run looks as it does at the verdict, from what the model knows: a sentence, or
+/// none when there is nothing more to say than the numbers.
+fn why(a: &Answer, o: &Reading) -> Option<String> {
+    let p = &o.params;
+    match o.dysfunction {
+        Dysfunction::StickSlip => Some(match o.critical {
+            CriticalSpeed::Rpm(c) if p.rpm < c => format!(
+                "At {:.0} rpm and {:.0} kN the rotary runs below the critical speed of these \
+                 parameters ({c:.0} rpm), where even steady drilling is unstable, so the bit \
+                 keeps sticking.",
+                p.rpm, p.wob_kn
+            ),
+            CriticalSpeed::Rpm(c) => format!(
+                "{:.0} rpm is above the critical speed at these parameters ({c:.0} rpm), where \
+                 steady drilling, once reached, is stable; but stick-slip that is running keeps \
+                 going well above it (the hysteresis of the lesson of that name), and here it \
+                 had not stopped.",
+                p.rpm
+            ),
+            CriticalSpeed::AboveRange => "Steady drilling is unstable at every speed the top \
+                                          drive has at these parameters."
+                .to_owned(),
+            CriticalSpeed::Never => "Steady drilling is stable at these parameters, but the \
+                                     stick-slip that was running had not died out."
+                .to_owned(),
+        }),
+        Dysfunction::ForwardWhirl | Dysfunction::BackwardWhirl | Dysfunction::Tumbling => {
+            let near = (p.rpm - o.lateral_critical_rpm).abs() / o.lateral_critical_rpm;
+            let _ = a;
+            Some(if near < 0.2 {
+                format!(
+                    "At {:.0} rpm the collar turns within 20 % of the span's lateral critical \
+                     speed ({:.0} rpm at {:.0} kN), where its unbalance drives it hardest.",
+                    p.rpm, o.lateral_critical_rpm, p.wob_kn
+                )
+            } else if p.rpm > o.lateral_critical_rpm {
+                format!(
+                    "At {:.0} rpm the collar turns above the span's lateral critical speed \
+                     ({:.0} rpm at {:.0} kN): the whirl, once on the wall, keeps going there.",
+                    p.rpm, o.lateral_critical_rpm, p.wob_kn
+                )
+            } else {
+                format!(
+                    "The span's lateral critical speed is {:.0} rpm at {:.0} kN; at {:.0} rpm the \
+                     collar still moves as the numbers say.",
+                    o.lateral_critical_rpm, p.wob_kn, p.rpm
+                )
+            })
+        }
+        Dysfunction::TorsionalOscillation => Some(
+            "The bit no longer stops, but its speed still swings by more than ±20 %.".to_owned(),
+        ),
+        Dysfunction::None => None,
+    }
+}
+
+/// The verdict of answer `a` in sentences (the outcome must be in).
+pub fn explain(a: &Answer) -> Vec<String> {
+    let f = &a.found;
+    let d = f.dysfunction;
+    let mut out = vec![format!(
+        "At {:.0} s the classifier named {} ({}). You named {}: {}.",
+        f.t,
+        d.as_str(),
+        evidence(f),
+        a.named.as_str(),
+        if a.named_right() { "right" } else { "not what the run shows" }
+    )];
+    let judged = if a.first_response() {
+        "the playbook's first response".to_owned()
+    } else if a.playbook_action() {
+        "one of the playbook's responses, not its first".to_owned()
+    } else {
+        "not in the playbook for this".to_owned()
+    };
+    let mut book = book_text(d);
+    if let Some(c) = book.get_mut(..1) {
+        c.make_ascii_uppercase();
+    }
+    out.push(format!("You chose: {}: {judged}. {book}.", a.action.label()));
+    out.push(procedure_text(a));
+    let Some(o) = &a.outcome else { return out };
+    let end = a.procedure.finished_s().unwrap_or(f.t);
+    let cured = o.dysfunction == Dysfunction::None;
+    let result = match (d == Dysfunction::None, cured) {
+        (true, true) => "drilling stayed free of dysfunction".to_owned(),
+        (true, false) => format!("the change brought on {}", o.dysfunction.as_str()),
+        (false, true) => format!("the {} is gone", d.as_str()),
+        (false, false) if o.dysfunction == d => format!("the {} goes on", d.as_str()),
+        (false, false) => format!("the {} gave way to {}", d.as_str(), o.dysfunction.as_str()),
+    };
+    out.push(format!(
+        "At {:.0} s, {:.0} s after the last step, the classifier finds {} ({}): {result}.",
+        o.t,
+        o.t - end,
+        o.dysfunction.as_str(),
+        evidence(o),
+    ));
+    if !cured && let Some(w) = why(a, o) {
+        out.push(w);
+    }
+    if a.playbook_action() && !cured && d != Dysfunction::None {
+        if let Some(limit) = model_limit(a.action, d) {
+            out.push(limit.to_owned());
+        } else if !a.first_response() {
+            out.push(format!(
+                "The playbook puts this after its first response; try that first: {}.",
+                playbook(d)[0].label()
+            ));
+        }
+    }
+    if !a.playbook_action() && d != Dysfunction::None {
+        out.push(if cured {
+            format!(
+                "It is not what the playbook teaches for {}, though in this run the {} was gone \
+                 by the verdict; the playbook's first response is: {}.",
+                d.as_str(),
+                d.as_str(),
+                playbook(d)[0].label()
+            )
+        } else {
+            format!("The playbook's first response is: {}.", playbook(d)[0].label())
+        })
+    }
+    if d == Dysfunction::None && a.action != CrewAction::KeepDrilling {
+        out.push(
+            "With no dysfunction the playbook changes nothing: an unnecessary change costs time \
+             and can start a dysfunction."
+                .to_owned(),
+        );
+    }
+    if a.action == CrewAction::OffBottomRestart && cured {
+        let restart = a.procedure.restart_rpm().unwrap_or(o.params.rpm);
+        let started = a.found.params.rpm;
+        out.push(format!(
+            "Drill on at {restart:.0} rpm; raise the rpm again only in steps, watching the \
+             downhole vibration, and stay below {started:.0} rpm, the speed at which the whirl \
+             started (the span's lateral critical speed is {:.0} rpm here).",
+            o.lateral_critical_rpm
+        ));
+    }
+    if let Some(tag) = a.procedure.tagged_bottom_s() {
+        out.push(format!(
+            "The bit tagged bottom at {tag:.0} s; the first minute after that is a start-up, so \
+             the verdict waited until {:.0} s.",
+            o.t
+        ));
+    }
+    out
+}
