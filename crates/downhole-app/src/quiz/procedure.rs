@@ -386,6 +386,7 @@ impl Procedure {
     pub fn tagged_bottom_s(&self) -> Option<f64> {
         self.steps
             .iter()
+            .rev()
             .filter(|s| match &s.kind {
                 StepKind::Ramp { to, .. } => to
                     .iter()
@@ -394,7 +395,7 @@ impl Procedure {
                 _ => false,
             })
             .filter_map(|s| s.started_s)
-            .last()
+            .next()
     }
 
     /// Simulated time the last step ended (s), once it has.
