@@ -1,9 +1,11 @@
 'use strict';
 // End-to-end tests of the teaching layer in the release bundle: two lessons driven through
 // set() the way a learner moves the sliders (the live check turns goal_met true the right
-// way and not the wrong way), a whole crew quiz with a fixed seed answered right and answered
-// wrong (score and revealed states checked against the quiz's own report of the classifier),
-// and the driller's view hiding and revealing the downhole views.
+// way and not the wrong way), a whole crew quiz with a fixed seed answered right and its first
+// two questions answered wrong (the three parts of the score and the revealed states checked
+// against the quiz's own report of the classifier; every question starts in steady drilling
+// and its procedure's steps all run), and the driller's view hiding and revealing the
+// downhole views.
 
 const { test } = require('node:test');
 const assert = require('node:assert/strict');
@@ -133,9 +135,10 @@ const PLAYBOOK_FIRST = {
   forward_whirl: 'reduce_rpm', backward_whirl: 'off_bottom_restart', tumbling: 'reduce_rpm',
 };
 
-/** Run a whole quiz of `seed`, answering each question with `pick(found)` where `found` is
- * the rule on status()'s states at the decision; returns { final, expected }. */
-async function takeQuiz(page, seed, pick) {
+/** Run a quiz of `seed` for `limit` questions (all when omitted), answering each with
+ * `pick(found)` where `found` is the rule on status()'s states at the decision; returns
+ * { last, expected } with the last quiz_status() seen (the end of the quiz when all). */
+async function takeQuiz(page, seed, pick, limit = Infinity) {
   assert.equal(await call(page, 'quiz_start', seed), null);
   await until(page, async () => (await json(page, 'quiz_status'))?.seed === seed, 'the quiz started');
   assert.equal(await call(page, 'speed', 5), null);
@@ -146,6 +149,8 @@ async function takeQuiz(page, seed, pick) {
       return x.stage === 'answering' && x.answers.length === k ? x : false;
     }, `question ${k + 1} at its decision`);
     assert.equal(q.question, k + 1);
+    assert.equal(q.start, 'steady', 'every question starts in steady drilling');
+    assert.ok(q.scenario && q.change && q.change_s < q.decision_s, JSON.stringify(q));
     const s = await h.status(page);
     assert.ok(Math.abs(s.t - q.decision_s) < 0.01, `stopped at the decision: t = ${s.t}`);
     assert.equal(q.revealed, false, 'hidden until the verdict');
@@ -162,40 +167,51 @@ async function takeQuiz(page, seed, pick) {
     }, `the verdict of question ${k + 1}`);
     assert.equal(v.revealed, true, 'the verdict reveals the downhole');
     assert.equal((await h.status(page)).revealed, true);
-    assert.ok(Math.abs((await h.status(page)).t - v.verdict_s) < 0.01);
-    assert.equal(v.answers[k].found, found, `the quiz scored question ${k + 1} on the classifier's state`);
+    const a = v.answers[k];
+    assert.ok(Math.abs((await h.status(page)).t - a.verdict_s) < 0.01);
+    assert.equal(a.found, found, `the quiz scored question ${k + 1} on the classifier's state`);
+    assert.equal(a.scenario, q.scenario);
+    assert.ok(v.steps.length > 0 && v.steps.every((x) => x.state === 'done'), JSON.stringify(v.steps));
+    if (k + 1 === limit) return { last: v, expected };
     assert.equal(await call(page, 'quiz_next'), null);
     if (k + 1 === v.questions) {
-      const final = await until(page, async () => {
+      const last = await until(page, async () => {
         const x = await json(page, 'quiz_status');
         return x.stage === 'finished' ? x : false;
       }, 'the end of the quiz');
-      return { final, expected };
+      return { last, expected };
     }
   }
 }
 
-test('a whole quiz with a fixed seed, answered right and answered wrong', { timeout: 2 * TEST_TIMEOUT_MS }, async () => {
+test('a whole quiz with a fixed seed answered right, and its first questions answered wrong', { timeout: 2 * TEST_TIMEOUT_MS }, async () => {
   const problems = [];
   const { page } = await open('quiz', '', problems);
-  const seed = 12; // five questions without the backward-whirl case (dt 2e-5: slow here)
-  // Right: the classifier's dysfunction and the playbook's first answer.
+  // Five questions, five kinds (none, torsional oscillation, tumbling, stick-slip, forward
+  // whirl), none of them the backward-whirl case (dt 2e-5: slow here).
+  const seed = 6;
+  // Right: the classifier's dysfunction and the playbook's first response, which the pool
+  // test (crates/downhole-app/tests/quiz_pool.rs) finds curing every scenario natively; the
+  // web build's model is bit-identical, so every part of every answer scores.
   const right = await takeQuiz(page, seed, (found) => [found, PLAYBOOK_FIRST[found]]);
-  const worked = right.final.answers.filter((a) => a.action_worked).length;
-  assert.ok(right.final.answers.every((a) => a.named_right), JSON.stringify(right.final.answers));
-  assert.equal(right.final.score, 5 + worked, `score ${right.final.score}: 5 names + ${worked} cures`);
-  assert.equal(right.final.max_score, 10);
+  const answers = right.last.answers;
+  assert.equal(new Set(right.expected).size, 5, `five kinds: ${right.expected}`);
+  assert.ok(answers.every((a) => a.named_right && a.playbook_action && a.cured), JSON.stringify(answers));
+  assert.equal(right.last.score, 15, `score ${right.last.score}`);
+  assert.equal(right.last.max_score, 15);
   // The same seed again gives the same questions (the classifier finds the same states).
-  // Wrong: a name that is not the classifier's, and change nothing.
-  const wrong = await takeQuiz(page, seed, (found) => [found === 'none' ? 'stick_slip' : 'none', 'keep_drilling']);
-  assert.deepEqual(wrong.expected, right.expected, 'same seed, same questions');
-  assert.ok(wrong.final.answers.every((a) => !a.named_right));
-  for (const a of wrong.final.answers) {
-    assert.equal(a.action_worked, a.found === 'none', `changing nothing cures nothing: ${JSON.stringify(a)}`);
+  // Wrong, for the first two: a name that is not the classifier's, and change nothing.
+  const wrong = await takeQuiz(page, seed, (found) => [found === 'none' ? 'stick_slip' : 'none', 'keep_drilling'], 2);
+  assert.deepEqual(wrong.expected, right.expected.slice(0, 2), 'same seed, same questions');
+  let points = 0;
+  for (const a of wrong.last.answers) {
+    assert.equal(a.named_right, false);
+    assert.equal(a.playbook_action, a.found === 'none', `keep drilling is the playbook's only for none: ${JSON.stringify(a)}`);
+    assert.equal(a.cured, a.found === 'none', `changing nothing cures nothing: ${JSON.stringify(a)}`);
+    points += a.points;
   }
-  const cures = wrong.final.answers.filter((a) => a.action_worked).length;
-  assert.equal(wrong.final.score, cures);
-  console.log(`quiz ${seed}: questions ${JSON.stringify(right.expected)}; right ${right.final.score}/10, wrong ${wrong.final.score}/10`);
+  assert.equal(wrong.last.score, points);
+  console.log(`quiz ${seed}: questions ${JSON.stringify(right.expected)}; right ${right.last.score}/15, wrong ${wrong.last.score}/6 after two`);
   assert.match(await call(page, 'quiz_answer', 'stick_slip', 'raise_rpm'), /no question|not 'answering'/);
   assert.deepEqual(problems, []);
   await page.close();

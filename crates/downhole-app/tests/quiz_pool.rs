@@ -130,7 +130,11 @@ fn every_pool_scenario_is_a_question_that_teaches_the_playbook() {
         if s.teaches != Dysfunction::None {
             actions.push((CrewAction::KeepDrilling, false));
         }
-        assert!(!playbook(s.teaches).starts_with(&[s.wrong]), "{}: wrong is the answer", s.id);
+        assert!(
+            !playbook(s.teaches).contains(&s.wrong),
+            "{}: the wrong action is the playbook's",
+            s.id
+        );
         actions.push((s.wrong, false));
         jobs.push((i, actions));
     }
@@ -162,9 +166,28 @@ fn every_pool_scenario_is_a_question_that_teaches_the_playbook() {
     results.sort_by_key(|(i, a, _)| (*i, CrewAction::ALL.iter().position(|b| b == a)));
     let mut failures = Vec::new();
     let mut wall = 0.0;
+    let mut shown = usize::MAX;
     for (i, action, r) in &results {
         let s = &POOL[*i];
         wall += r.wall_s;
+        if shown != *i {
+            shown = *i;
+            let f = &r.found.metrics;
+            println!(
+                "{:<26} decision {:.0} s: {} (stick {:.2} ssi {:.2} orbit {:.2} ratio {:+.2} \
+                 contact {:.2}); critical {:?}, lateral critical {:.0} rpm",
+                s.id,
+                r.found.t,
+                r.found.dysfunction.as_str(),
+                f.bit_stick_fraction,
+                f.ssi,
+                f.orbit_mean,
+                f.whirl_ratio,
+                f.contact_fraction,
+                r.found.critical,
+                r.found.lateral_critical_rpm
+            );
+        }
         let m = &r.outcome.metrics;
         println!(
             "{:<26} {:<18} found {:<21} outcome {:<21} later {:<21} verdict {:>4.0} s (+{:.0}) \

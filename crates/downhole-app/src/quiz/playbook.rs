@@ -80,8 +80,10 @@ pub fn playbook(d: Dysfunction) -> &'static [CrewAction] {
     match d {
         Dysfunction::None => &[A::KeepDrilling],
         Dysfunction::StickSlip => &[A::RaiseRpm, A::ReduceWob, A::SoftTorque, A::OffBottomRestart],
-        // "soft torque / active damping; or move the rpm away from the oscillation's band".
-        Dysfunction::TorsionalOscillation => &[A::SoftTorque, A::RaiseRpm, A::ReduceRpm],
+        // "soft torque / active damping; or move the rpm away from the oscillation's band":
+        // in this model the band lies at and below the critical speed of steady drilling
+        // (docs/MODEL-NOTES.md, "The crew quiz"), so away is up.
+        Dysfunction::TorsionalOscillation => &[A::SoftTorque, A::RaiseRpm],
         Dysfunction::ForwardWhirl => &[A::ReduceRpm],
         Dysfunction::BackwardWhirl => &[A::OffBottomRestart],
         Dysfunction::Tumbling => &[A::ReduceRpm, A::IncreaseWob, A::OffBottomRestart],

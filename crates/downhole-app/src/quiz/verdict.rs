@@ -42,26 +42,34 @@ pub fn evidence(r: &Reading) -> String {
         ),
         Dysfunction::None => format!(
             "bit speed steady within ±{:.0} %, the centre moving {:.0} % of the clearance",
-            100.0 * m.ssi,
+            (100.0 * m.ssi).max(1.0),
             100.0 * m.orbit_mean
         ),
     };
     format!("{states}; {numbers}")
 }
 
-/// The playbook's responses to `d`, in words: the first, then the others.
-fn book_text(d: Dysfunction) -> String {
+/// The trainee's action against the playbook's responses to `d`, in a sentence.
+fn chose_text(a: &Answer, d: Dysfunction) -> String {
     let book = playbook(d);
     let first = book[0].label();
-    if book.len() == 1 {
-        format!("the playbook's response to {}: {first}", d.as_str())
-    } else {
-        let rest: Vec<&str> = book[1..].iter().map(|a| a.label()).collect();
+    let only = book.len() == 1;
+    let others: Vec<&str> =
+        book.iter().skip(1).filter(|b| **b != a.action).map(|b| b.label()).collect();
+    let then =
+        if others.is_empty() { String::new() } else { format!("; then: {}", others.join("; ")) };
+    let label = a.action.label();
+    if a.first_response() {
+        let which = if only { "response" } else { "first response" };
+        format!("You chose: {label}: the playbook's {which} to {d}{then}.")
+    } else if a.playbook_action() {
         format!(
-            "the playbook's first response to {}: {first}; then: {}",
-            d.as_str(),
-            rest.join("; ")
+            "You chose: {label}: one of the playbook's responses to {d}, not its first, which \
+             is: {first}."
         )
+    } else {
+        let which = if only { "response" } else { "first response" };
+        format!("You chose: {label}: not in the playbook for {d}, whose {which} is: {first}.")
     }
 }
 
@@ -73,10 +81,11 @@ fn procedure_text(a: &Answer) -> String {
         .iter()
         .filter(|s| s.state == StepState::Done && !matches!(s.kind, StepKind::Hold(_)))
         .map(|s| {
-            let at = s.started_s.unwrap_or(0.0);
+            let at = s.ended_s.or(s.started_s).unwrap_or(0.0);
             match &s.note {
-                Some(n) => format!("{at:.0} s: {} ({n})", s.text),
-                None => format!("{at:.0} s: {}", s.text),
+                // A check or a wait: what it found.
+                Some(n) => format!("{at:.0} s: {n}"),
+                None => format!("{:.0} s: {}", s.started_s.unwrap_or(at), s.text),
             }
         })
         .collect();
@@ -102,33 +111,42 @@ pub fn model_limit(action: CrewAction, d: Dysfunction) -> Option<&'static str> {
             if matches!(d, Dysfunction::StickSlip | Dysfunction::TorsionalOscillation) =>
         {
             Some(
-                "This model cannot show all of it: its drill pipe is one torsional spring, so \
+                "A limit of this model bears on it: its drill pipe is one torsional spring, so \
                  the torsional waves along the string that a soft-torque system absorbs are \
-                 outside it; its soft-torque tuning is the lumped equivalent.",
+                 outside it, and its soft-torque tuning is only their lumped equivalent.",
             )
         }
         _ => None,
     }
 }
 
+/// A critical speed next to a set speed: one decimal when they would round alike.
+fn rpm_pair(rpm: f64, c: f64) -> String {
+    if (rpm - c).abs() < 1.0 { format!("{c:.1} rpm") } else { format!("{c:.0} rpm") }
+}
+
 /// Why the run looks as it does at the verdict, from what the model knows: a sentence, or
 /// none when there is nothing more to say than the numbers.
-fn why(a: &Answer, o: &Reading) -> Option<String> {
+fn why(o: &Reading) -> Option<String> {
     let p = &o.params;
+    let lateral_critical = o.lateral_critical_rpm;
     match o.dysfunction {
         Dysfunction::StickSlip => Some(match o.critical {
             CriticalSpeed::Rpm(c) if p.rpm < c => format!(
                 "At {:.0} rpm and {:.0} kN the rotary runs below the critical speed of these \
-                 parameters ({c:.0} rpm), where even steady drilling is unstable, so the bit \
-                 keeps sticking.",
-                p.rpm, p.wob_kn
+                 parameters ({}), where even steady drilling is unstable, so the bit keeps \
+                 sticking.",
+                p.rpm,
+                p.wob_kn,
+                rpm_pair(p.rpm, c)
             ),
             CriticalSpeed::Rpm(c) => format!(
-                "{:.0} rpm is above the critical speed at these parameters ({c:.0} rpm), where \
-                 steady drilling, once reached, is stable; but stick-slip that is running keeps \
-                 going well above it (the hysteresis of the lesson of that name), and here it \
-                 had not stopped.",
-                p.rpm
+                "{:.0} rpm is above the critical speed of these parameters ({}), where steady \
+                 drilling, once reached, is stable; but stick-slip that is running keeps going \
+                 well above it (the hysteresis of the lesson of that name), and here it had not \
+                 stopped.",
+                p.rpm,
+                rpm_pair(p.rpm, c)
             ),
             CriticalSpeed::AboveRange => "Steady drilling is unstable at every speed the top \
                                           drive has at these parameters."
@@ -137,32 +155,53 @@ fn why(a: &Answer, o: &Reading) -> Option<String> {
                                      stick-slip that was running had not died out."
                 .to_owned(),
         }),
-        Dysfunction::ForwardWhirl | Dysfunction::BackwardWhirl | Dysfunction::Tumbling => {
-            let near = (p.rpm - o.lateral_critical_rpm).abs() / o.lateral_critical_rpm;
-            let _ = a;
+        Dysfunction::Tumbling => {
+            let lift_off = downhole_model::Derived::new(p).lift_off_inclination_deg();
+            Some(format!(
+                "At {:.0}° the well is within a few degrees of the inclination at which the \
+                 span's sag equals the clearance ({lift_off:.0}° at {:.0} kN), so the collar \
+                 hangs just off the low side and its unbalance, turning at {:.0} rpm (the \
+                 span's lateral critical speed is {lateral_critical:.0} rpm), throws it against \
+                 the wall now and then.",
+                p.alpha_deg, p.wob_kn, p.rpm
+            ))
+        }
+        Dysfunction::ForwardWhirl | Dysfunction::BackwardWhirl => {
+            let near = (p.rpm - lateral_critical).abs() / lateral_critical;
             Some(if near < 0.2 {
                 format!(
                     "At {:.0} rpm the collar turns within 20 % of the span's lateral critical \
-                     speed ({:.0} rpm at {:.0} kN), where its unbalance drives it hardest.",
-                    p.rpm, o.lateral_critical_rpm, p.wob_kn
+                     speed ({lateral_critical:.0} rpm at {:.0} kN), where its unbalance drives \
+                     it hardest.",
+                    p.rpm, p.wob_kn
                 )
-            } else if p.rpm > o.lateral_critical_rpm {
+            } else if p.rpm > lateral_critical {
                 format!(
                     "At {:.0} rpm the collar turns above the span's lateral critical speed \
-                     ({:.0} rpm at {:.0} kN): the whirl, once on the wall, keeps going there.",
-                    p.rpm, o.lateral_critical_rpm, p.wob_kn
+                     ({lateral_critical:.0} rpm at {:.0} kN), and the whirl, once on the wall, \
+                     keeps going there.",
+                    p.rpm, p.wob_kn
                 )
             } else {
                 format!(
-                    "The span's lateral critical speed is {:.0} rpm at {:.0} kN; at {:.0} rpm the \
-                     collar still moves as the numbers say.",
-                    o.lateral_critical_rpm, p.wob_kn, p.rpm
+                    "The span's lateral critical speed is {lateral_critical:.0} rpm at {:.0} kN; \
+                     at {:.0} rpm the collar still whirls.",
+                    p.wob_kn, p.rpm
                 )
             })
         }
-        Dysfunction::TorsionalOscillation => Some(
-            "The bit no longer stops, but its speed still swings by more than ±20 %.".to_owned(),
-        ),
+        Dysfunction::TorsionalOscillation => Some(match o.critical {
+            CriticalSpeed::Rpm(c) if p.rpm < c => format!(
+                "At {:.0} rpm the rotary runs just below the critical speed of these parameters \
+                 ({}): steady drilling is unstable there, and the bit's speed swings without \
+                 stopping.",
+                p.rpm,
+                rpm_pair(p.rpm, c)
+            ),
+            _ => {
+                "The bit no longer stops, but its speed still swings by more than ±20 %.".to_owned()
+            }
+        }),
         Dysfunction::None => None,
     }
 }
@@ -179,18 +218,7 @@ pub fn explain(a: &Answer) -> Vec<String> {
         a.named.as_str(),
         if a.named_right() { "right" } else { "not what the run shows" }
     )];
-    let judged = if a.first_response() {
-        "the playbook's first response".to_owned()
-    } else if a.playbook_action() {
-        "one of the playbook's responses, not its first".to_owned()
-    } else {
-        "not in the playbook for this".to_owned()
-    };
-    let mut book = book_text(d);
-    if let Some(c) = book.get_mut(..1) {
-        c.make_ascii_uppercase();
-    }
-    out.push(format!("You chose: {}: {judged}. {book}.", a.action.label()));
+    out.push(chose_text(a, d));
     out.push(procedure_text(a));
     let Some(o) = &a.outcome else { return out };
     let end = a.procedure.finished_s().unwrap_or(f.t);
@@ -209,31 +237,27 @@ pub fn explain(a: &Answer) -> Vec<String> {
         o.dysfunction.as_str(),
         evidence(o),
     ));
-    if !cured && let Some(w) = why(a, o) {
+    if !cured && let Some(w) = why(o) {
         out.push(w);
     }
     if a.playbook_action() && !cured && d != Dysfunction::None {
         if let Some(limit) = model_limit(a.action, d) {
             out.push(limit.to_owned());
-        } else if !a.first_response() {
+        }
+        if !a.first_response() {
             out.push(format!(
                 "The playbook puts this after its first response; try that first: {}.",
                 playbook(d)[0].label()
             ));
         }
     }
-    if !a.playbook_action() && d != Dysfunction::None {
-        out.push(if cured {
-            format!(
-                "It is not what the playbook teaches for {}, though in this run the {} was gone \
-                 by the verdict; the playbook's first response is: {}.",
-                d.as_str(),
-                d.as_str(),
-                playbook(d)[0].label()
-            )
-        } else {
-            format!("The playbook's first response is: {}.", playbook(d)[0].label())
-        })
+    if !a.playbook_action() && d != Dysfunction::None && cured {
+        out.push(format!(
+            "It is not what the playbook teaches for {}, though in this run the {} was gone by \
+             the verdict.",
+            d.as_str(),
+            d.as_str()
+        ));
     }
     if d == Dysfunction::None && a.action != CrewAction::KeepDrilling {
         out.push(
@@ -242,14 +266,20 @@ pub fn explain(a: &Answer) -> Vec<String> {
                 .to_owned(),
         );
     }
-    if a.action == CrewAction::OffBottomRestart && cured {
+    let lateral =
+        matches!(d, Dysfunction::ForwardWhirl | Dysfunction::BackwardWhirl | Dysfunction::Tumbling);
+    if a.action == CrewAction::OffBottomRestart && cured && lateral {
         let restart = a.procedure.restart_rpm().unwrap_or(o.params.rpm);
-        let started = a.found.params.rpm;
+        let how = if d == Dysfunction::Tumbling {
+            "the speed at which it tumbled".to_owned()
+        } else {
+            format!("the speed at which the {} started", d.as_str())
+        };
         out.push(format!(
             "Drill on at {restart:.0} rpm; raise the rpm again only in steps, watching the \
-             downhole vibration, and stay below {started:.0} rpm, the speed at which the whirl \
-             started (the span's lateral critical speed is {:.0} rpm here).",
-            o.lateral_critical_rpm
+             downhole vibration, and stay below {:.0} rpm, {how} (the span's lateral critical \
+             speed is {:.0} rpm here).",
+            f.params.rpm, o.lateral_critical_rpm
         ));
     }
     if let Some(tag) = a.procedure.tagged_bottom_s() {
