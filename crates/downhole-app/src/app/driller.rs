@@ -61,7 +61,7 @@ fn side(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     let mut actions = Vec::new();
     match s.quiz {
         Some((quiz, named)) => {
-            actions.extend(quiz_panel(ui, quiz, named, s.lab, s.settings.dark));
+            actions.extend(quiz_panel(ui, quiz, named, s.lab, s.settings.dark, s.settings.units));
         }
         None => {
             actions.extend(lesson(ui, s));
@@ -145,7 +145,7 @@ pub fn narrow_driller(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     let d = s.settings;
     narrow_column(ui, s, |ui, actions| {
         if let Some((quiz, named)) = s.quiz {
-            actions.extend(quiz_panel(ui, quiz, named, s.lab, d.dark));
+            actions.extend(quiz_panel(ui, quiz, named, s.lab, d.dark, d.units));
         } else {
             actions.extend(lesson(ui, s));
         }
