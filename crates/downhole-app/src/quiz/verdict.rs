@@ -35,6 +35,12 @@ pub fn evidence(r: &Reading) -> String {
             100.0 * m.orbit_mean,
             100.0 * m.contact_fraction
         ),
+        Dysfunction::LateralVibration => format!(
+            "the collar swings {:.0} % of the clearance off the wall without going round \
+             ({:+.2} turns per turn of the collar)",
+            100.0 * m.orbit_mean,
+            m.whirl_ratio
+        ),
         Dysfunction::Tumbling => format!(
             "the collar touches the wall {:.0} % of the time, its centre moving {:.0} % of the \
              clearance",
@@ -204,6 +210,11 @@ fn why(o: &Reading, units: Units) -> Option<String> {
                 "The bit no longer stops, but its speed still swings by more than ±20 %.".to_owned()
             }
         }),
+        Dysfunction::LateralVibration => Some(format!(
+            "At {:.0} rpm the collar still swings across the hole; the span's lateral critical \
+             speed is {lateral_critical:.0} rpm.",
+            p.rpm
+        )),
         Dysfunction::None => None,
     }
 }
