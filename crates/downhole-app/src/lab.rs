@@ -670,7 +670,9 @@ mod tests {
     /// the window metrics after 3 s of the horizontal and the vertical preset, stepped in
     /// uneven frames. Update the pinned values only with a deliberate physics change (see
     /// `crates/downhole-model/tests/golden_trajectories.rs`). Re-pinned for the resting
-    /// motion phase (the horizontal start rests 0.5 s; the samples did not change).
+    /// motion phase (the horizontal start rests 0.5 s; the samples did not change). The
+    /// vertical one re-pinned when an off-wall window's whirl count became the turns about the
+    /// orbit's mean centre (issue 19; the samples did not change).
     #[test]
     fn golden_live_lab() {
         let hash = |params: Params| {
@@ -696,7 +698,7 @@ mod tests {
         let horizontal = hash(downhole_model::preset("horizontal").unwrap().params());
         let vertical = hash(downhole_model::preset("vertical").unwrap().params());
         println!("golden live lab: horizontal 0x{horizontal:016x}, vertical 0x{vertical:016x}");
-        assert_eq!((horizontal, vertical), (0xa569_b1ac_169d_6474, 0x8fc5_5fdf_0ad7_6fcd));
+        assert_eq!((horizontal, vertical), (0xa569_b1ac_169d_6474, 0x3437_d000_4086_bb4c));
     }
 
     #[test]

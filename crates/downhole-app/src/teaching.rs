@@ -100,15 +100,14 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
             // Off the wall the ratio is counted about the orbit's mean centre, which need not
             // be the hole's axis (a sagging collar orbits below it); touching the wall, about
             // the axis.
-            let round = if m.contact_fraction < CONTACT_NONE {
-                "goes round its mean position in the hole"
+            let (round, from) = if m.contact_fraction < CONTACT_NONE {
+                ("goes round its mean position in the hole", "that position")
             } else {
-                "circles the hole"
+                ("circles the hole", "its mean position")
             };
             let path = format!(
                 "The centre of the collar {round} in the same direction as the rotation, \
-                 {:.1} times per turn of the collar, at {} of the clearance from its mean \
-                 position",
+                 {:.1} times per turn of the collar, at {} of the clearance from {from}",
                 m.whirl_ratio,
                 Context::pct(m.orbit_mean)
             );

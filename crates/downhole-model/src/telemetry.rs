@@ -405,6 +405,51 @@ mod tests {
         assert!((ratio - 1.0).abs() < 0.1, "synchronous forward whirl: {f:?}");
     }
 
+    /// Invariant: off the wall the frame's whirl ratio is counted about the centre's mean
+    /// position, not the hole axis (as `Metrics::whirl_ratio`). A centre circling a point
+    /// 15 mm below the axis (radius 6 mm, inside the 25.4 mm clearance, so it never goes round
+    /// the axis) once per spin turn, 5 turns a second, reads +1 within the half turn the
+    /// running mean may lose; about the axis it would read 0. The same orbit touching the
+    /// wall is counted about the axis. (The horizontal model's gravity, unbalanced off the
+    /// wall, makes the lateral level medium, so the ratio is sent.)
+    #[test]
+    fn off_the_wall_the_frame_counts_turns_about_the_orbit_centre() {
+        let model = Model::new(&Params::default());
+        let frame = |contact: bool| {
+            let mut tool = MudPulse::new(1.0, 0.0);
+            for k in 0..=1100 {
+                let t = k as f64 * 1e-3;
+                let a = 2.0 * PI * 5.0 * t;
+                let (x, y) = (0.006 * a.cos(), -0.015 + 0.006 * a.sin());
+                let w = 2.0 * PI * 5.0;
+                let state = crate::State {
+                    x,
+                    y,
+                    vx: -0.006 * w * a.sin(),
+                    vy: 0.006 * w * a.cos(),
+                    phi: a,
+                    phi_dot: w,
+                    ..crate::State::default()
+                };
+                let s = Sample {
+                    t,
+                    state,
+                    psi: y.atan2(x),
+                    normal_force: if contact { 10.0 } else { 0.0 },
+                    ..Sample::default()
+                };
+                tool.push(&model, &s);
+            }
+            *tool.latest().expect("the 0–1 s frame has arrived")
+        };
+        let off = frame(false);
+        assert_ne!(off.lateral_level, Severity::Low, "{off:?}");
+        let ratio = off.whirl_ratio.expect("sent at a medium or high level");
+        assert!((ratio - 1.0).abs() < 0.1, "{off:?}");
+        let on = frame(true).whirl_ratio.expect("sent");
+        assert!(on.abs() < 0.05, "about the axis the sagged orbit does not go round: {on}");
+    }
+
     #[test]
     fn a_collar_at_rest_reads_no_stick_slip_level_and_zero_acceleration() {
         let p = Params { rpm: 0.0, ..Params::default() };

@@ -199,10 +199,10 @@ fn windows_disagree_beyond_their_tolerances() {
 }
 
 /// A slow pattern is no steady state: at 10°, 100 rpm the collar orbits off the wall at just
-/// over 0.3 clearances and the whirl ratio of 1 s windows repeats −0.10, −0.09, +0.19. Two
-/// of those agree, three in a row do not, and the sign of the ratio names the orbit's
-/// direction: a 60 s run keeps the full run's forward whirl (it once stopped at 43 s as a
-/// backward whirl).
+/// over 0.3 clearances and the whirl ratio about the hole axis of 1 s windows repeats −0.10,
+/// −0.09, +0.19 (it once stopped at 43 s as a backward whirl, named by that sign). Counted
+/// about the orbit's own centre, as the classifier now does off the wall, it goes round
+/// forward at about +1: a 60 s run keeps the full run's forward whirl.
 #[test]
 fn a_pattern_of_windows_is_no_steady_state() {
     let p = [("alpha_deg", 10.0), ("rpm", 100.0)];

@@ -48,7 +48,8 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
                 "whirl",
                 format!("{:+.2} per turn", m.whirl_ratio),
                 "whirl revolutions of the centre per spin revolution of the collar, + with the \
-                 spin (1: synchronous forward whirl; rolling backward whirl about -R/clearance)",
+                 spin (1: synchronous forward whirl; rolling backward whirl about -R/clearance); \
+                 off the wall counted round the centre's mean position, on it round the hole",
             ),
             (
                 "orbit",
