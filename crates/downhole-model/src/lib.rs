@@ -109,8 +109,8 @@ pub use params::{
     NameBuf, Num, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, RangeText, spec,
 };
 pub use phase::{
-    CREEP_MIN_SPEED, IMPACT_FORCE_RATIO, IMPACT_HOLD_S, IMPACT_MIN_FLIGHT_S, MotionPhase,
-    PhaseTracker, RESTING_MAX_SPIN, SLIP_BACK_MIN_SPEED,
+    CREEP_MAX_SPEED, CREEP_MIN_SPEED, IMPACT_FORCE_RATIO, IMPACT_HOLD_S, IMPACT_MIN_FLIGHT_S,
+    LOW_SIDE_MIN_INCLINATION_DEG, MotionPhase, PhaseTracker, RESTING_MAX_SPIN, SLIP_BACK_MIN_SPEED,
 };
 pub use poly::Complex;
 pub use presets::{PRESETS, Preset, preset};
@@ -129,7 +129,8 @@ pub use steady_drilling::{
 pub use step_limit::{MAX_RATE_TIMES_DT, StepLimit, step_limit};
 pub use sweep::{inclusive_count, inclusive_values};
 pub use telemetry::{
-    LATERAL_HIGH_G, LATERAL_MEDIUM_G, MudPulse, Severity, TELEMETRY_DELAY_S, TELEMETRY_FRAME_S,
+    DRILLING_STARTUP_S, LATERAL_HIGH_G, LATERAL_MEDIUM_G, MudPulse, ON_BOTTOM_WOB_KN, Severity,
+    TELEMETRY_DELAY_S, TELEMETRY_FRAME_MAX_S, TELEMETRY_FRAME_MIN_S, TELEMETRY_FRAME_S,
     TELEMETRY_HISTORY, TelemetryFrame,
 };
 pub use top_drive::{DriveTuning, PIPE_INERTIA, STICK_SLIP_FREQUENCY, TopDrive};
