@@ -429,7 +429,7 @@ mod tests {
             min_phi_dot: 5.0,
             mean_abs_wall_torque: 450.0,
             spin_revs: 5.0,
-            set_speed: 6.28,
+            set_speed: 6.3,
             ..Metrics::default()
         }
     }
@@ -536,7 +536,7 @@ mod tests {
             Metrics { contact_fraction: 0.0, orbit_mean: 0.1, ..on_the_wall() },
             Metrics {
                 mean_phi_dot: 0.0,
-                set_speed: 6.28,
+                set_speed: 6.3,
                 contact_fraction: 1.0,
                 ..Metrics::default()
             },
