@@ -108,15 +108,14 @@ pub fn lateral(s: LateralState, c: &Context<'_>) -> String {
             // Off the wall the ratio is counted about the orbit's mean centre, which need not
             // be the hole's axis (a sagging collar orbits below it); touching the wall, about
             // the axis.
-            let round = if m.contact_fraction < CONTACT_NONE {
-                "goes round its mean position in the hole"
+            let (round, from) = if m.contact_fraction < CONTACT_NONE {
+                ("goes round its mean position in the hole", "that position")
             } else {
-                "circles the hole"
+                ("circles the hole", "its mean position")
             };
             let path = format!(
                 "The centre of the collar {round} in the same direction as the rotation, \
-                 {:.2} times per turn of the collar, at {} of the clearance from its mean \
-                 position",
+                 {:.2} times per turn of the collar, at {} of the clearance from {from}",
                 m.whirl_ratio,
                 Context::pct(m.orbit_mean)
             );
@@ -430,7 +429,7 @@ mod tests {
             min_phi_dot: 5.0,
             mean_abs_wall_torque: 450.0,
             spin_revs: 5.0,
-            set_speed: 6.28,
+            set_speed: 6.3,
             ..Metrics::default()
         }
     }
@@ -470,6 +469,47 @@ mod tests {
         }
     }
 
+    /// Issue 19: off the wall the forward whirl's sentence quotes the ratio about the orbit's
+    /// own centre and says the centre goes round that position, not the hole. At 13°, 100 rpm
+    /// (30 s from rest, second half) the collar hangs off the wall and circles its sagged
+    /// position once per turn; about the hole axis the count is about 0, and the screen once
+    /// said it "circles the hole … 0.0 times per turn".
+    #[test]
+    fn an_off_wall_whirl_is_said_to_go_round_its_mean_position_at_its_own_ratio() {
+        let p = Params { alpha_deg: 13.0, rpm: 100.0, ..Params::default() };
+        let s = downhole_model::run(&p, 30.0, u64::MAX / 2, |_| {}).expect("runs");
+        let m = s.metrics;
+        assert_eq!(s.lateral_state, LateralState::ForwardWhirl, "{m:?}");
+        assert!(m.contact_fraction < CONTACT_NONE && m.whirl_ratio > 0.9, "{m:?}");
+        assert!(m.whirl_ratio_axis.abs() < 0.05, "{m:?}");
+        let text = say(&m, &p, Units::Si);
+        assert!(text.contains("goes round its mean position in the hole"), "{text}");
+        assert!(text.contains(&format!("{:.2} times per turn", m.whirl_ratio)), "{text}");
+        assert!(!text.contains("circles the hole"), "{text}");
+    }
+
+    /// The lateral vibration's sentence quotes the orbit and the ratio with the 0.3 a whirl
+    /// needs; when the collar hardly turns it says the motion is left from before.
+    #[test]
+    fn a_lateral_vibration_is_said_not_to_go_round() {
+        let p = Params { alpha_deg: 13.0, ..Params::default() };
+        let m = Metrics {
+            contact_fraction: 0.0,
+            roll_fraction: 0.0,
+            orbit_mean: 0.5,
+            whirl_ratio: -0.01,
+            ..on_the_wall()
+        };
+        assert_eq!(m.lateral_state(), LateralState::LateralVibration);
+        let text = say(&m, &p, Units::Si);
+        assert!(text.contains("does not go round it: -0.01 turns per turn"), "{text}");
+        assert!(text.contains("at least 0.3 times") && !text.contains("hardly turns"), "{text}");
+        let still = Metrics { spin_revs: 0.05, whirl_ratio: 0.0, mean_phi_dot: 0.05, ..m };
+        assert_eq!(still.lateral_state(), LateralState::LateralVibration);
+        let text = say(&still, &p, Units::Si);
+        assert!(text.contains("hardly turns") && !text.contains("turns per turn"), "{text}");
+    }
+
     /// "What the driller wants" is said only when there is no dysfunction at all.
     #[test]
     fn a_smooth_bit_under_a_whirling_collar_is_not_what_the_driller_wants() {
@@ -496,7 +536,7 @@ mod tests {
             Metrics { contact_fraction: 0.0, orbit_mean: 0.1, ..on_the_wall() },
             Metrics {
                 mean_phi_dot: 0.0,
-                set_speed: 6.28,
+                set_speed: 6.3,
                 contact_fraction: 1.0,
                 ..Metrics::default()
             },
