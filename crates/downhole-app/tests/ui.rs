@@ -240,6 +240,14 @@ fn snapshot_horizontal_preset() {
     snapshot_after("?preset=horizontal", "horizontal", 6.0);
 }
 
+/// The horizontal case once the fan has built, at 14.3 s, as the bit breaks free and the
+/// collar is thrown 21° up the wall: the picture a crew checks against "looking downhole,
+/// high side up": the spin arrow clockwise, the collar and the fan arc up the right wall.
+#[test]
+fn snapshot_horizontal_climb() {
+    snapshot_after("?preset=horizontal", "horizontal_climb", 14.3);
+}
+
 #[test]
 fn snapshot_vertical_preset() {
     snapshot_after("?preset=vertical", "vertical", 6.0);

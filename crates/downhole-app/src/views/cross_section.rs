@@ -112,11 +112,12 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
             );
         }
         // Label beside the wall at the height of the arc end farthest from the vertical axis,
-        // on that side (on the left for a fan around the low or high side: the gravity arrow
-        // is on the right), clear of the wear bars, the side labels and the whirl arrow.
+        // on that side (on the right for a fan around the low or high side: the gravity arrow
+        // is on the left, away from the right wall a rolling collar climbs), clear of the
+        // wear bars, the side labels and the whirl arrow.
         let (d0, d1) = (screen_dir(a0), screen_dir(a1));
         let end = if d1.x.abs() > d0.x.abs() { d1 } else { d0 };
-        let right = end.x > 0.2;
+        let right = end.x > -0.2;
         let y = c.y + (radius_px * 0.85) * end.y.clamp(-1.0, 1.0);
         let x = if right { c.x + radius_px * 1.12 } else { c.x - radius_px * 1.12 };
         let align = if right { Align2::LEFT_CENTER } else { Align2::RIGHT_CENTER };
@@ -218,15 +219,21 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
         big.clone(),
         text,
     );
-    let g0 = pos2(rect.right() - 28.0, rect.bottom() - 110.0);
+    // Gravity's in-plane part, on the left (the fan label and the climbed wall are on the
+    // right); in a vertical well gravity points along the hole, away from a viewer looking
+    // downhole: the tail of an arrow, a circled cross.
+    let g0 = pos2(rect.left() + 28.0, rect.bottom() - 110.0);
     let glen = 60.0 * d.sin_alpha as f32;
     if glen > 2.0 {
         arrow(&p, g0, vec2(0.0, glen), Stroke::new(3.0, text));
     } else {
-        p.circle_stroke(g0 + vec2(0.0, 10.0), 6.0, Stroke::new(2.0, text));
-        p.circle_filled(g0 + vec2(0.0, 10.0), 2.0, text);
+        let gc = g0 + vec2(0.0, 10.0);
+        p.circle_stroke(gc, 6.0, Stroke::new(2.0, text));
+        for diag in [vec2(4.0, 4.0), vec2(4.0, -4.0)] {
+            p.line_segment([gc - diag, gc + diag], Stroke::new(1.5, text));
+        }
     }
-    p.text(g0 + vec2(-8.0, 0.0), Align2::RIGHT_TOP, "g", big.clone(), text);
+    p.text(g0 + vec2(12.0, 0.0), Align2::LEFT_TOP, "g", big.clone(), text);
 
     let titles = [(6.0, "Cross-section", 16.0, text), (26.0, VIEW_CAPTION, 12.0, weak)];
     for (dy, title, size, colour) in titles {
