@@ -74,6 +74,37 @@ pub struct Lab {
     telemetry: MudPulse,
     /// Simulated time at which running stops and the lab pauses (an exercise's fixed time).
     stop_at: Option<f64>,
+    /// A change of the parameters being ramped ([`Lab::ramp_params`]).
+    ramp: Option<Ramp>,
+}
+
+/// Parameters moving linearly from `from` (at `t0`) to `to` (at `t1`), as a driller's hands
+/// move the throttle and the brake: the lab moves them on at every recorded sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Ramp {
+    from: Params,
+    to: Params,
+    t0: f64,
+    t1: f64,
+}
+
+impl Ramp {
+    /// The parameters at time `t` (every one of them linear between its two values; the
+    /// step `dt` is the same in both).
+    fn at(&self, t: f64) -> Params {
+        let frac = ((t - self.t0) / (self.t1 - self.t0)).clamp(0.0, 1.0);
+        if frac >= 1.0 {
+            return self.to;
+        }
+        let mut p = self.from;
+        for spec in downhole_model::PARAM_SPECS {
+            let (a, b) = (spec.get(&self.from), spec.get(&self.to));
+            if a != b {
+                spec.write_unchecked(&mut p, a + (b - a) * frac);
+            }
+        }
+        p
+    }
 }
 
 /// Model steps between two recorded samples: [`RECORD_INTERVAL_S`] rounded to whole steps.
@@ -115,6 +146,7 @@ impl Lab {
             start: Start::Rest,
             telemetry: MudPulse::default(),
             stop_at: None,
+            ramp: None,
         };
         lab.critical = critical_speeds(lab.sim.params());
         let _ = lab.record(); // the initial state is at rest: healthy
@@ -331,7 +363,12 @@ impl Lab {
             }
             n -= k;
             done += k;
-            let health = if self.sim.steps().is_multiple_of(chunk) {
+            let on_grid = self.sim.steps().is_multiple_of(chunk);
+            // A ramp moves on at the record grid only, so it does not depend on the chunks.
+            if on_grid && let Some(ramp) = self.ramp {
+                self.follow_ramp(ramp);
+            }
+            let health = if on_grid {
                 self.record()
             } else {
                 health_check(&self.sim.sample(), self.sim.model().derived.clearance)
@@ -398,16 +435,67 @@ impl Lab {
     pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), String> {
         let dt = self.params().dt;
         self.sim.set_param(name, value).map_err(|e| e.to_string())?;
+        self.ramp = None;
         self.after_params_change(dt);
         Ok(())
     }
 
-    /// Replace every parameter live (e.g. a preset); the state carries on.
+    /// Replace every parameter live (e.g. a preset); the state carries on. A ramp in
+    /// progress stops where it is.
     pub fn set_params(&mut self, params: Params) -> Result<(), String> {
         let dt = self.params().dt;
         self.sim.set_params(params).map_err(|e| e.to_string())?;
+        self.ramp = None;
         self.after_params_change(dt);
         Ok(())
+    }
+
+    /// Move the parameters linearly to `to` over the next `over_s` of simulated time (at
+    /// once when `over_s` is not positive): every parameter that differs moves on at every
+    /// recorded sample, so a ramp of the rotary speed or the WOB is as smooth as a driller's
+    /// hands and lands on the same simulated times whatever the frames. `to` must be valid
+    /// and keep the step `dt`; on error nothing changes. [`Lab::set_params`],
+    /// [`Lab::set_param`] and [`Lab::reset`] end a ramp where it is.
+    pub fn ramp_params(&mut self, to: Params, over_s: f64) -> Result<(), String> {
+        to.validate().map_err(|e| e.to_string())?;
+        if to.dt != self.params().dt {
+            return Err(format!(
+                "a ramp keeps the step: dt {} cannot ramp to {}",
+                self.params().dt,
+                to.dt
+            ));
+        }
+        if over_s.is_nan() || over_s <= 0.0 {
+            return self.set_params(to);
+        }
+        let t0 = self.time();
+        self.ramp = Some(Ramp { from: *self.params(), to, t0, t1: t0 + over_s });
+        Ok(())
+    }
+
+    /// True while a ramp of [`Lab::ramp_params`] is in progress.
+    pub fn ramping(&self) -> bool {
+        self.ramp.is_some()
+    }
+
+    /// Move the parameters on along `ramp` to the current time; at its end, take its
+    /// target and the critical speeds of it (not recomputed on the way: the screen reads
+    /// them of the parameters where the ramp ends).
+    fn follow_ramp(&mut self, ramp: Ramp) {
+        let t = self.sim.time();
+        let done = t + 0.5 * self.sim.params().dt >= ramp.t1;
+        let p = if done { ramp.to } else { ramp.at(t) };
+        // Every parameter lies between two valid sets, in its range; a relation broken on
+        // the way (none of the quiz's) would end the ramp at its start's parameters.
+        if self.sim.set_params(p).is_err() {
+            let _ = self.sim.set_params(ramp.from);
+            self.ramp = None;
+        }
+        self.recorder.set_model(self.sim.model());
+        if done {
+            self.ramp = None;
+            self.critical = critical_speeds(self.sim.params());
+        }
     }
 
     /// The integrator stepping the live simulation.
@@ -445,6 +533,7 @@ impl Lab {
     /// more, from rest, and the returned note says so.
     pub fn reset(&mut self) -> Option<String> {
         self.failure = None;
+        self.ramp = None;
         self.sim.reset();
         let mut note = None;
         match self.start.state(self.sim.params()) {
@@ -560,6 +649,49 @@ mod tests {
         lab.set_stop_at(None);
         lab.advance_steps(100);
         assert!((lab.time() - 0.03).abs() < 1e-9);
+    }
+
+    /// Invariant: a ramp moves every parameter that differs linearly, sample by sample, lands
+    /// on its target at its end time whatever the chunks the time is cut into, and a new
+    /// set of parameters or a reset ends it.
+    #[test]
+    fn a_ramp_moves_the_parameters_every_sample_and_lands_on_its_target_at_its_time() {
+        let to = Params { rpm: 100.0, wob_kn: 60.0, ..Params::default() };
+        let run = |chunks: &[u64]| {
+            let (mut lab, _) = Lab::new(Params::default());
+            lab.ramp_params(to, 2.0).expect("valid");
+            lab.set_stop_at(Some(2.5));
+            let mut seen = Vec::new();
+            for &n in chunks.iter().cycle() {
+                lab.advance_steps(n);
+                seen.push((lab.time(), lab.params().rpm));
+                if lab.at_stop() {
+                    break;
+                }
+            }
+            (lab, seen)
+        };
+        let (lab, seen) = run(&[100]);
+        for &(t, rpm) in &seen {
+            let expect = 60.0 + 40.0 * (t / 2.0).min(1.0); // chunks of 100 steps: on the grid
+            assert!((rpm - expect).abs() < 1e-9, "{rpm} rpm at {t} s, not {expect}");
+        }
+        assert_eq!(*lab.params(), to);
+        assert!(!lab.ramping());
+        assert_eq!(lab.critical_speed(), critical_speed(&to), "the critical speed of the end");
+        let (other, _) = run(&[37, 1000, 3]);
+        assert_eq!(lab.sim().state(), other.sim().state(), "the same run whatever the chunks");
+        // A ramp keeps the step; a set of parameters ends it where it is.
+        let (mut lab, _) = Lab::new(Params::default());
+        assert!(lab.ramp_params(Params { dt: 5e-5, ..to }, 1.0).unwrap_err().contains("dt"));
+        assert!(lab.ramp_params(Params { rpm: 1e9, ..to }, 1.0).is_err());
+        lab.ramp_params(to, 2.0).unwrap();
+        lab.advance_steps(5_000);
+        lab.set_param("alpha_deg", 45.0).unwrap();
+        assert!(!lab.ramping());
+        let rpm = lab.params().rpm;
+        lab.advance_steps(5_000);
+        assert_eq!(lab.params().rpm, rpm, "no more ramp");
     }
 
     #[test]

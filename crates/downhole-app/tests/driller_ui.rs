@@ -71,7 +71,11 @@ fn a_quiz_question_stays_hidden_until_its_verdict() {
     assert!(h.state().quiz.is_some(), "the link starts the quiz");
     assert_eq!(h.state().settings.view, downhole_app::app::ViewMode::Driller);
     assert!(h.state().lab.stop_at().is_some());
-    fast_forward(&mut h, u64::MAX / 4); // to the decision time
+    // To the decision time, stop by stop (the scenario's change ramps in steps).
+    while h.state().quiz.as_ref().unwrap().stage() == Stage::Observing {
+        assert!(h.state().lab.stop_at().is_some());
+        fast_forward(&mut h, u64::MAX / 4);
+    }
     assert_eq!(h.state().quiz.as_ref().unwrap().stage(), Stage::Answering);
     assert!(downhole_hidden(&h));
     // The reveal button is there but refuses; so does a reset.
@@ -85,7 +89,8 @@ fn a_quiz_question_stays_hidden_until_its_verdict() {
     h.get_by_label(downhole_app::quiz::playbook(found)[0].label()).click();
     h.run_steps(2);
     assert_eq!(h.state().quiz.as_ref().unwrap().stage(), Stage::Acting);
-    // To each stop (a restart has two); never without one, which would run forever.
+    // To each stop of the procedure and the verdict; never without one, which would run
+    // forever.
     while h.state().quiz.as_ref().unwrap().stage() == Stage::Acting {
         assert!(h.state().lab.stop_at().is_some());
         fast_forward(&mut h, u64::MAX / 4);

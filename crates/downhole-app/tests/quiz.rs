@@ -84,8 +84,10 @@ fn raise_rpm_steps_up_20_rpm_every_10_s_while_the_torque_swings_at_most_60() {
     let mut rpm_at = Vec::new();
     let mut last = lab.params().rpm;
     while quiz.stage() == Stage::Acting {
-        lab.advance_steps(u64::MAX / 4);
-        quiz.update(&mut lab).unwrap();
+        lab.advance_steps(1_000); // 0.1 s at a time, never past the stop
+        if lab.at_stop() {
+            quiz.update(&mut lab).unwrap();
+        }
         let t = lab.time() - decision;
         for k in 0..3 {
             let ramp_end = k as f64 * RAISE_EVERY_S + RPM_RAMP_S;
@@ -93,8 +95,9 @@ fn raise_rpm_steps_up_20_rpm_every_10_s_while_the_torque_swings_at_most_60() {
                 rpm_at.push(lab.params().rpm);
             }
         }
-        // Within a ramp the set point moves in steps, never by a whole raise at once.
-        assert!(lab.params().rpm - last < RAISE_STEP_RPM / 2.0, "at {t} s");
+        // A ramp moves the set point smoothly: never more than its rate allows in 0.1 s.
+        let rate = RAISE_STEP_RPM / RPM_RAMP_S;
+        assert!(lab.params().rpm - last <= rate * 0.1 + 1e-9, "at {t} s");
         last = lab.params().rpm;
     }
     // The torque swings in stick-slip: three raises to +60 rpm, each done at its time.

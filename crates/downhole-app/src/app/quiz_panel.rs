@@ -80,15 +80,14 @@ pub fn quiz_panel(
             }
             Stage::Verdict => {
                 if let Some(a) = quiz.current_answer() {
-                    let tick = |b: bool| if b { "✓" } else { "✗" };
                     let pts = a.points();
                     ui.label(
                         RichText::new(format!(
-                            "name {} · playbook's action {} · outcome in the model {} · {pts} \
-                             point{} · the downhole views are revealed",
-                            tick(a.named_right()),
-                            tick(a.playbook_action()),
-                            tick(a.cured() == Some(true)),
+                            "the name: {} · the playbook's action: {} · the outcome in the \
+                             model: {} · {pts} point{} · the downhole views are revealed",
+                            if a.named_right() { "right" } else { "wrong" },
+                            if a.playbook_action() { "yes" } else { "no" },
+                            if a.cured() == Some(true) { "cured" } else { "not cured" },
                             if pts == 1 { "" } else { "s" }
                         ))
                         .color(accent)
@@ -134,21 +133,27 @@ fn story(ui: &mut Ui, quiz: &QuizRun) {
 /// come.
 fn steps(ui: &mut Ui, procedure: &Procedure, accent: egui::Color32) {
     for s in procedure.steps() {
-        let at = |t: Option<f64>| t.map_or(String::new(), |t| format!("{t:.0} s "));
+        let at = |t: Option<f64>| t.map_or(String::new(), |t| format!(" at {t:.0} s"));
         match s.state {
             StepState::Done => {
                 let note = s.note.as_ref().map_or(String::new(), |n| format!(" — {n}"));
-                ui.label(RichText::new(format!("✓ {}{}{note}", at(s.started_s), s.text)).small());
+                ui.label(
+                    RichText::new(format!("done{}: {}{note}", at(s.started_s), s.text)).small(),
+                );
             }
             StepState::Running => {
                 ui.label(
-                    RichText::new(format!("▶ {}{}", at(s.started_s), s.text))
-                        .color(accent)
-                        .strong(),
+                    RichText::new(format!(
+                        "now, from{}: {}",
+                        at(s.started_s).trim_start_matches(" at"),
+                        s.text
+                    ))
+                    .color(accent)
+                    .strong(),
                 );
             }
             StepState::Pending => {
-                ui.label(RichText::new(format!("○ {}", s.text)).small().weak());
+                ui.label(RichText::new(format!("next: {}", s.text)).small().weak());
             }
         }
     }
@@ -185,7 +190,7 @@ fn answering(ui: &mut Ui, decision_s: f64, named: Option<Dysfunction>, actions: 
 fn finished(ui: &mut Ui, quiz: &QuizRun, actions: &mut Vec<Action>, accent: egui::Color32) {
     let (score, max) = quiz.score();
     ui.label(RichText::new(format!("Score: {score} of {max}")).size(20.0).strong().color(accent));
-    let tick = |b: bool| if b { "✓" } else { "✗" };
+    let tick = |b: bool| if b { "(yes)" } else { "(no)" };
     egui::Grid::new("quiz_answers").num_columns(5).striped(true).show(ui, |ui| {
         for h in ["", "the run showed", "you named", "your action", "outcome in the model"] {
             ui.label(RichText::new(h).small().strong());

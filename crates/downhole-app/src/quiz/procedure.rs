@@ -5,8 +5,10 @@
 //! the string coming to rest, which decide the steps that follow.
 //!
 //! A procedure runs on the lab's stop times: [`Procedure::advance`] is called when the lab
-//! stands at its stop, applies what is due then and returns the next stop. A ramp moves in
-//! steps of [`TICK_S`]; a check looks every [`CHECK_S`]. Every time is a fixed simulated
+//! stands at its stop, applies what is due then and returns the next stop. A ramp is the
+//! lab's own ([`Lab::ramp_params`]: the parameters move on every recorded sample, as smooth
+//! as a driller's hands, with no torque kick from a step of the set point); a check looks
+//! every [`CHECK_S`]. Every time is a fixed simulated
 //! time, so what a procedure does does not depend on the frame rate or on when anyone clicks.
 //! The same engine runs a scenario's change while the question is observed
 //! ([`Procedure::change`]).
@@ -15,8 +17,6 @@ use downhole_model::{BIT_STICK_THRESHOLD, Derived, DriveTuning, Params};
 
 use crate::lab::Lab;
 
-/// A ramp moves its parameters in steps this far apart (s of simulated time).
-pub const TICK_S: f64 = 0.5;
 /// A waiting check looks this often (s).
 pub const CHECK_S: f64 = 1.0;
 
@@ -129,7 +129,7 @@ pub fn string_at_rest(lab: &Lab) -> bool {
 #[derive(Clone, Debug, PartialEq)]
 pub enum StepKind {
     /// Move each named parameter linearly from its value when the step starts to the target,
-    /// over `over_s` (at once when 0), in steps of [`TICK_S`].
+    /// over `over_s` (at once when 0), by the lab's ramp.
     Ramp {
         /// (public parameter name, target value).
         to: Vec<(&'static str, f64)>,
@@ -428,19 +428,28 @@ impl Procedure {
             let mut insert: Vec<Step> = Vec::new();
             let next = match &step.kind {
                 StepKind::Ramp { to, over_s } => {
-                    let frac = if *over_s <= 0.0 || reached(t, start + over_s, dt) {
-                        1.0
+                    let end = start + over_s;
+                    if *over_s > 0.0 && !reached(t, end, dt) {
+                        if !lab.ramping() {
+                            // The step starts now: the lab moves the parameters on itself,
+                            // smoothly, every recorded sample, until the step's end.
+                            let mut p = *lab.params();
+                            for (name, target) in to {
+                                p.set(name, *target).map_err(|e| e.to_string())?;
+                            }
+                            lab.ramp_params(p, end - t)?;
+                        }
+                        Some(end)
                     } else {
-                        elapsed / over_s
-                    };
-                    let mut p = *lab.params();
-                    for ((name, target), from) in to.iter().zip(&step.from) {
-                        p.set(name, from + (target - from) * frac).map_err(|e| e.to_string())?;
+                        let mut p = *lab.params();
+                        for (name, target) in to {
+                            p.set(name, *target).map_err(|e| e.to_string())?;
+                        }
+                        if p != *lab.params() {
+                            lab.set_params(p)?;
+                        }
+                        None
                     }
-                    if p != *lab.params() {
-                        lab.set_params(p)?;
-                    }
-                    (frac < 1.0).then(|| (t + TICK_S).min(start + over_s))
                 }
                 StepKind::Tune(tuning) => {
                     let (kp, ki) = tuning.gains(lab.params());
