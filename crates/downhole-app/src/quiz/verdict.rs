@@ -277,8 +277,9 @@ pub fn explain(a: &Answer) -> Vec<String> {
         };
         out.push(format!(
             "Drill on at {restart:.0} rpm; raise the rpm again only in steps, watching the \
-             downhole vibration, and stay below {:.0} rpm, {how} (the span's lateral critical \
-             speed is {:.0} rpm here).",
+             downhole vibration: stay below {:.0} rpm, {how}, and well clear of the span's \
+             lateral critical speed, {:.0} rpm here, near which the unbalance throws the collar \
+             round the hole again.",
             f.params.rpm, o.lateral_critical_rpm
         ));
     }
