@@ -47,7 +47,11 @@ fn verdict(name: &str, id: &str, action: CrewAction) {
     h.run_steps(3);
     let quiz = h.state().quiz.as_ref().unwrap();
     let a = &quiz.answers()[0];
-    println!("{name}: {}\n  {}\n", a.points(), quiz.explanation().join("\n  "));
+    println!(
+        "{name}: {}\n  {}\n",
+        a.points(),
+        quiz.explanation(downhole_app::units::Units::Si).join("\n  ")
+    );
     h.render().expect("render").save(out(name)).expect("save");
 }
 
