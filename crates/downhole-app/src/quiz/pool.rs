@@ -91,8 +91,8 @@ pub static POOL: &[Scenario] = &[
     },
     Scenario {
         id: "rpm_cut_vertical",
-        title: "vertical well, the rotary slowed below the critical speed",
-        base: &[("alpha_deg", 0.0), ("rpm", 60.0), ("wob_kn", 100.0)],
+        title: "vertical well at 70 kN, the rotary slowed below the critical speed",
+        base: &[("alpha_deg", 0.0), ("rpm", 60.0), ("wob_kn", 70.0)],
         change: Change {
             what: "the driller slows the rotary from 60 to 30 rpm",
             to: &[("rpm", 30.0)],
