@@ -4,7 +4,9 @@
 #   kittest snapshots), cargo doc with warnings as errors (broken intra-doc links fail), the no_std build for x86_64-unknown-none, native vs wasm, the cargo-fuzz
 #   targets, trunk build --release, and the headless-Chromium end-to-end tests in tests/e2e.
 #   Mutation testing of the force laws (scripts/mutants.sh --ci, cargo-mutants 27.1.0, which
-#   it installs when missing; docs/TESTING.md).
+#   it installs when missing; docs/TESTING.md): about 23 minutes on 2 cores, so it runs only
+#   when the force laws or their tests differ from the last full pass
+#   (scripts/mutants-ci.sha256).
 # Prints a header and the elapsed seconds for every section and a summary at the end.
 # Usage: bash scripts/check.sh
 set -euo pipefail

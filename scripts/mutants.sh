@@ -7,9 +7,15 @@
 #                                                 covered set (force laws, dynamics, derived
 #                                                 quantities, integrators, recorder, steady
 #                                                 drilling, polynomials)
-#   bash scripts/mutants.sh --ci                 the force-law files (contact.rs, bit.rs,
+#   bash scripts/mutants.sh --ci [--force]       the force-law files (contact.rs, bit.rs,
 #                                                 fluid.rs, top_drive.rs) against the fast
-#                                                 force-law tests; fails on any missed mutant
+#                                                 force-law tests; fails on any missed mutant.
+#                                                 Skipped (about 23 minutes saved) when those
+#                                                 files, tests/force_laws/ and
+#                                                 .cargo/mutants.toml are byte for byte the
+#                                                 ones of the last full pass, whose SHA-256
+#                                                 sums scripts/mutants-ci.sha256 holds (a pass
+#                                                 rewrites it: commit it). --force: run anyway
 #   bash scripts/mutants.sh --settings                the app's parsers (crates/downhole-settings:
 #                                                 url.rs, saved.rs) against that crate's tests
 #   bash scripts/mutants.sh [--lib] --test NAME... FILE...
@@ -70,17 +76,18 @@ CI_CARGO_ARGS=(--test force_laws
   --config 'profile.test.package.downhole-model.opt-level=1'
   --config 'profile.dev.package.downhole-model.opt-level=1')
 
-ci=0 list=0 settings=0 files=() cargo_args=() scoped=()
+ci=0 force=0 list=0 settings=0 files=() cargo_args=() scoped=()
 next_is_test=0
 for arg in "$@"; do
   if [ "$next_is_test" = 1 ]; then scoped+=(--test "$arg"); next_is_test=0; continue; fi
   case "$arg" in
     --ci) ci=1 ;;
+    --force) force=1 ;;
     --settings) settings=1 ;;
     --list) list=1 ;;
     --lib) scoped+=(--lib) ;;
     --test) next_is_test=1 ;;
-    -h | --help) sed -n '2,31p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h | --help) sed -n '2,37p' "${BASH_SOURCE[0]}"; exit 0 ;;
     -*) die "unknown option $arg (see --help)" ;;
     *) files+=("${arg#"$SRC"/}") ;;
   esac
@@ -119,6 +126,16 @@ for f in "${files[@]}"; do
   file_args+=(-f "$SRC/$f")
 done
 
+# ---- --ci: skipped when the force laws and their tests are those of the last full pass --------
+FINGERPRINT="$ROOT/scripts/mutants-ci.sha256"
+fingerprint() {
+  (export LC_ALL=C; cd "$ROOT" && sha256sum "${CI_FILES[@]/#/$SRC/}" crates/downhole-model/tests/force_laws/*.rs .cargo/mutants.toml)
+}
+if [ "$ci" = 1 ] && [ "$force" = 0 ] && [ -f "$FINGERPRINT" ] && [ "$(fingerprint)" = "$(cat "$FINGERPRINT")" ]; then
+  log "skipped: the force laws, tests/force_laws/ and .cargo/mutants.toml are unchanged since the last full pass (scripts/mutants-ci.sha256); --force runs it anyway"
+  exit 0
+fi
+
 # ---- cargo-mutants 27.1.0, installed only when missing ----------------------------------------
 have="$(cargo mutants --version 2>/dev/null || true)"
 if [ "$have" != "cargo-mutants $MUTANTS_VERSION" ]; then
@@ -152,6 +169,13 @@ for kind in missed timeout; do
 done
 case "$rc" in
   0) log "every mutant was caught (or unviable)" ;;
+esac
+if [ "$ci" = 1 ] && { [ "$rc" = 0 ] || [ "$rc" = 3 ]; }; then
+  fingerprint >"$FINGERPRINT"
+  log "wrote scripts/mutants-ci.sha256 (commit it: CI skips this run while these files stay as they are)"
+fi
+case "$rc" in
+  0) ;;
   2) log "FAILED: some mutants were missed: kill each with a test that states the behaviour, or, if it cannot change behaviour, exclude it in .cargo/mutants.toml with the reason" ;;
   3) log "every mutant was caught or unviable; those listed above by timeout (check each is an endless loop, not a slow test)"
      rc=0 ;;

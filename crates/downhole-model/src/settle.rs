@@ -159,7 +159,7 @@ pub fn windows_agree(a: &WindowStats, b: &WindowStats, speed_scale: f64, steps: 
 /// for `steps` more windows, the change would still not cross a threshold. A slow drift (an
 /// orbit growing by 0.005 clearances a second, 30 s before the end) is no settled state even
 /// when each step is within tolerance. The whirl ratio counts only where it is defined and
-/// the classifier reads it ([`whirl_read`]), against the classifier's thresholds for `n`
+/// the classifier reads it (see the private `whirl_read`), against the classifier's thresholds for `n`
 /// (±0.3 off the wall, where it is about the orbit's mean centre; ±0.2 otherwise).
 pub fn no_drift_across(m: &Metrics, n: &Metrics, steps: f64) -> bool {
     use crate::metrics::{AT_REST_SPEED, SSI_SMOOTH};
