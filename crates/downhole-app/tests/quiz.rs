@@ -155,8 +155,12 @@ fn the_restart_picks_up_stops_until_at_rest_restarts_below_the_critical_and_buil
     }
     let a = &quiz.answers()[0];
     let steps = a.procedure.steps();
-    let wait =
-        steps.iter().find(|s| s.text.starts_with("wait until the string is at rest")).unwrap();
+    let wait = steps
+        .iter()
+        .find(|s| {
+            s.text(downhole_app::units::Units::Si).starts_with("wait until the string is at rest")
+        })
+        .unwrap();
     let waited = wait.ended_s.unwrap() - wait.started_s.unwrap();
     assert!(waited >= REST_MIN_S - 1e-6, "waited {waited} s");
     assert!(seen_at_rest, "the string came to rest before the restart");

@@ -130,7 +130,7 @@ impl DownholeApp {
         let live = *self.lab.params();
         self.map.advance(&live);
         let slowed = self.yields_to_map().then_some(crate::app::yielding::YIELD_FPS);
-        let out = map_window::show(ui.ctx(), &self.map, &live, slowed);
+        let out = map_window::show(ui.ctx(), &self.map, &live, slowed, self.settings.units);
         self.map.grid_rect = out.grid_rect;
         self.apply(ui.ctx(), out.actions.into_iter().map(Action::Map));
     }

@@ -44,7 +44,7 @@ pub fn quiz_panel(
             .weak(),
         );
         ui.add_space(4.0);
-        story(ui, quiz);
+        story(ui, quiz, units);
         match quiz.stage() {
             Stage::Observing => {
                 ui.label(
@@ -67,7 +67,7 @@ pub fn quiz_panel(
                         a.named.as_str(),
                         a.action.label()
                     ));
-                    steps(ui, &a.procedure, accent);
+                    steps(ui, &a.procedure, accent, units);
                     if let Some(v) = a.verdict_s {
                         let end = a.procedure.finished_s().unwrap_or(v);
                         let frac = ((lab.time() - end) / (v - end).max(1e-9)).clamp(0.0, 1.0);
@@ -99,7 +99,7 @@ pub fn quiz_panel(
                     }
                     egui::CollapsingHeader::new("The procedure, step by step")
                         .id_salt(("quiz_steps", index))
-                        .show(ui, |ui| steps(ui, &a.procedure, accent));
+                        .show(ui, |ui| steps(ui, &a.procedure, accent, units));
                 }
                 let last = index + 1 == total;
                 let next = if last { "See the score" } else { "Next question" };
@@ -114,7 +114,7 @@ pub fn quiz_panel(
 }
 
 /// What the crew knows of the question: how the run started and what changed.
-fn story(ui: &mut Ui, quiz: &QuizRun) {
+fn story(ui: &mut Ui, quiz: &QuizRun, units: crate::units::Units) {
     if quiz.stage() == Stage::Finished {
         return;
     }
@@ -122,24 +122,36 @@ fn story(ui: &mut Ui, quiz: &QuizRun) {
     let p = &q.params;
     let timing = quiz.timing();
     ui.label(format!(
-        "Steady drilling: {:.0}° inclination, {:.0} rpm, {:.0} kN on bit. At {:.0} s: {}.",
-        p.alpha_deg, p.rpm, p.wob_kn, timing.change_s, q.scenario.change.what
+        "Steady drilling: {:.0}° inclination, {:.0} rpm, {} on bit. At {:.0} s: {}.",
+        p.alpha_deg,
+        p.rpm,
+        units.text(crate::units::Quantity::Force, p.wob_kn * 1e3),
+        timing.change_s,
+        crate::lessons::template::quantities(q.scenario.change.what, units)
     ));
     if quiz.revealed() {
-        ui.label(RichText::new(format!("scenario: {}", q.scenario.title)).small().weak());
+        ui.label(
+            RichText::new(format!(
+                "scenario: {}",
+                crate::lessons::template::quantities(q.scenario.title, units)
+            ))
+            .small()
+            .weak(),
+        );
     }
 }
 
 /// The steps of a procedure: done (with their time and what a check found), running, to
 /// come.
-fn steps(ui: &mut Ui, procedure: &Procedure, accent: egui::Color32) {
+fn steps(ui: &mut Ui, procedure: &Procedure, accent: egui::Color32, units: crate::units::Units) {
     for s in procedure.steps() {
         let at = |t: Option<f64>| t.map_or(String::new(), |t| format!(" at {t:.0} s"));
         match s.state {
             StepState::Done => {
                 let note = s.note.as_ref().map_or(String::new(), |n| format!(" — {n}"));
                 ui.label(
-                    RichText::new(format!("done{}: {}{note}", at(s.started_s), s.text)).small(),
+                    RichText::new(format!("done{}: {}{note}", at(s.started_s), s.text(units)))
+                        .small(),
                 );
             }
             StepState::Running => {
@@ -147,14 +159,14 @@ fn steps(ui: &mut Ui, procedure: &Procedure, accent: egui::Color32) {
                     RichText::new(format!(
                         "now, from{}: {}",
                         at(s.started_s).trim_start_matches(" at"),
-                        s.text
+                        s.text(units)
                     ))
                     .color(accent)
                     .strong(),
                 );
             }
             StepState::Pending => {
-                ui.label(RichText::new(format!("next: {}", s.text)).small().weak());
+                ui.label(RichText::new(format!("next: {}", s.text(units))).small().weak());
             }
         }
     }

@@ -35,8 +35,13 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
             ),
             (
                 "fan",
-                format!("{:.0}° around {:.0}°", m.fan_span_deg, m.fan_center_deg),
-                "2nd–98th percentile span and median of β (from the low side) while in contact",
+                format!(
+                    "{:.0}° · {}",
+                    m.fan_span_deg,
+                    crate::views::downhole_view::side_of_low_side(m.fan_center_deg)
+                ),
+                "2nd–98th percentile span of the wall points touched in the last 5 s, and where \
+                 their median is: degrees right or left of the low side, looking downhole",
             ),
             (
                 "roll",

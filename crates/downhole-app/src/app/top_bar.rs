@@ -130,12 +130,13 @@ fn action_note(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
     }
 }
 
-/// The Lessons menu: every lesson, a tick for those done, and the crew quiz.
+/// The Lessons menu: every lesson, "(done)" after those done (the bundled fonts have no tick
+/// glyph), and the crew quiz.
 fn lessons_menu(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
     ui.menu_button("Lessons", |ui| {
         for l in crate::lessons::all() {
-            let done = if s.progress.is_done(&l.id) { "✓ " } else { "" };
-            if ui.button(format!("{done}{}", l.title)).on_hover_text(&l.goal).clicked() {
+            let done = if s.progress.is_done(&l.id) { " (done)" } else { "" };
+            if ui.button(format!("{}{done}", l.title)).on_hover_text(&l.goal).clicked() {
                 actions.push(Action::StartLesson(&l.id));
                 ui.close();
             }

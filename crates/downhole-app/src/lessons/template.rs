@@ -1,6 +1,7 @@
 //! A lesson's texts with the measured numbers in: `{name}`, `{name:.N}` (N decimals),
 //! `{name:%}` (a share in percent, no decimals), `{name:u}` (a length, force or torque in the
-//! display units, with its unit), and `{80 kN}` (a quantity written in the text, shown in the
+//! display units, with its unit), `{name:side}` (a wall angle β in degrees, as the picture
+//! shows it looking downhole: "4° right of the low side"), and `{80 kN}` (a quantity written in the text, shown in the
 //! display units: "80 kN" or "18 klbf"). A text never writes a unit of length, force or
 //! torque after a number itself: the field-units trainee would read SI.
 
@@ -15,6 +16,8 @@ enum Format {
     Percent,
     /// In the display units, with the unit.
     Unit,
+    /// A wall angle from the low side (°), in words, looking downhole.
+    Side,
 }
 
 /// A `{NUMBER UNIT}` placeholder: the quantity and its value in the model unit.
@@ -35,9 +38,10 @@ fn placeholder(inner: &str) -> Result<(&str, Format), String> {
         "" => Format::Plain,
         "%" => Format::Percent,
         "u" => Format::Unit,
+        "side" => Format::Side,
         s => match s.strip_prefix('.').and_then(|d| d.parse().ok()) {
             Some(d) if d <= 6 => Format::Decimals(d),
-            _ => return Err(format!("'{{{inner}}}': the format is .N (0 to 6), % or u")),
+            _ => return Err(format!("'{{{inner}}}': the format is .N (0 to 6), %, u or side")),
         },
     };
     Ok((name.trim(), format))
@@ -81,6 +85,12 @@ fn hard_coded_quantity(text: &str) -> Option<String> {
     })
 }
 
+/// `text` with its `{NUMBER UNIT}` quantities shown in `units`: for texts that quote no
+/// measured name (the quiz's story and the steps of its procedures).
+pub fn quantities(text: &str, units: crate::units::Units) -> String {
+    fill(text, &Vars::default().with_units(units))
+}
+
 /// `text` with its placeholders filled from `vars` (an unknown name is left as written).
 pub fn fill(text: &str, vars: &Vars) -> String {
     fill_with(text, vars).unwrap_or_else(|_| text.to_owned())
@@ -113,6 +123,9 @@ fn fill_with(text: &str, vars: &Vars) -> Result<String, String> {
             (Value::Num(x), Format::Plain) => out.push_str(&format!("{x}")),
             (Value::Num(x), Format::Decimals(d)) => out.push_str(&format!("{x:.d$}")),
             (Value::Num(x), Format::Percent) => out.push_str(&format!("{:.0} %", 100.0 * x)),
+            (Value::Num(x), Format::Side) => {
+                out.push_str(&crate::views::downhole_view::from_low_side(x));
+            }
         }
         rest = &after[close + 1..];
     }
@@ -131,6 +144,15 @@ mod tests {
         assert_eq!(fill("{clearance_mm:.1} mm", &v), "25.4 mm");
         assert_eq!(fill("{bit_stick_fraction:%}", &v), "0 %");
         assert_eq!(fill("state: {lateral_state}", &v), "state: at rest");
+        // β < 0 is drawn on the right, looking downhole.
+        let fan = |deg: f64| {
+            let mut v = Vars::example();
+            v.set_num("fan_center_deg", deg);
+            fill("centred {fan_center_deg:side}", &v)
+        };
+        assert_eq!(fan(-4.2), "centred 4° right of the low side");
+        assert_eq!(fan(12.0), "centred 12° left of the low side");
+        assert_eq!(fan(0.1), "centred at the low side");
         assert!(check("{nope}", &v).unwrap_err().contains("'nope'"));
         assert!(check("{rpm:x}", &v).unwrap_err().contains(".N"));
         assert!(check("{rpm", &v).unwrap_err().contains("unclosed"));

@@ -141,6 +141,15 @@ impl Vars {
         .with_units(units)
     }
 
+    /// Set the number `name` (tests: a value no default run gives).
+    #[cfg(test)]
+    pub fn set_num(&mut self, name: &'static str, x: f64) {
+        match self.values.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, v)) => *v = Value::Num(x),
+            None => self.values.push((name, Value::Num(x))),
+        }
+    }
+
     /// The values of a default run at t = 0 (for checking the names a lesson uses).
     pub fn example() -> Self {
         let params = Params::default();

@@ -25,13 +25,12 @@ pub fn legend(
     let row = |y: &mut f32, fill: Color32, mark: Option<TorsionalState>, text: &str, x: f32| {
         let r = Rect::from_min_size(pos2(x, *y), vec2(sw, sw));
         painter.rect_filled(r, 0.0, fill);
-        if fill == pending {
-            painter.rect_stroke(r, 0.0, Stroke::new(1.0, ink), egui::StrokeKind::Inside);
-        }
         if let Some(t) = mark {
             torsional_mark(painter, r, t, marker_color(fill));
-            painter.rect_stroke(r, 0.0, Stroke::new(1.0, ink), egui::StrokeKind::Inside);
         }
+        // Every swatch outlined in the text colour: the black of lateral vibration on the dark
+        // theme, and the pending cells' background colour, would vanish otherwise.
+        painter.rect_stroke(r, 0.0, Stroke::new(1.0, ink), egui::StrokeKind::Inside);
         painter.text(
             pos2(x + sw + 6.0, *y + sw * 0.5),
             Align2::LEFT_CENTER,

@@ -35,12 +35,14 @@ pub struct MapWindowOutput {
 }
 
 /// Draw the map window when `panel` is open, around the `live` parameters; `slowed_fps` is
-/// the live view's frame rate when it yields the CPU to the map (app/yielding.rs).
+/// the live view's frame rate when it yields the CPU to the map (app/yielding.rs); the note
+/// quotes the map's fixed WOB in `units`.
 pub fn show(
     ctx: &egui::Context,
     panel: &MapPanel,
     live: &Params,
     slowed_fps: Option<f64>,
+    units: crate::units::Units,
 ) -> MapWindowOutput {
     let mut out = MapWindowOutput::default();
     if !panel.open {
@@ -59,7 +61,7 @@ pub fn show(
                      map's workers get the processor (the simulation keeps running)."
                 ));
             }
-            contents(ui, panel, live, &mut out)
+            contents(ui, panel, live, units, &mut out)
         });
     if !open {
         out.actions.push(MapAction::Close);
@@ -67,7 +69,13 @@ pub fn show(
     out
 }
 
-fn contents(ui: &mut Ui, panel: &MapPanel, live: &Params, out: &mut MapWindowOutput) {
+fn contents(
+    ui: &mut Ui,
+    panel: &MapPanel,
+    live: &Params,
+    units: crate::units::Units,
+    out: &mut MapWindowOutput,
+) {
     out.actions.extend(controls(ui, panel));
     let Some(m) = &panel.map else {
         ui.label("Press Start to compute the map at the live parameters.");
@@ -79,7 +87,9 @@ fn contents(ui: &mut Ui, panel: &MapPanel, live: &Params, out: &mut MapWindowOut
         m.cells().len(),
         m.spec().cell_s,
         match m.spec().axes {
-            MapAxes::AlphaRpm => format!("WOB {} kN", m.base().wob_kn),
+            MapAxes::AlphaRpm => {
+                format!("WOB {}", units.text(crate::units::Quantity::Force, m.base().wob_kn * 1e3))
+            }
             MapAxes::WobRpm => format!("inclination {} deg", m.base().alpha_deg),
             MapAxes::StickSlipWhirl => format!(
                 "inclination {} deg, mud swirl {} (this map's own), the rest live",

@@ -22,7 +22,8 @@ use crate::quiz::playbook::CrewAction;
 /// What changes while drilling.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Change {
-    /// What the crew would say happened.
+    /// What the crew would say happened; forces as `{100 kN}` placeholders
+    /// (`lessons::template::quantities` shows them in the display units).
     pub what: &'static str,
     /// The parameters after it: (public name, value), ramped from the steady values.
     pub to: &'static [(&'static str, f64)],
@@ -91,7 +92,7 @@ pub static POOL: &[Scenario] = &[
     },
     Scenario {
         id: "rpm_cut_vertical",
-        title: "vertical well at 70 kN, the rotary slowed below the critical speed",
+        title: "vertical well at {70 kN}, the rotary slowed below the critical speed",
         base: &[("alpha_deg", 0.0), ("rpm", 60.0), ("wob_kn", 70.0)],
         change: Change {
             what: "the driller slows the rotary from 60 to 30 rpm",
@@ -118,7 +119,7 @@ pub static POOL: &[Scenario] = &[
         title: "horizontal well at 35 rpm, the WOB doubled",
         base: &[("alpha_deg", 90.0), ("rpm", 35.0), ("wob_kn", 50.0)],
         change: Change {
-            what: "the driller raises the WOB from 50 to 100 kN",
+            what: "the driller raises the WOB from {50 kN} to {100 kN}",
             to: &[("wob_kn", 100.0)],
             over_s: 10.0,
         },
@@ -127,7 +128,7 @@ pub static POOL: &[Scenario] = &[
     },
     Scenario {
         id: "harder_rock_slow_rotary",
-        title: "horizontal well at 30 rpm and 40 kN, a harder formation",
+        title: "horizontal well at 30 rpm and {40 kN}, a harder formation",
         base: &[("alpha_deg", 90.0), ("rpm", 30.0), ("wob_kn", 40.0)],
         change: Change {
             what: "the bit enters a harder formation: its static friction rises from 0.8 to 1.2",
@@ -226,7 +227,7 @@ pub static POOL: &[Scenario] = &[
     },
     Scenario {
         id: "angle_built_28_heavy",
-        title: "the hole builds angle at 100 kN to where the collar lifts off the low side",
+        title: "the hole builds angle at {100 kN} to where the collar lifts off the low side",
         base: &[("alpha_deg", 20.0), ("rpm", 95.0), ("wob_kn", 100.0)],
         change: Change {
             what: "the hole builds angle from 20° to 28°",
@@ -247,7 +248,7 @@ pub static POOL: &[Scenario] = &[
             ("ecc", 0.003),
         ],
         change: Change {
-            what: "the driller raises the WOB from 60 to 80 kN",
+            what: "the driller raises the WOB from {60 kN} to {80 kN}",
             to: &[("wob_kn", 80.0)],
             over_s: 5.0,
         },
@@ -259,7 +260,7 @@ pub static POOL: &[Scenario] = &[
         title: "horizontal well at 48 rpm, the WOB raised",
         base: &[("alpha_deg", 90.0), ("rpm", 48.0), ("wob_kn", 90.0)],
         change: Change {
-            what: "the driller raises the WOB from 90 to 110 kN",
+            what: "the driller raises the WOB from {90 kN} to {110 kN}",
             to: &[("wob_kn", 110.0)],
             over_s: 5.0,
         },
@@ -381,5 +382,24 @@ mod tests {
             assert!(s.change.over_s >= 0.0 && s.change.over_s <= 10.0, "{}", s.id);
             assert!(!s.change.what.is_empty() && !s.title.is_empty());
         }
+    }
+
+    /// The story a field-units crew reads quotes its forces in klbf: no text writes a force
+    /// after a number itself.
+    #[test]
+    fn the_story_follows_the_display_units() {
+        use crate::lessons::{template, vars::Vars};
+        use crate::units::Units;
+        for s in POOL {
+            for text in [s.title, s.change.what] {
+                assert!(template::check(text, &Vars::default()).is_ok(), "{}: {text}", s.id);
+            }
+        }
+        let s =
+            POOL.iter().find(|s| s.id == "wob_up_slow_rotary").expect("the WOB-doubling scenario");
+        assert_eq!(
+            template::quantities(s.change.what, Units::Field),
+            "the driller raises the WOB from 11 klbf to 22 klbf"
+        );
     }
 }

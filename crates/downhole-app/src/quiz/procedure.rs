@@ -16,6 +16,7 @@
 use downhole_model::{BIT_STICK_THRESHOLD, Derived, DriveTuning, Params};
 
 use crate::lab::Lab;
+use crate::units::Units;
 
 /// A waiting check looks this often (s).
 pub const CHECK_S: f64 = 1.0;
@@ -174,8 +175,9 @@ pub enum StepState {
 pub struct Step {
     /// What it does.
     pub kind: StepKind,
-    /// What it does, in the driller's words, with its numbers.
-    pub text: String,
+    /// What it does, in the driller's words, with its numbers; forces as `{100 kN}`
+    /// placeholders ([`Step::text`] shows them in the display units).
+    template: String,
     /// Where it stands.
     pub state: StepState,
     /// Simulated time it started (s).
@@ -189,16 +191,21 @@ pub struct Step {
 }
 
 impl Step {
-    fn new(kind: StepKind, text: String) -> Self {
+    fn new(kind: StepKind, template: String) -> Self {
         Self {
             kind,
-            text,
+            template,
             state: StepState::Pending,
             started_s: None,
             ended_s: None,
             note: None,
             from: Vec::new(),
         }
+    }
+
+    /// What it does, in the driller's words, with its numbers in `units`.
+    pub fn text(&self, units: Units) -> String {
+        crate::lessons::template::quantities(&self.template, units)
     }
 }
 
@@ -266,7 +273,7 @@ impl Procedure {
                         to,
                         WOB_DOWN_S,
                         format!(
-                            "reduce the WOB by {:.0} % to {to:.0} kN over {WOB_DOWN_S:.0} s",
+                            "reduce the WOB by {:.0} % to {{{to:.0} kN}} over {WOB_DOWN_S:.0} s",
                             100.0 * REDUCE_WOB_SHARE
                         ),
                     ),
@@ -274,7 +281,7 @@ impl Procedure {
                         StepKind::BuildBackOnceSteady { wob_kn: p.wob_kn },
                         format!(
                             "once the bit turns steadily (surface torque within ±{:.0} %, at most \
-                             {STEADY_WAIT_MAX_S:.0} s), build the WOB back to {:.0} kN over \
+                             {STEADY_WAIT_MAX_S:.0} s), build the WOB back to {{{:.0} kN}} over \
                              {WOB_BUILD_S:.0} s",
                             100.0 * TORQUE_SWING_LIMIT,
                             p.wob_kn
@@ -304,7 +311,7 @@ impl Procedure {
                     to,
                     WOB_UP_S,
                     format!(
-                        "increase the WOB by {:.0} % to {to:.0} kN over {WOB_UP_S:.0} s",
+                        "increase the WOB by {:.0} % to {{{to:.0} kN}} over {WOB_UP_S:.0} s",
                         100.0 * INCREASE_WOB_SHARE
                     ),
                 )]
@@ -336,7 +343,7 @@ impl Procedure {
                         RESTART_RAMP_S,
                         format!(
                             "restart off bottom at {restart:.0} rpm over {RESTART_RAMP_S:.0} s, \
-                             below the lateral critical speed ({critical:.0} rpm at {:.0} kN)",
+                             below the lateral critical speed ({critical:.0} rpm at {{{:.0} kN}})",
                             p.wob_kn
                         ),
                     ),
@@ -348,7 +355,7 @@ impl Procedure {
                         p.wob_kn,
                         WOB_BUILD_S,
                         format!(
-                            "tag bottom and build the WOB back to {:.0} kN over {WOB_BUILD_S:.0} s",
+                            "tag bottom and build the WOB back to {{{:.0} kN}} over {WOB_BUILD_S:.0} s",
                             p.wob_kn
                         ),
                     ),
@@ -501,7 +508,9 @@ impl Procedure {
                         insert.push(wob_ramp(
                             *wob_kn,
                             WOB_BUILD_S,
-                            format!("build the WOB back to {wob_kn:.0} kN over {WOB_BUILD_S:.0} s"),
+                            format!(
+                                "build the WOB back to {{{wob_kn:.0} kN}} over {WOB_BUILD_S:.0} s"
+                            ),
                         ));
                         None
                     } else if reached(t, start + STEADY_WAIT_MAX_S, dt) {
@@ -555,7 +564,7 @@ mod tests {
     fn every_procedure_is_the_playbooks_steps_with_their_numbers() {
         let p = Params::default();
         let texts = |a: CrewAction| -> Vec<String> {
-            Procedure::for_action(a, &p).steps().iter().map(|s| s.text.clone()).collect()
+            Procedure::for_action(a, &p).steps().iter().map(|s| s.text(Units::Si)).collect()
         };
         assert_eq!(texts(CrewAction::RaiseRpm)[0], "raise the rotary to 80 rpm over 4 s");
         assert!(texts(CrewAction::ReduceWob)[0].contains("to 70 kN"));
@@ -566,6 +575,16 @@ mod tests {
         assert!(restart[0].starts_with("pick up off bottom"));
         assert!(restart[3].contains("55 rpm") && restart[3].contains("103 rpm"), "{}", restart[3]);
         assert!(restart[5].starts_with("tag bottom") && restart[5].contains("100 kN"));
+        // Every step quotes its forces through the display units.
+        for a in CrewAction::ALL {
+            for s in Procedure::for_action(a, &p).steps() {
+                let t = &s.template;
+                let known = crate::lessons::vars::Vars::default();
+                assert!(crate::lessons::template::check(t, &known).is_ok(), "{a:?}: {t}");
+            }
+        }
+        let field = Procedure::for_action(CrewAction::ReduceWob, &p).steps()[0].text(Units::Field);
+        assert!(field.contains("to 16 klbf"), "{field}");
         for a in CrewAction::ALL {
             let pr = Procedure::for_action(a, &p);
             assert!(!pr.steps().is_empty() && pr.current().is_none() && pr.finished_s().is_none());

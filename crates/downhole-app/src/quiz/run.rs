@@ -374,15 +374,16 @@ impl QuizRun {
         }
     }
 
-    /// The step running now: the procedure's while acting, the change's while observing.
-    pub fn running_step(&self) -> Option<&str> {
+    /// The step running now, its numbers in `units`: the procedure's while acting, the
+    /// change's while observing.
+    pub fn running_step(&self, units: crate::units::Units) -> Option<String> {
         match self.stage {
-            Stage::Observing => self.change.current().map(|s| s.text.as_str()),
+            Stage::Observing => self.change.current().map(|s| s.text(units)),
             Stage::Acting => {
                 let a = self.current_answer()?;
                 match a.procedure.current() {
-                    Some(s) => Some(s.text.as_str()),
-                    None => a.verdict_s.map(|_| WATCH_TEXT),
+                    Some(s) => Some(s.text(units)),
+                    None => a.verdict_s.map(|_| WATCH_TEXT.to_owned()),
                 }
             }
             _ => None,
@@ -401,18 +402,21 @@ impl QuizRun {
             stage: self.stage,
             scenario: q.scenario.id,
             start: q.start.name(),
-            change: q.scenario.change.what,
+            change: crate::lessons::template::quantities(
+                q.scenario.change.what,
+                crate::units::Units::Si,
+            ),
             change_s: self.timing.change_s,
             decision_s: self.timing.decision_s,
             verdict_s: current.and_then(|a| a.verdict_s),
-            step: self.running_step().map(str::to_owned),
+            step: self.running_step(crate::units::Units::Si),
             steps: current
                 .map(|a| {
                     a.procedure
                         .steps()
                         .iter()
                         .map(|s| StepStatus {
-                            text: s.text.clone(),
+                            text: s.text(crate::units::Units::Si),
                             state: match s.state {
                                 StepState::Pending => "pending",
                                 StepState::Running => "running",
@@ -523,7 +527,7 @@ pub struct QuizStatus {
     /// How its run started: `steady` (steady drilling) or `rest`.
     pub start: &'static str,
     /// What changes while drilling, in words.
-    pub change: &'static str,
+    pub change: String,
     /// Simulated time of the change (s).
     pub change_s: f64,
     /// Simulated time of the decision (s).

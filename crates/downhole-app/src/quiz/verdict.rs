@@ -81,7 +81,7 @@ fn chose_text(a: &Answer, d: Dysfunction) -> String {
 }
 
 /// What the procedure did, in a sentence: each step that changed something, with its time.
-fn procedure_text(a: &Answer) -> String {
+fn procedure_text(a: &Answer, units: Units) -> String {
     let done: Vec<String> = a
         .procedure
         .steps()
@@ -92,7 +92,7 @@ fn procedure_text(a: &Answer) -> String {
             match &s.note {
                 // A check or a wait: what it found.
                 Some(n) => format!("{at:.0} s: {n}"),
-                None => format!("{:.0} s: {}", s.started_s.unwrap_or(at), s.text),
+                None => format!("{:.0} s: {}", s.started_s.unwrap_or(at), s.text(units)),
             }
         })
         .collect();
@@ -232,7 +232,7 @@ pub fn explain(a: &Answer, units: Units) -> Vec<String> {
         if a.named_right() { "right" } else { "not what the run shows" }
     )];
     out.push(chose_text(a, d));
-    out.push(procedure_text(a));
+    out.push(procedure_text(a, units));
     let Some(o) = &a.outcome else { return out };
     let end = a.procedure.finished_s().unwrap_or(f.t);
     let cured = o.dysfunction == Dysfunction::None;

@@ -203,22 +203,18 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
         p.circle_filled(cp, 5.0, text);
     }
 
-    // Labels: high/low side, gravity.
+    // Labels: high/low side, gravity. A vertical well (below the inclination at which the
+    // model has a low side) has neither: the picture's up is only a reference there.
     let big = FontId::proportional(15.0);
-    p.text(
-        pos2(c.x, c.y - radius_px * 1.24 - 4.0),
-        Align2::CENTER_BOTTOM,
-        "HIGH SIDE",
-        big.clone(),
-        text,
-    );
-    p.text(
-        pos2(c.x, c.y + radius_px * 1.24 + 4.0),
-        Align2::CENTER_TOP,
-        "LOW SIDE",
-        big.clone(),
-        text,
-    );
+    let has_low_side =
+        d.sin_alpha >= downhole_model::LOW_SIDE_MIN_INCLINATION_DEG.to_radians().sin();
+    let (up, down) = if has_low_side {
+        ("HIGH SIDE", "LOW SIDE")
+    } else {
+        ("REFERENCE", "vertical well: no low side")
+    };
+    p.text(pos2(c.x, c.y - radius_px * 1.24 - 4.0), Align2::CENTER_BOTTOM, up, big.clone(), text);
+    p.text(pos2(c.x, c.y + radius_px * 1.24 + 4.0), Align2::CENTER_TOP, down, big.clone(), text);
     // Gravity's in-plane part, on the left (the fan label and the climbed wall are on the
     // right); in a vertical well gravity points along the hole, away from a viewer looking
     // downhole: the tail of an arrow, a circled cross.

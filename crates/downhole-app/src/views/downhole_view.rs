@@ -76,6 +76,27 @@ pub fn wall_side(beta: f64) -> Option<WallSide> {
     }
 }
 
+/// Where the wall point `beta_deg` (° from the low side, the model's β) is drawn, in words:
+/// "at the low side", "at the high side", or "20° right of the low side" (looking downhole,
+/// [`wall_side`]).
+pub fn from_low_side(beta_deg: f64) -> String {
+    match side_of_low_side(beta_deg) {
+        s if s.ends_with("side") => format!("at the {s}"),
+        s => format!("{s} of the low side"),
+    }
+}
+
+/// [`from_low_side`] for a narrow column: "20° right", "20° left", "low side" or "high
+/// side".
+pub fn side_of_low_side(beta_deg: f64) -> String {
+    let a = beta_deg.abs();
+    match wall_side(beta_deg.to_radians()) {
+        Some(side) if (0.5..179.5).contains(&a) => format!("{a:.0}° {}", side.as_str()),
+        _ if a < 90.0 => "low side".to_owned(),
+        _ => "high side".to_owned(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -103,8 +103,9 @@ fn legend() -> [String; 3] {
         format!(
             "lateral: RMS lateral acceleration of the collar, LOW under {LATERAL_MEDIUM_G} g, \
              MEDIUM to {LATERAL_HIGH_G} g, HIGH from {LATERAL_HIGH_G} g · whirl ratio: turns \
-             of the collar's centre round the hole ÷ turns of the collar, sent when the \
-             lateral level is not LOW"
+             of the collar's centre (on the wall round the hole, off it round its mean \
+             position) ÷ turns of the collar, + with the rotation, sent when the lateral \
+             level is not LOW"
         ),
         startup_meaning(),
     ]

@@ -8,7 +8,7 @@ use downhole_model::LateralState;
 
 use crate::lab::Lab;
 use crate::units::{Conv, Units};
-use crate::views::downhole_view::wall_side;
+use crate::views::downhole_view::{from_low_side, wall_side};
 use crate::views::{PORTRAIT_TAIL_S, Projection, portrait_axis_labels};
 
 /// Make the node of `id` an image named `summary()` (computed only when the accessibility
@@ -54,20 +54,6 @@ pub fn traces_summary(lab: &Lab, units: Units, window_s: f64) -> String {
     .collect();
     let what = if parts.is_empty() { "no samples yet".to_owned() } else { parts.join(", ") };
     format!("Traces over the last {window_s:.0} s: {what}; bit: {}", lab.torsional_state().as_str())
-}
-
-/// Where the wall point `beta_deg` (° from the low side, the model's β) is drawn, in words:
-/// "at the low side", "at the high side", or "20° right of the low side" (looking downhole,
-/// [`wall_side`]).
-fn from_low_side(beta_deg: f64) -> String {
-    let a = beta_deg.abs();
-    match wall_side(beta_deg.to_radians()) {
-        Some(side) if (0.5..179.5).contains(&a) => {
-            format!("{a:.0}° {} of the low side", side.as_str())
-        }
-        _ if a < 90.0 => "at the low side".to_owned(),
-        _ => "at the high side".to_owned(),
-    }
 }
 
 /// Fan centres closer than this to the low side (°) name no wall: the collar swings about the
