@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
 # Command 2: every check and test of the project, failing fast with a clear message.
 #   install-deps, cargo fmt, clippy (host and wasm32), cargo test (unit, integration, property,
-#   kittest snapshots), cargo doc with warnings as errors (broken intra-doc links fail), the no_std build for x86_64-unknown-none, native vs wasm, the cargo-fuzz
-#   targets, trunk build --release, and the headless-Chromium end-to-end tests in tests/e2e.
+#   kittest snapshots), cargo doc with warnings as errors (broken intra-doc links fail), the
+#   no_std build for x86_64-unknown-none, native vs wasm, the cargo-fuzz targets (in the
+#   background, beside the builds from cargo doc to the bundle), trunk build --release, and
+#   the headless-Chromium end-to-end tests in tests/e2e.
 #   Mutation testing of the force laws (scripts/mutants.sh --ci, cargo-mutants 27.1.0, which
 #   it installs when missing; docs/TESTING.md): about 23 minutes on 2 cores, so it runs only
 #   when the force laws or their tests differ from the last full pass
 #   (scripts/mutants-ci.sha256).
 # Prints a header and the elapsed seconds for every section and a summary at the end.
-# Usage: bash scripts/check.sh
+# Usage: bash scripts/check.sh           everything (README command 2, what CI runs)
+#        bash scripts/check.sh --quick   before a commit: fmt, clippy (host), the model's and
+#                                        the map's unit tests and the CLI's tests; no installs,
+#                                        a few minutes with a warm target/ (docs/DEVELOPING.md)
 set -euo pipefail
 LOG_TAG=check
 # shellcheck source=scripts/lib.sh
@@ -94,6 +99,35 @@ fuzz() {
   done
 }
 
+# The fuzz runs are single-threaded: they run in the background beside the docs, the no_std
+# and wasm builds and the bundle (whose link steps leave a core idle), and the check waits for
+# them before the e2e tests. Their output is printed when they are waited for.
+fuzz_log="" fuzz_pid="" fuzz_t0=0
+# kill_tree PID: PID and everything it started (a failed section must not leave the fuzzer
+# running).
+kill_tree() {
+  local child
+  for child in $(pgrep -P "$1" 2>/dev/null); do kill_tree "$child"; done
+  kill "$1" 2>/dev/null || true
+}
+fuzz_start() {
+  fuzz_log="$(mktemp)" fuzz_t0=$SECONDS
+  trap '[ -z "$fuzz_pid" ] || kill_tree "$fuzz_pid"; [ -z "$fuzz_log" ] || rm -f "$fuzz_log"' EXIT
+  fuzz >"$fuzz_log" 2>&1 &
+  fuzz_pid=$!
+  printf '\n==== fuzz targets (libFuzzer): started in the background ====\n'
+}
+fuzz_wait() {
+  local rc=0
+  wait "$fuzz_pid" || rc=$?
+  fuzz_pid=""
+  cat "$fuzz_log"
+  rm -f "$fuzz_log"
+  fuzz_log=""
+  printf 'fuzzing took %d s of wall time, beside the sections before this one\n' "$((SECONDS - fuzz_t0))"
+  return "$rc"
+}
+
 e2e() {
   [ -f "$ROOT/dist/index.html" ] || { echo "dist/index.html missing: trunk build did not produce the bundle" >&2; return 1; }
   node --test --test-concurrency=1 "$ROOT"/tests/e2e/*.test.js
@@ -102,6 +136,24 @@ e2e() {
   DOWNHOLE_E2E_BASE=/course/y1/downhole/ node --test --test-concurrency=1 \
     "$ROOT"/tests/e2e/app.test.js "$ROOT"/tests/e2e/offline.test.js
 }
+
+quick=0
+case "${1:-}" in
+  "") ;;
+  --quick) quick=1 ;;
+  -h | --help) sed -n '2,16p' "${BASH_SOURCE[0]}"; exit 0 ;;
+  *) die "unknown option $1 (bash scripts/check.sh [--quick])" ;;
+esac
+
+if [ "$quick" = 1 ]; then
+  section "cargo fmt --check"                  cargo fmt --all --check
+  section "clippy (host, all targets)"         cargo clippy --workspace --all-targets -- -D warnings
+  section "model and map unit tests"           cargo test -p downhole-model -p downhole-map --lib
+  section "CLI tests"                          cargo test -p downhole-cli
+  print_summary
+  printf '\nquick check passed (the full check: bash scripts/check.sh).\n'
+  exit 0
+fi
 
 disk_report
 section "install missing dependencies"        bash "$ROOT/scripts/install-deps.sh"
@@ -112,11 +164,12 @@ section "clippy (app, map worker, wasm bench, DOM mirror; wasm32)" cargo clippy 
 section "cargo test (workspace)"               cargo test --workspace
 # Mutation testing of the force laws (contact, bit, fluid, top drive): any missed mutant fails.
 section "mutation testing (force laws)"        bash "$ROOT/scripts/mutants.sh" --ci
+fuzz_start
 section "cargo doc (warnings are errors)"       env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
 section "no_std build (x86_64-unknown-none)"   cargo build -p downhole-model -p downhole-map --lib --no-default-features --features downhole-model/libm,downhole-model/bdf --target x86_64-unknown-none
 section "native vs wasm (bit-identical, speed)" native_vs_wasm
-section "fuzz targets (libFuzzer)"             fuzz
 section "trunk build --release"                trunk build --release
+section "fuzz targets (libFuzzer; wait for the background run)" fuzz_wait
 section "e2e tests (headless Chromium)"        e2e
 
 print_summary

@@ -1,6 +1,6 @@
-//! The GitHub Pages workflow builds the site with README.md's build steps, which are command
+//! The GitHub Pages workflow builds the site with docs/EMBEDDING.md's build steps, which are command
 //! 1's: the `run:` steps of `.github/workflows/pages.yml`'s build job are, in order, the lines
-//! of the README's `pages` block, and the workflow publishes `dist/`, Trunk's output folder.
+//! of that page's `pages` block, and the workflow publishes `dist/`, Trunk's output folder.
 //! (The workflow cannot run here; this keeps it from drifting.)
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -40,19 +40,23 @@ fn run_steps(workflow: &str, job: &str) -> Vec<String> {
 }
 
 #[test]
-fn the_pages_workflow_builds_with_the_readme_steps_and_publishes_dist() {
+fn the_pages_workflow_builds_with_the_documented_steps_and_publishes_dist() {
     let workflow = read(".github/workflows/pages.yml");
-    let readme = read("README.md");
-    let start = readme.find("<!-- pages:start -->").expect("README pages:start marker");
-    let end = readme.find("<!-- pages:end -->").expect("README pages:end marker");
-    let block: Vec<String> = readme[start..end]
+    let doc = read("docs/EMBEDDING.md");
+    let start = doc.find("<!-- pages:start -->").expect("docs/EMBEDDING.md pages:start marker");
+    let end = doc.find("<!-- pages:end -->").expect("docs/EMBEDDING.md pages:end marker");
+    let block: Vec<String> = doc[start..end]
         .lines()
         .map(str::trim)
         .filter(|l| !l.is_empty() && !l.starts_with("<!--") && !l.starts_with("```"))
         .map(str::to_owned)
         .collect();
     assert_eq!(block, ["bash scripts/install-deps.sh --serve", "trunk build --release"]);
-    assert_eq!(run_steps(&workflow, "build"), block, "pages.yml's build steps are README.md's");
+    assert_eq!(
+        run_steps(&workflow, "build"),
+        block,
+        "pages.yml's build steps are docs/EMBEDDING.md's"
+    );
     // Command 1 installs with the same script and flag.
     assert!(read("scripts/serve.sh").contains(r#"bash "$ROOT/scripts/install-deps.sh" --serve"#));
     // It publishes Trunk's output folder, built for any sub-path.

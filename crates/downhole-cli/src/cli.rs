@@ -237,7 +237,7 @@ pub enum ParamsFormat {
     /// Aligned plain-text table.
     #[default]
     Table,
-    /// Markdown table (for the README).
+    /// Markdown table (for docs/PARAMETERS.md).
     Markdown,
     /// JSON array of objects.
     Json,

@@ -54,6 +54,15 @@ fn default_30s_summary() {
     );
     let total: f64 = phases.values().map(|x| x.as_f64().unwrap()).sum();
     assert!((total - 1.0).abs() < 1e-9, "{total}");
+    // docs/CLI.md names every key of the summary.
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/CLI.md"))
+        .expect("docs/CLI.md readable");
+    for key in obj.keys() {
+        assert!(
+            doc.contains(&format!("`{key}`")),
+            "docs/CLI.md does not name the summary key `{key}`"
+        );
+    }
 }
 
 /// `run --settle on` stops once settled: fewer rows and steps, `settled_at_s` set, the states
