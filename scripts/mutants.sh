@@ -54,7 +54,7 @@ PKG="downhole-model"
 COVERED=(
   contact.rs bit.rs fluid.rs top_drive.rs
   dynamics.rs derived.rs
-  integrate/mod.rs integrate/rk4.rs integrate/dopri5.rs integrate/bdf.rs integrate/step_control.rs
+  integrate/mod.rs integrate/rk4.rs integrate/dopri5.rs integrate/bdf.rs integrate/linalg.rs integrate/step_control.rs
   record.rs steady_drilling.rs poly.rs
   metrics.rs phase.rs
 )

@@ -253,12 +253,14 @@ test('a lesson is heard: its title, question and choices are in the tree, and a 
 
 test("the quiz's driller's view is heard without giving the answer away", { timeout: TEST_TIMEOUT_MS }, async () => {
   const own = [];
-  const o = await h.openPage(session.browser.context, session.srv.url + '?quiz=12', 'a11y-quiz', own, consoleLog);
+  // 5 s telemetry frames: the first decision at 19 s of simulated time instead of 64 s (what
+  // is checked here, the tree at the decision, does not depend on the frame length).
+  const o = await h.openPage(session.browser.context, session.srv.url + '?quiz=12&mwd_frame_s=5', 'a11y-quiz', own, consoleLog);
   await h.waitForRunningApp(o);
   assert.equal(await o.page.evaluate(() => window.downhole.speed(5)), null);
   await o.page.waitForFunction(() => JSON.parse(window.downhole.quiz_status()).stage === 'answering', null, { polling: 250, timeout: 240_000 });
   const nodes = await waitForAx(o.page, (ns) => (ns.some((n) => name(n) === 'stick-slip') ? ns : null), 'the dysfunction choices');
-  for (const d of ['no dysfunction', 'stick-slip', 'torsional oscillation', 'forward whirl', 'backward whirl', 'tumbling']) {
+  for (const d of ['no dysfunction', 'stick-slip', 'torsional oscillation', 'forward whirl', 'backward whirl', 'tumbling', 'lateral vibration']) {
     assert.ok(nodes.some((n) => name(n) === d && ['button', 'togglebutton', 'radio', 'option'].includes(role(n))), `the choice "${d}" is a control`);
   }
   assert.ok(nodes.some((n) => role(n) === 'image' && name(n).startsWith('Surface trends over the last ')), 'the trends are described');

@@ -119,7 +119,10 @@ test('a course page on an allowed origin drives the embedded app through postMes
   // A name that is not a call: an error listing the calls, and the app keeps running.
   r = await call('fly_to_the_moon');
   assert.match(r.error, /'fly_to_the_moon' is not a call of the API \(calls: status, set/);
-  // The address keeps the allow-list when the app rewrites it after set().
+  // The address keeps the allow-list when the app rewrites it after set() (on a later frame:
+  // wait for it).
+  await frame.waitForFunction(() => new URL(location.href).searchParams.get('rpm') === '150', null, { polling: 100, timeout: 60_000 })
+    .catch(() => {});
   const href = await frame.evaluate(() => location.href);
   assert.equal(new URL(href).searchParams.get('embed'), courseB.origin, href);
   assert.equal(new URL(href).searchParams.get('rpm'), '150', `the address follows set(): ${href}`);

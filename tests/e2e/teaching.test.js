@@ -123,9 +123,10 @@ async function until(page, fn, what, timeoutMs = 300_000) {
  * states status() reports: the test's own oracle, to answer "right". */
 function dysfunction(lateral, torsional) {
   if (lateral === 'backward whirl') return 'backward_whirl';
-  if (lateral === 'forward whirl') return 'forward_whirl';
   if (torsional === 'bit stick-slip') return 'stick_slip';
+  if (lateral === 'forward whirl') return 'forward_whirl';
   if (torsional === 'torsional oscillation') return 'torsional_oscillation';
+  if (lateral === 'lateral vibration') return 'lateral_vibration';
   if (lateral === 'tumbling') return 'tumbling';
   return 'none';
 }
@@ -133,6 +134,7 @@ function dysfunction(lateral, torsional) {
 const PLAYBOOK_FIRST = {
   none: 'keep_drilling', stick_slip: 'raise_rpm', torsional_oscillation: 'soft_torque',
   forward_whirl: 'reduce_rpm', backward_whirl: 'off_bottom_restart', tumbling: 'reduce_rpm',
+  lateral_vibration: 'reduce_rpm',
 };
 
 /** Run a quiz of `seed` for `limit` questions (all when omitted), answering each with

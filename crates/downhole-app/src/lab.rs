@@ -24,6 +24,9 @@ pub const METRICS_WINDOW_S: f64 = 5.0;
 pub const TRACE_S: f64 = 40.0;
 /// Simulated time advanced by one press of "Step" (s).
 pub const STEP_S: f64 = 0.01;
+/// The simulation speeds offered (simulated seconds per second of wall time): the top bar's
+/// choices and the JS API's `speed(x)`.
+pub const SPEEDS: [f64; 7] = [0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0];
 /// Longest wall-clock frame that is made up for (s): after a stall the simulation
 /// continues instead of racing to catch up.
 pub const MAX_FRAME_S: f64 = 0.25;

@@ -6,7 +6,8 @@
 //! portrait, torque and speed traces, the window metrics and the motion state, with the
 //! operating parameters on live sliders, and a regime map over two of them.
 //!
-//! Modules, from the top down (each uses only those below it):
+//! Modules, from the top down (each uses only those below it; `tests/module_layers.rs`
+//! checks it):
 //! - [`app`]: the frame loop, the top bar, the control panel, the banners, the help window,
 //!   the look; the panels return actions that the frame loop applies in one place.
 //! - [`platform`]: what differs between the desktop app and the web page (clock, files,
@@ -14,13 +15,17 @@
 //!   entry point and the whole JS API `window.downhole`).
 //! - [`map`]: the regime map: its computation, the panel's state, the window, and the
 //!   interface of the pools that compute its cells.
-//! - [`views`]: the cross-section, phase portrait and traces.
 //! - [`state`]: the status and command queue shared with the JS API, and (re-exported from
 //!   the `downhole-settings` crate, which parses them without egui) the URL query and the
 //!   saved settings.
-//! - [`lessons`]: the guided lessons (data in `assets/lessons.toml`) and their live checks.
-//! - [`lab`] (the running experiment: stepping, trace, metrics window), [`units`] (the
-//!   display units, from `downhole-settings`), [`colors`], [`teaching`].
+//! - [`quiz`]: the crew quiz (scenarios from steady drilling, the playbook's procedures, the
+//!   verdict).
+//! - [`lessons`]: the guided lessons (data in `assets/lessons.toml`), their live checks and
+//!   the text templates that quote numbers in the display units.
+//! - [`views`]: the cross-section, phase portrait, traces, telemetry and their summaries.
+//! - [`lab`] (the running experiment: stepping, trace, metrics window), [`teaching`] (what
+//!   each state means, in words), [`units`] (the display units, from `downhole-settings`),
+//!   [`colors`].
 
 pub mod app;
 pub mod colors;

@@ -11,6 +11,9 @@ use downhole_model::{ParamSpec, Params, inclusive_values};
 /// Largest number of values on one axis.
 pub const MAX_AXIS_VALUES: usize = 10_000;
 
+/// Largest number of cells in one sweep (and of shards of it).
+pub const MAX_CELLS: usize = 1_000_000;
+
 /// One parsed sweep axis.
 #[derive(Debug, Clone)]
 pub struct Axis {

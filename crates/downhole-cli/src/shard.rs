@@ -14,7 +14,7 @@
 //! A shard may be empty (header only) when `N` exceeds the number of cells.
 
 use crate::error::{CliError, CliResult};
-use crate::sweep_cmd::MAX_CELLS;
+use crate::grid::MAX_CELLS;
 use std::ops::Range;
 
 /// One share of a sweep: shard `k` of `n` (1 ≤ k ≤ n).

@@ -33,8 +33,7 @@ pub const METRIC_COLUMNS: [&str; 7] = downhole_model::Metrics::MODEL_NAMES;
 /// The state written for a cell whose integration diverged.
 pub const DIVERGED: &str = "diverged";
 
-/// Largest number of cells in one sweep.
-pub const MAX_CELLS: usize = 1_000_000;
+pub use crate::grid::MAX_CELLS;
 
 /// One grid cell, ready to integrate.
 #[derive(Debug, Clone, Copy)]

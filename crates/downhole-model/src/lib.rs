@@ -74,7 +74,7 @@ mod phase;
 mod poly;
 mod presets;
 mod record;
-mod settle;
+pub mod settle;
 mod simulation;
 mod state;
 mod steady_drilling;
@@ -82,6 +82,7 @@ mod step_limit;
 mod sweep;
 mod telemetry;
 mod top_drive;
+mod validate;
 
 pub use batch::{
     BatchRun, MAX_WINDOW_SAMPLES, METRICS_INTERVAL_S, RunSummary, run, run_summary, run_with,
@@ -115,12 +116,7 @@ pub use phase::{
 pub use poly::Complex;
 pub use presets::{PRESETS, Preset, preset};
 pub use record::{Recorder, WEAR_SECTORS, WallWear, health_check};
-pub use settle::{
-    CYCLE_ARM, CYCLE_TORQUE_TOL, DECAY_MIN, EXTREMUM_HYSTERESIS, FAN_TOL_DEG, FRACTION_TOL,
-    MAX_CYCLE_S, ORBIT_TOL, PERIOD_TOL, SPEED_TOL, STEADY_WINDOW_S, SettleDetector, SettleKind,
-    Settled, TORQUE_FLOOR, TORQUE_TOL, WHIRL_RATIO_TOL, WIND_UP_MARGIN, WindowStats, cycles_agree,
-    lateral_robust, no_drift_across, no_lateral_drift_across, windows_agree,
-};
+pub use settle::{SettleDetector, SettleKind, Settled};
 pub use simulation::Simulation;
 pub use state::{STATE_LEN, State};
 pub use steady_drilling::{

@@ -60,7 +60,7 @@ pub struct ParamSpec {
     /// Group for display.
     pub group: ParamGroup,
     get: fn(&Params) -> f64,
-    set: fn(&mut Params, f64),
+    pub(crate) set: fn(&mut Params, f64),
 }
 
 impl ParamSpec {
@@ -386,26 +386,6 @@ impl Params {
         spec(name).map(|s| s.get(self)).ok_or(ParamError::Unknown { name: NameBuf::new(name) })
     }
 
-    /// Set a parameter by public name after checking its range and its relations with the
-    /// other parameters. On error `self` is unchanged.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
-        let s = spec(name).ok_or(ParamError::Unknown { name: NameBuf::new(name) })?;
-        s.check(value)?;
-        let mut next = *self;
-        (s.set)(&mut next, value);
-        next.check_relations(Some(s.name))?;
-        let limit = crate::step_limit::step_limit(&next);
-        if next.dt > limit.dt_max {
-            return Err(ParamError::StepTooLarge {
-                dt: next.dt,
-                dt_max: limit.dt_max,
-                cause: limit.cause,
-            });
-        }
-        *self = next;
-        Ok(())
-    }
-
     /// Set a parameter from text, by public name: [`ParamSpec::parse`] then [`Params::set`].
     pub fn set_text(&mut self, name: &str, text: &str) -> Result<f64, ParamError> {
         let s = spec(name).ok_or(ParamError::Unknown { name: NameBuf::new(name) })?;
@@ -448,27 +428,9 @@ impl Params {
         Ok(p)
     }
 
-    /// Check every parameter against its range, every relation between parameters, and the
-    /// step size against the fastest mode of the model ([`crate::step_limit`]).
-    pub fn validate(&self) -> Result<(), ParamError> {
-        for s in PARAM_SPECS {
-            s.check(s.get(self))?;
-        }
-        self.check_relations(None)?;
-        let limit = crate::step_limit::step_limit(self);
-        if self.dt > limit.dt_max {
-            return Err(ParamError::StepTooLarge {
-                dt: self.dt,
-                dt_max: limit.dt_max,
-                cause: limit.cause,
-            });
-        }
-        Ok(())
-    }
-
     /// Relations between parameters. `changed` names the parameter just set, so the error
     /// blames it rather than its partner.
-    fn check_relations(&self, changed: Option<&'static str>) -> Result<(), ParamError> {
+    pub(crate) fn check_relations(&self, changed: Option<&'static str>) -> Result<(), ParamError> {
         // (a, b, rule): a must be less than b (strictly when `strict`).
         let rules: [(&'static str, f64, &'static str, f64, &'static str, bool); 4] = [
             ("collar_od", self.collar_od, "hole_d", self.hole_d, "collar_od < hole_d", true),

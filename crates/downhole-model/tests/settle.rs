@@ -6,9 +6,9 @@
 mod common;
 
 use common::params;
+use downhole_model::settle::{WindowStats, cycles_agree, windows_agree};
 use downhole_model::{
     BatchRun, Integrator, LateralState, Metrics, RunSummary, SettleKind, TorsionalState,
-    WindowStats, cycles_agree, windows_agree,
 };
 
 const ADAPTIVE: Integrator = Integrator::Adaptive { rtol: 1e-6 };

@@ -7,6 +7,7 @@
 //!   keys, `test_hooks`, the origins allowed to embed the app);
 //! - [`saved`]: the settings saved in the browser (`localStorage["downhole.v1"]`);
 //! - [`units`]: the display units (SI or oilfield) and every conversion the app shows;
+//! - [`view`]: which screen is shown (the lab or the driller's view);
 //! - [`fuzz_bodies`]: the bodies and invariants of the fuzz targets `url_query` and
 //!   `saved_settings` (`fuzz/`), shared with the stable test `tests/untrusted_inputs.rs`.
 //!
@@ -18,3 +19,4 @@ pub mod fuzz_bodies;
 pub mod saved;
 pub mod units;
 pub mod url;
+pub mod view;

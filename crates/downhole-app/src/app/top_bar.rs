@@ -12,9 +12,6 @@ use crate::app::screen::Screen;
 use crate::app::settings::ViewMode;
 use crate::units::Units;
 
-/// Simulation speeds offered.
-pub const SPEEDS: [f64; 7] = [0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 5.0];
-
 /// Draw the top bar; returns what was asked for.
 pub fn top_bar(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     let mut actions = Vec::new();
@@ -178,7 +175,7 @@ fn more_time_controls(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
     egui::ComboBox::from_label("speed").width(56.0).selected_text(format!("{speed}×")).show_ui(
         ui,
         |ui| {
-            for v in SPEEDS {
+            for v in crate::lab::SPEEDS {
                 if ui.selectable_value(&mut speed, v, format!("{v}×")).changed() {
                     actions.push(Action::SetSpeed(v));
                 }

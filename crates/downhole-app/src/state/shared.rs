@@ -9,8 +9,8 @@ use std::rc::Rc;
 use downhole_map::MapSpec;
 use downhole_model::Dysfunction;
 
-use crate::app::ViewMode;
 use crate::quiz::{CrewAction, Stage};
+use downhole_settings::view::ViewMode;
 
 use crate::state::saved::Prefs;
 use crate::state::status::{MapStatus, Status};
@@ -171,7 +171,7 @@ impl Shared {
 
     /// Queue a simulation speed; the error names the value and the speeds offered.
     pub fn speed(&mut self, x: f64) -> Result<(), String> {
-        let offered = crate::app::top_bar::SPEEDS;
+        let offered = crate::lab::SPEEDS;
         if !offered.contains(&x) {
             let list: Vec<String> = offered.iter().map(|v| format!("{v}")).collect();
             return Err(format!("speed: {x} is not one of {}", list.join(", ")));

@@ -13,8 +13,8 @@ use egui::{Color32, RichText, Ui};
 
 use crate::colors;
 use crate::lab::Lab;
-use crate::state::url::Mwd;
 use crate::units::{Conv, Units};
+use downhole_settings::url::Mwd;
 
 /// Frames listed.
 const ROWS: usize = 4;
