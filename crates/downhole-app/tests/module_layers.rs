@@ -16,7 +16,8 @@ const APP_LAYERS: &[&[&str]] = &[
     &["quiz"],
     &["lessons"],
     &["views"],
-    &["lab", "teaching", "colors", "units"],
+    &["lab", "teaching"],
+    &["colors", "units"],
 ];
 
 type Graph = BTreeMap<String, BTreeSet<String>>;

@@ -1,6 +1,9 @@
 //! Dense linear algebra of the state's size for the implicit integrator: LU factors with
 //! partial pivoting of `I − c J`, and the solve from them.
 
+// Index loops over fixed-size arrays read as the textbook algorithm.
+#![allow(clippy::needless_range_loop)]
+
 use crate::state::STATE_LEN;
 
 const N: usize = STATE_LEN;

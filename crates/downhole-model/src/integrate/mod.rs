@@ -12,6 +12,7 @@
 #[cfg(feature = "bdf")]
 mod bdf;
 mod dopri5;
+#[cfg(feature = "bdf")]
 mod linalg;
 mod rk4;
 mod step_control;
