@@ -144,9 +144,13 @@ async function takeQuiz(page, seed, pick, limit = Infinity) {
   assert.equal(await call(page, 'quiz_start', seed), null);
   await until(page, async () => (await json(page, 'quiz_status'))?.seed === seed, 'the quiz started');
   assert.equal(await call(page, 'speed', 5), null);
+  // A question runs 94-124 s of simulated time: the page (?test_hooks=1) fast-forwards 20 s
+  // per poll, never past the quiz's stops, so the run is the same, only sooner.
+  const forward = async () => assert.equal(await call(page, 'test_advance', 20), null);
   const expected = [];
   for (let k = 0; ; k++) {
     const q = await until(page, async () => {
+      await forward();
       const x = await json(page, 'quiz_status');
       return x.stage === 'answering' && x.answers.length === k ? x : false;
     }, `question ${k + 1} at its decision`);
@@ -164,6 +168,7 @@ async function takeQuiz(page, seed, pick, limit = Infinity) {
     assert.equal(await call(page, 'quiz_answer', state, action), null);
     assert.match(await call(page, 'quiz_answer', state, action), /not 'answering'/, 'one answer per question');
     const v = await until(page, async () => {
+      await forward();
       const x = await json(page, 'quiz_status');
       return x.stage === 'verdict' ? x : false;
     }, `the verdict of question ${k + 1}`);
@@ -188,7 +193,7 @@ async function takeQuiz(page, seed, pick, limit = Infinity) {
 
 test('a whole quiz with a fixed seed answered right, and its first questions answered wrong', { timeout: 2 * TEST_TIMEOUT_MS }, async () => {
   const problems = [];
-  const { page } = await open('quiz', '', problems);
+  const { page } = await open('quiz', '?test_hooks=1', problems);
   // Five questions, five kinds (none, torsional oscillation, tumbling, stick-slip, forward
   // whirl), none of them the backward-whirl case (dt 2e-5: slow here).
   const seed = 6;

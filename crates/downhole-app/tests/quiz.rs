@@ -235,6 +235,9 @@ fn more_wob_on_tumbling_is_explained_by_the_limit_the_playbook_lists() {
     let text = quiz.explanation(downhole_app::units::Units::Si).join(" ");
     assert!(text.contains("cannot show") && text.contains("softening the span"), "{text}");
     assert!(!text.contains("model wins"), "{text}");
+    // The collar grazes the wall 4 % of the time: the verdict says why the rig floor hardly
+    // saw it.
+    assert!(text.contains("touched the wall only 4 %") && text.contains("read LOW"), "{text}");
 }
 
 #[test]

@@ -7,6 +7,7 @@ use crate::app::DownholeApp;
 use crate::app::settings::ViewMode;
 use crate::map::MapAction;
 use crate::quiz::{CrewAction, QuizRun};
+use crate::state::shared::Command;
 use crate::state::url::{Mwd, telemetry_query, to_query};
 use crate::units::Units;
 use crate::views::Projection;
@@ -16,6 +17,8 @@ use crate::views::Projection;
 pub enum Action {
     /// Play or pause the simulation.
     TogglePause,
+    /// Pause (`true`) or play.
+    SetPaused(bool),
     /// Advance one step of simulated time (while paused).
     Step,
     /// Back to t = 0 with the same parameters (clears a numerical failure), from the chosen
@@ -47,6 +50,8 @@ pub enum Action {
     ToggleDark,
     /// Open or close the regime map window.
     SetMapOpen(bool),
+    /// Open the regime map window and compute this map around the live parameters.
+    StartMap(downhole_map::MapSpec),
     /// Copy a link with these parameters.
     ShareLink,
     /// Save the recorded trace as CSV.
@@ -102,6 +107,31 @@ pub enum Action {
 }
 
 impl Action {
+    /// What a command of the JS API asks for: the same requests as the panels', applied by
+    /// [`DownholeApp::apply`] with the same guard and the same place for errors. `None` for the
+    /// test hooks (panic, fast forward), which are no user's request.
+    pub fn of_command(c: Command) -> Option<Vec<Action>> {
+        Some(match c {
+            Command::Set(name, v) => vec![Self::SetParam(name, v)],
+            Command::Pause => vec![Self::SetPaused(true)],
+            Command::Play => vec![Self::SetPaused(false)],
+            Command::Reset => vec![Self::Reset],
+            Command::MapStart(spec) => vec![Self::StartMap(spec)],
+            Command::LessonStart(id) => vec![Self::StartLesson(id)],
+            Command::LessonAnswer(i) => vec![Self::AnswerPrediction(i)],
+            Command::LessonNext => vec![Self::LessonNext],
+            Command::View(v) => vec![Self::SetView(v)],
+            Command::Reveal(on) => vec![Self::SetRevealed(on)],
+            Command::Speed(x) => vec![Self::SetSpeed(x)],
+            Command::QuizNext => vec![Self::QuizNext],
+            Command::QuizStart(seed) => vec![Self::StartQuiz(Some(seed))],
+            Command::QuizAnswer(named, action) => {
+                vec![Self::QuizName(named), Self::QuizAct(action)]
+            }
+            Command::TestPanic | Command::TestAdvance(_) => return None,
+        })
+    }
+
     /// True for the requests that change the run's parameters or restart it, or what the
     /// rig floor receives of it: refused while a quiz runs, whose questions must run as
     /// drawn.
@@ -277,13 +307,17 @@ impl DownholeApp {
 
     fn apply_one(&mut self, ctx: &egui::Context, action: Action) {
         if self.quiz.is_some() && action.changes_the_run() {
-            self.session.action_note =
-                "the quiz's questions run as drawn: close the quiz to change the run".to_owned();
+            self.session.notices.push(
+                "refused while a quiz runs: its questions run as drawn (close the quiz to change \
+                 the run)"
+                    .to_owned(),
+            );
             return;
         }
         let settings = &mut self.settings;
         match action {
             Action::TogglePause => self.lab.paused = !self.lab.paused,
+            Action::SetPaused(on) => self.lab.paused = on,
             Action::Step => {
                 self.lab.single_step();
             }
@@ -320,6 +354,12 @@ impl DownholeApp {
             Action::ToggleProjector => settings.projector = !settings.projector,
             Action::ToggleDark => settings.dark = !settings.dark,
             Action::SetMapOpen(open) => self.map.open = open,
+            Action::StartMap(spec) => {
+                self.map.open = true;
+                self.map.spec = spec;
+                let live = *self.lab.params();
+                self.map.start(&live);
+            }
             Action::ShareLink => {
                 let url = crate::platform::share_url(&self.page_query());
                 ctx.copy_text(url.clone());
@@ -367,10 +407,10 @@ impl DownholeApp {
                         self.session.notices.push(e);
                     }
                 }
-                None => {
-                    self.session.action_note =
-                        "first name what is happening downhole, then pick the action".to_owned();
-                }
+                None => self
+                    .session
+                    .notices
+                    .push("first name what is happening downhole, then pick the action".to_owned()),
             },
             Action::QuizNext => self.quiz_next(),
             Action::CloseQuiz => {

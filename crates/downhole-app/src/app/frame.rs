@@ -135,51 +135,20 @@ impl DownholeApp {
         self.apply(ui.ctx(), out.actions.into_iter().map(Action::Map));
     }
 
-    /// Drain the outside command queue.
+    /// Drain the outside command queue: each command is applied as the requests a panel
+    /// would make ([`Action::of_command`]).
     ///
     /// Panics on purpose when the test hook asked for it (`window.downhole.test_panic()`).
     fn drain_commands(&mut self, ctx: &egui::Context) {
         let cmds = std::mem::take(&mut self.shared.borrow_mut().commands);
         for c in cmds {
-            match c {
-                Command::Set(..) | Command::Reset if self.quiz.is_some() => {
-                    self.session.notices.push(
-                        "set()/reset() refused: a quiz is running (its questions run as drawn)"
-                            .to_owned(),
-                    );
+            match (&c, Action::of_command(c.clone())) {
+                (_, Some(actions)) => self.apply(ctx, actions),
+                (&Command::TestAdvance(s), None) => {
+                    let n = (s / self.lab.params().dt).round() as u64;
+                    self.lab.advance_steps(n);
                 }
-                Command::Set(name, v) => {
-                    if let Err(e) = self.lab.set_param(&name, v) {
-                        self.session.notices.push(e);
-                    }
-                }
-                Command::Pause => self.lab.paused = true,
-                Command::Play => self.lab.paused = false,
-                Command::Reset => self.reset(),
-                Command::MapStart(spec) => {
-                    self.map.open = true;
-                    self.map.spec = spec;
-                    let live = *self.lab.params();
-                    self.map.start(&live);
-                }
-                Command::LessonStart(id) if self.quiz.is_none() => self.start_lesson(id),
-                Command::LessonStart(_) => self
-                    .session
-                    .notices
-                    .push("lesson_start refused: a quiz is running (close it first)".to_owned()),
-                Command::View(v) => self.settings.set_view(v),
-                Command::LessonAnswer(i) => self.apply(ctx, [Action::AnswerPrediction(i)]),
-                Command::LessonNext => self.apply(ctx, [Action::LessonNext]),
-                Command::Reveal(on) => self.apply(ctx, [Action::SetRevealed(on)]),
-                Command::Speed(x) => self.lab.speed = x,
-                Command::QuizNext => self.quiz_next(),
-                Command::QuizStart(seed) => self.start_quiz(Some(seed)),
-                Command::QuizAnswer(named, action) => {
-                    if let Err(e) = self.quiz_answer(named, action) {
-                        self.session.notices.push(e);
-                    }
-                }
-                Command::TestPanic => panic!("test hook: window.downhole.test_panic() was called"),
+                (_, None) => panic!("test hook: window.downhole.test_panic() was called"),
             }
         }
     }

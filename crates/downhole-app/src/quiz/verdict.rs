@@ -219,6 +219,25 @@ fn why(o: &Reading, units: Units) -> Option<String> {
     }
 }
 
+/// Below this share of the window on the wall, a tumbling collar only grazes it: impacts too
+/// light for the vibration MWD's MEDIUM level.
+const GRAZING_CONTACT: f64 = 0.1;
+
+/// For a tumbling collar that only grazes the wall: why the rig floor hardly saw it.
+fn light_tumbling(f: &Reading) -> Option<String> {
+    let contact = f.metrics.contact_fraction;
+    (f.dysfunction == Dysfunction::Tumbling && contact < GRAZING_CONTACT).then(|| {
+        format!(
+            "The collar touched the wall only {:.0} % of the time: impacts this light can read \
+             LOW on the vibration MWD (under {} g RMS) and leave the surface torque smooth, so \
+             on the rig floor the clue is the hole's angle, near the inclination at which the \
+             span lifts off the low side.",
+            100.0 * contact,
+            downhole_model::LATERAL_MEDIUM_G
+        )
+    })
+}
+
 /// The verdict of answer `a` in sentences (the outcome must be in).
 pub fn explain(a: &Answer, units: Units) -> Vec<String> {
     let f = &a.found;
@@ -231,6 +250,9 @@ pub fn explain(a: &Answer, units: Units) -> Vec<String> {
         a.named.as_str(),
         if a.named_right() { "right" } else { "not what the run shows" }
     )];
+    if let Some(light) = light_tumbling(f) {
+        out.push(light);
+    }
     out.push(chose_text(a, d));
     out.push(procedure_text(a, units));
     let Some(o) = &a.outcome else { return out };

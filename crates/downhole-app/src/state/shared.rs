@@ -18,8 +18,8 @@ use crate::state::status::{MapStatus, Status};
 /// A request from outside the app.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
-    /// Set a parameter (already validated against [`Status::params`]).
-    Set(String, f64),
+    /// Set a parameter (already validated against [`Status::params`]), by its public name.
+    Set(&'static str, f64),
     /// Stop the clock.
     Pause,
     /// Start the clock.
@@ -29,7 +29,7 @@ pub enum Command {
     /// Open the regime map window and start computing this map around the live parameters.
     MapStart(MapSpec),
     /// Start a lesson (its id checked against the built-in lessons).
-    LessonStart(String),
+    LessonStart(&'static str),
     /// Answer the lesson's prediction question (0-based choice).
     LessonAnswer(usize),
     /// Go on to the lesson's next instruction.
@@ -49,7 +49,14 @@ pub enum Command {
     /// Test hook: panic inside the app's next frame (`window.downhole.test_panic()`, only
     /// installed with `?test_hooks=1`).
     TestPanic,
+    /// Test hook: integrate this many simulated seconds at once, never past the lab's stop
+    /// (`window.downhole.test_advance(s)`, only with `?test_hooks=1`): the e2e tests' fast
+    /// forward through a quiz, whose questions run minutes of simulated time.
+    TestAdvance(f64),
 }
+
+/// The longest fast forward one `test_advance` call may ask for (s of simulated time).
+pub const TEST_ADVANCE_MAX_S: f64 = 60.0;
 
 /// Status plus command queue.
 #[derive(Debug, Default)]
@@ -90,7 +97,8 @@ impl Shared {
         let mut p = self.status.params;
         p.set(name, value).map_err(|e| e.to_string())?;
         self.status.params = p;
-        self.push(Command::Set(name.to_owned(), value));
+        let name = downhole_model::spec(name).map(|s| s.name).ok_or("set: no such parameter")?;
+        self.push(Command::Set(name, value));
         Ok(())
     }
 
@@ -131,15 +139,15 @@ impl Shared {
 
     /// Queue the start of lesson `id`; the error names the id and the known lessons.
     pub fn lesson_start(&mut self, id: &str) -> Result<(), String> {
-        if crate::lessons::find(id).is_none() {
+        let Some(lesson) = crate::lessons::find(id) else {
             let known: Vec<&str> = crate::lessons::all().iter().map(|l| l.id.as_str()).collect();
             return Err(format!(
                 "lesson_start: lesson '{}' is not one of {}",
                 crate::state::url::clip(id),
                 known.join(", ")
             ));
-        }
-        self.push(Command::LessonStart(id.to_owned()));
+        };
+        self.push(Command::LessonStart(lesson.id.as_str()));
         Ok(())
     }
 
@@ -247,6 +255,19 @@ impl Shared {
     pub fn test_panic(&mut self) {
         self.push(Command::TestPanic);
     }
+
+    /// Queue a fast forward of `seconds` of simulated time (test hook); the error names the
+    /// value and the allowed range.
+    pub fn test_advance(&mut self, seconds: f64) -> Result<(), String> {
+        if !(seconds.is_finite() && seconds > 0.0 && seconds <= TEST_ADVANCE_MAX_S) {
+            return Err(format!(
+                "test_advance: {seconds} s is outside the allowed range above 0 to \
+                 {TEST_ADVANCE_MAX_S} s"
+            ));
+        }
+        self.push(Command::TestAdvance(seconds));
+        Ok(())
+    }
 }
 
 #[cfg(test)]
@@ -261,7 +282,7 @@ mod tests {
         let e = sh.set("rpm", -1.0).unwrap_err();
         assert!(e.contains("'rpm'"), "{e}");
         assert!(sh.set("nope", 1.0).is_err());
-        assert_eq!(sh.commands, vec![Command::Set("rpm".into(), 150.0)]);
+        assert_eq!(sh.commands, vec![Command::Set("rpm", 150.0)]);
     }
 
     #[test]
@@ -296,7 +317,7 @@ mod tests {
         assert_eq!(
             sh.commands,
             vec![
-                Command::LessonStart("hysteresis".into()),
+                Command::LessonStart("hysteresis"),
                 Command::View(ViewMode::Driller),
                 Command::LessonAnswer(2),
                 Command::Speed(5.0),

@@ -6,33 +6,14 @@
 //! Status calls return JSON strings; command calls return `null` when queued, else the error
 //! text (which names the value and what is allowed). `map_start` returns `""` when queued.
 //!
-//! - `status()`: `t`, `alpha_deg`, `wob_kn`, `rpm`, `lateral_state`, `torsional_state`,
-//!   `motion_phase`, `fps`, `realtime_factor`, `paused`, `notices`, `physics_ms`, `ui_ms`,
-//!   `failure` (the numerical failure that stopped the run, or `null`), `frames`, `view`
-//!   (`lab` or `driller`), `revealed` (the downhole views are on screen).
-//! - `set(name, value)`; `pause()`, `play()`, `reset()` (reset also clears a numerical
-//!   failure; the run then stays paused until `play()`); `speed(x)` (one of the top bar's
-//!   speeds).
-//! - `map_start(resolution?, cell_s?, axes?)` (arguments as [`MapSpec::from_names`]) and
-//!   `map_status()`, see [`crate::state::status::map_status_json`].
-//! - `lessons()`, `lesson_start(id)`, `lesson_status()` (`null` without a lesson),
-//!   `lesson_answer(choice)`, `lesson_next()`.
-//! - `view(name)`, `reveal(on)`.
-//! - `quiz_start(seed)`, `quiz_status()` (`null` without a quiz), `quiz_answer(state,
-//!   action)`, `quiz_next()`. `quiz_status()` is [`crate::quiz::QuizStatus`]: `seed`,
-//!   `question`, `questions`, `stage` (`observing`, `answering`, `acting`, `verdict`,
-//!   `finished`), the current question's `scenario` (its id), `start` (`steady`: how its run
-//!   started), `change` (what changes while drilling), `change_s`, `decision_s` and
-//!   `verdict_s` (`null` until the procedure has ended), `step` (the step running now),
-//!   `steps` (the procedure's: `text`, `state` `pending`/`running`/`done`, `started_s`,
-//!   `ended_s`, `note`), `score`, `max_score` (three a question), `revealed`, and `answers`
-//!   (`scenario`, `named`, `action`, `found`, `found_lateral`, `found_torsional`, `outcome`,
-//!   and the three parts of the score apart: `named_right`, `playbook_action`, `cured`; then
-//!   `points` and `verdict_s`).
+//! Each call, its arguments and the keys of the JSON it returns are documented once, in
+//! `docs/EMBEDDING.md` (a test checks that page against [`CALLS`] and the status types).
 //!
 //! Test hook, installed only when the page is opened with `?test_hooks=1` (the key is taken
 //! out of the query before the app reads it):
 //! - `test_panic()`: the app panics inside its next frame, to test the panic page.
+//! - `test_advance(s)`: integrate `s` simulated seconds (at most 60) at once in the next
+//!   frame, never past the lab's stop (a quiz's decision, step or verdict).
 
 use wasm_bindgen::prelude::*;
 
@@ -92,7 +73,13 @@ pub const CALLS: &[Call] = &[
 ];
 
 /// The calls added with `?test_hooks=1`.
-const TEST_CALLS: &[Call] = &[("test_panic", |sh, _| queued(sh, |s| s.test_panic()))];
+const TEST_CALLS: &[Call] = &[
+    ("test_panic", |sh, _| queued(sh, |s| s.test_panic())),
+    ("test_advance", |sh, a| match a[0].as_f64() {
+        Some(s) => outcome(sh.borrow_mut().test_advance(s)),
+        None => JsValue::from_str("test_advance(seconds): seconds must be a number"),
+    }),
+];
 
 /// Queue a command that cannot fail; `null`.
 fn queued(shared: &SharedHandle, command: impl FnOnce(&mut Shared)) -> JsValue {
