@@ -144,10 +144,12 @@ impl DownholeApp {
         for c in cmds {
             match (&c, Action::of_command(c.clone())) {
                 (_, Some(actions)) => self.apply(ctx, actions),
-                (&Command::TestAdvance(s), None) => {
+                // As the clock would: not while paused (a quiz pauses at its verdict).
+                (&Command::TestAdvance(s), None) if !self.lab.paused => {
                     let n = (s / self.lab.params().dt).round() as u64;
                     self.lab.advance_steps(n);
                 }
+                (&Command::TestAdvance(_), None) => {}
                 (_, None) => panic!("test hook: window.downhole.test_panic() was called"),
             }
         }

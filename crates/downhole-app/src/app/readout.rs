@@ -26,6 +26,18 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
     let m = *lab.metrics();
     let now = lab.latest();
     let (force, torque) = (units.force(), units.torque());
+    // No fan without contact; no side of a low side that a vertical well does not have.
+    let fan = if m.contact_fraction <= 0.0 {
+        "— (no contact)".to_owned()
+    } else if lab.params().alpha_deg < downhole_model::LOW_SIDE_MIN_INCLINATION_DEG {
+        format!("{:.0}°", m.fan_span_deg)
+    } else {
+        format!(
+            "{:.0}° · {}",
+            m.fan_span_deg,
+            crate::views::downhole_view::side_of_low_side(m.fan_center_deg)
+        )
+    };
     egui::Grid::new("metrics").num_columns(2).spacing([16.0, 2.0]).show(ui, |ui| {
         let rows: [(&str, String, &str); 9] = [
             (
@@ -35,11 +47,7 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
             ),
             (
                 "fan",
-                format!(
-                    "{:.0}° · {}",
-                    m.fan_span_deg,
-                    crate::views::downhole_view::side_of_low_side(m.fan_center_deg)
-                ),
+                fan,
                 "2nd–98th percentile span of the wall points touched in the last 5 s, and where \
                  their median is: degrees right or left of the low side, looking downhole",
             ),

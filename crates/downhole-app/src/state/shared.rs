@@ -50,7 +50,7 @@ pub enum Command {
     /// installed with `?test_hooks=1`).
     TestPanic,
     /// Test hook: integrate this many simulated seconds at once, never past the lab's stop
-    /// (`window.downhole.test_advance(s)`, only with `?test_hooks=1`): the e2e tests' fast
+    /// and not while paused (`window.downhole.test_advance(s)`, only with `?test_hooks=1`): the e2e tests' fast
     /// forward through a quiz, whose questions run minutes of simulated time.
     TestAdvance(f64),
 }

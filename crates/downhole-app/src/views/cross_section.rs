@@ -208,13 +208,15 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     let big = FontId::proportional(15.0);
     let has_low_side =
         d.sin_alpha >= downhole_model::LOW_SIDE_MIN_INCLINATION_DEG.to_radians().sin();
-    let (up, down) = if has_low_side {
-        ("HIGH SIDE", "LOW SIDE")
+    if has_low_side {
+        let (up, down) =
+            (pos2(c.x, c.y - radius_px * 1.24 - 4.0), pos2(c.x, c.y + radius_px * 1.24 + 4.0));
+        p.text(up, Align2::CENTER_BOTTOM, "HIGH SIDE", big.clone(), text);
+        p.text(down, Align2::CENTER_TOP, "LOW SIDE", big.clone(), text);
     } else {
-        ("REFERENCE", "vertical well: no low side")
-    };
-    p.text(pos2(c.x, c.y - radius_px * 1.24 - 4.0), Align2::CENTER_BOTTOM, up, big.clone(), text);
-    p.text(pos2(c.x, c.y + radius_px * 1.24 + 4.0), Align2::CENTER_TOP, down, big.clone(), text);
+        let below = pos2(c.x, c.y + radius_px * 1.24 + 4.0);
+        p.text(below, Align2::CENTER_TOP, "vertical well: no high or low side", big.clone(), text);
+    }
     // Gravity's in-plane part, on the left (the fan label and the climbed wall are on the
     // right); in a vertical well gravity points along the hole, away from a viewer looking
     // downhole: the tail of an arrow, a circled cross.
@@ -231,7 +233,8 @@ pub fn cross_section(ui: &mut Ui, lab: &Lab, opts: &CrossOptions, size: Vec2) {
     }
     p.text(g0 + vec2(12.0, 0.0), Align2::LEFT_TOP, "g", big.clone(), text);
 
-    let titles = [(6.0, "Cross-section", 16.0, text), (26.0, VIEW_CAPTION, 12.0, weak)];
+    let caption = if has_low_side { VIEW_CAPTION } else { "looking downhole" };
+    let titles = [(6.0, "Cross-section", 16.0, text), (26.0, caption, 12.0, weak)];
     for (dy, title, size, colour) in titles {
         p.text(
             rect.left_top() + vec2(8.0, dy),
