@@ -4,6 +4,7 @@
 //! `docs/screenshots/`, then look at every one.
 //!
 //! `cargo test --release -p downhole-app --test screenshots -- --ignored --nocapture`
+//! (`SHOT=stick_slip` before it: that picture only)
 
 use downhole_app::map::model::{MapAxes, MapSpec, RegimeMap, Resolution};
 use downhole_app::{AppOptions, DownholeApp};
@@ -31,6 +32,10 @@ fn harness(query: &str, steps_per_frame: u64) -> Harness<'static, DownholeApp> {
 
 /// Run `query` for `seconds` of simulated time (10 ms a frame), then save the screen.
 fn state(name: &str, query: &str, seconds: f64, setup: impl FnOnce(&mut DownholeApp)) {
+    // `SHOT=name` regenerates that picture only.
+    if std::env::var("SHOT").is_ok_and(|only| only != name) {
+        return;
+    }
     let dt = downhole_app::state::url::parse_query(query).params.dt;
     let steps = (0.01 / dt).round() as u64;
     let mut h = harness(query, steps);
@@ -61,7 +66,8 @@ fn every_state_on_screen() {
     state("tumbling", "?preset=build30", 20.0, none);
     state("stick_slip", "?preset=horizontal", 20.0, none);
     state("sliding", "?preset=smooth", 20.0, none);
-    state("torsional_oscillation", "?alpha_deg=0&rpm=120", 20.0, none);
+    // The oscillation decays: at 20 s the last 5 s read smooth, at 12 s SSI about 0.5.
+    state("torsional_oscillation", "?alpha_deg=0&rpm=120", 12.0, none);
     state("drive_stiff", "?preset=horizontal", 40.0, none);
     state("drive_soft_torque", "?preset=soft_torque", 40.0, none);
     state("start_steady_drilling", "?preset=horizontal", 40.0, |app| {

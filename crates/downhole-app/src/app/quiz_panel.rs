@@ -88,7 +88,11 @@ pub fn quiz_panel(
                              model: {} · {pts} point{} · the downhole views are revealed",
                             if a.named_right() { "right" } else { "wrong" },
                             if a.playbook_action() { "yes" } else { "no" },
-                            if a.cured() == Some(true) { "cured" } else { "not cured" },
+                            if a.cured() == Some(true) {
+                                "no dysfunction at the verdict"
+                            } else {
+                                "a dysfunction at the verdict"
+                            },
                             if pts == 1 { "" } else { "s" }
                         ))
                         .color(accent)
