@@ -64,9 +64,12 @@ fn both_ways(query: &str, command: fn() -> Command) {
     );
 }
 
+/// A starting page and a command to send from there.
+type Case = (&'static str, fn() -> Command);
+
 #[test]
 fn every_command_is_the_panels_request() {
-    let cases: &[(&str, fn() -> Command)] = &[
+    let cases: &[Case] = &[
         ("", || Command::Set("rpm", 120.0)),
         ("", || Command::Set("collar_od", 0.3)), // bigger than the hole: an error, both ways
         ("", || Command::Pause),
