@@ -142,15 +142,15 @@ impl DownholeApp {
     fn drain_commands(&mut self, ctx: &egui::Context) {
         let cmds = std::mem::take(&mut self.shared.borrow_mut().commands);
         for c in cmds {
-            match (&c, Action::of_command(c.clone())) {
-                (_, Some(actions)) => self.apply(ctx, actions),
+            match c {
+                Command::TestPanic => panic!("test hook: window.downhole.test_panic() was called"),
                 // As the clock would: not while paused (a quiz pauses at its verdict).
-                (&Command::TestAdvance(s), None) if !self.lab.paused => {
+                Command::TestAdvance(s) if !self.lab.paused => {
                     let n = (s / self.lab.params().dt).round() as u64;
                     self.lab.advance_steps(n);
                 }
-                (&Command::TestAdvance(_), None) => {}
-                (_, None) => panic!("test hook: window.downhole.test_panic() was called"),
+                Command::TestAdvance(_) => {}
+                c => self.apply(ctx, Action::of_command(c).unwrap_or_default()),
             }
         }
     }
