@@ -334,47 +334,40 @@ mod drawing_tests {
         a.x * b.y - a.y * b.x
     }
 
-    /// The centre of the hole: the wall, the one unfilled circle drawn 3 px wide.
-    fn hole_centre(shapes: &[Shape]) -> Pos2 {
-        let walls: Vec<Pos2> = shapes
+    /// The centre of the one circle of `shapes` that `is` picks (named `what` in the failure).
+    fn the_circle(
+        shapes: &[Shape],
+        what: &str,
+        is: impl Fn(&egui::epaint::CircleShape) -> bool,
+    ) -> Pos2 {
+        let found: Vec<Pos2> = shapes
             .iter()
             .filter_map(|s| match s {
-                Shape::Circle(c) if c.fill == Color32::TRANSPARENT && c.stroke.width == 3.0 => {
-                    Some(c.center)
-                }
+                Shape::Circle(c) if is(c) => Some(c.center),
                 _ => None,
             })
             .collect();
-        assert_eq!(walls.len(), 1, "one wall circle");
-        walls[0]
+        assert_eq!(found.len(), 1, "one {what}");
+        found[0]
+    }
+
+    /// The centre of the hole: the wall, the one unfilled circle drawn 3 px wide.
+    fn hole_centre(shapes: &[Shape]) -> Pos2 {
+        the_circle(shapes, "wall circle", |c| {
+            c.fill == Color32::TRANSPARENT && c.stroke.width == 3.0
+        })
     }
 
     /// The centre of the collar (its circle, outlined in the lateral colour).
     fn collar_centre(shapes: &[Shape]) -> Pos2 {
-        let collars: Vec<Pos2> = shapes
-            .iter()
-            .filter_map(|s| match s {
-                Shape::Circle(c) if c.stroke.color == colors::LATERAL && c.radius > 20.0 => {
-                    Some(c.center)
-                }
-                _ => None,
-            })
-            .collect();
-        assert_eq!(collars.len(), 1, "one collar circle");
-        collars[0]
+        the_circle(shapes, "collar circle", |c| {
+            c.stroke.color == colors::LATERAL && c.radius > 20.0
+        })
     }
 
     /// The unbalance mass on the spin marker (the one circle filled in the bit colour).
     fn unbalance_dot(shapes: &[Shape]) -> Pos2 {
-        let dots: Vec<Pos2> = shapes
-            .iter()
-            .filter_map(|s| match s {
-                Shape::Circle(c) if c.fill == colors::BIT => Some(c.center),
-                _ => None,
-            })
-            .collect();
-        assert_eq!(dots.len(), 1, "one unbalance dot");
-        dots[0]
+        the_circle(shapes, "unbalance dot", |c| c.fill == colors::BIT)
     }
 
     /// The open polylines stroked in `colour` (`width` px wide).
