@@ -6,6 +6,7 @@
 use std::collections::VecDeque;
 
 pub use downhole_model::WEAR_SECTORS;
+use downhole_model::drive::{DriveEnd, Landings, Watch, drive};
 use downhole_model::{
     CriticalSpeed, DriveTuning, Integrator, LateralState, Metrics, MotionPhase, MudPulse, Params,
     Recorder, Sample, Simulation, Start, State, TorsionalState, critical_speed, health_check,
@@ -110,6 +111,65 @@ impl Ramp {
     }
 }
 
+/// What the lab does at the landings of its drive: ramps move on and samples go to the
+/// telemetry and the trace at the record grid, the health of the state is checked between,
+/// and the frame's deadline is asked at every landing.
+struct LabWatch<'a> {
+    ramp: &'a mut Option<Ramp>,
+    critical: &'a mut [CriticalSpeed; 3],
+    telemetry: &'a mut MudPulse,
+    trace: &'a mut VecDeque<Rec>,
+    trace_cap: usize,
+    deadline: Option<&'a dyn Fn() -> bool>,
+}
+
+impl Watch for LabWatch<'_> {
+    /// Move the parameters on along the ramp to the current time; at its end, take its
+    /// target and the critical speeds of it (not recomputed on the way: the screen reads
+    /// them of the parameters where the ramp ends). At the record grid only, so a ramp does
+    /// not depend on the frames.
+    fn before_record(&mut self, sim: &mut Simulation, recorder: &mut Recorder) {
+        let Some(ramp) = *self.ramp else { return };
+        let t = sim.time();
+        let done = t + 0.5 * sim.params().dt >= ramp.t1;
+        let p = if done { ramp.to } else { ramp.at(t) };
+        // Every parameter lies between two valid sets, in its range; a relation broken on
+        // the way (none of the quiz's) would end the ramp at its start's parameters.
+        if sim.set_params(p).is_err() {
+            let _ = sim.set_params(ramp.from);
+            *self.ramp = None;
+        }
+        recorder.set_model(sim.model());
+        if done {
+            *self.ramp = None;
+            *self.critical = critical_speeds(sim.params());
+        }
+    }
+
+    fn landed(
+        &mut self,
+        sim: &Simulation,
+        recorder: &Recorder,
+        s: &Sample,
+        recorded: Option<Result<MotionPhase, &'static str>>,
+    ) -> Result<bool, &'static str> {
+        match recorded {
+            Some(result) => {
+                self.telemetry.push(sim.model(), s);
+                if s.state.is_finite() {
+                    if self.trace.len() >= self.trace_cap {
+                        self.trace.pop_front();
+                    }
+                    self.trace.push_back(Rec { s: *s, phase: Some(recorder.phase()) });
+                }
+                result?;
+            }
+            None => health_check(s, sim.model().derived.clearance)?,
+        }
+        Ok(!self.deadline.is_some_and(|over| over()))
+    }
+}
+
 /// Model steps between two recorded samples: [`RECORD_INTERVAL_S`] rounded to whole steps.
 fn record_steps(p: &Params) -> u64 {
     ((RECORD_INTERVAL_S / p.dt).round() as u64).max(1)
@@ -152,7 +212,7 @@ impl Lab {
             ramp: None,
         };
         lab.critical = critical_speeds(lab.sim.params());
-        let _ = lab.record(); // the initial state is at rest: healthy
+        lab.record_now(); // the initial state is at rest: healthy
         (lab, err)
     }
 
@@ -347,58 +407,51 @@ impl Lab {
         record_steps(self.sim.params())
     }
 
-    /// Record the current sample with the [`Recorder`] and keep it in the trace (unless it
-    /// is non-finite). The error is the model's [`health_check`] text.
-    fn record(&mut self) -> Result<(), &'static str> {
-        let s = self.sim.sample();
-        let result = self.recorder.record(&s, 1, true);
-        self.telemetry.push(self.sim.model(), &s);
-        if s.state.is_finite() {
-            if self.trace.len() >= self.trace_cap {
-                self.trace.pop_front();
-            }
-            self.trace.push_back(Rec { s, phase: Some(self.recorder.phase()) });
+    /// Take `n` model steps ([`downhole_model::drive`]): a ramp moves on and the sample is
+    /// recorded every [`RECORD_INTERVAL_S`] (into the telemetry and the trace too), the
+    /// health of the state is checked at every other landing, and `deadline` is asked after
+    /// each. Stops early (not counted as a budget hit) at a numerical failure.
+    fn run_steps(&mut self, n: u64, deadline: Option<&dyn Fn() -> bool>) -> (u64, bool) {
+        if self.failure.is_some() {
+            return (0, false);
         }
-        result.map(|_| ())
+        let every = self.record_steps();
+        let at = Landings { record_every: every, look_every: every, window_from: 0, last: None };
+        let (sim, recorder, mut watch) = self.split(deadline);
+        let driven = drive(sim, recorder, at, n, &mut watch);
+        match driven.end {
+            DriveEnd::Done => (driven.steps, false),
+            DriveEnd::Stopped => (driven.steps, driven.steps < n),
+            DriveEnd::Failed { reason, .. } => {
+                self.fail(reason);
+                (driven.steps, false)
+            }
+        }
     }
 
-    /// Take `n` model steps, recording every [`RECORD_INTERVAL_S`] and checking the health
-    /// of the state after every chunk. Stops early (not counted as a budget hit) at a
-    /// numerical failure.
-    fn run_steps(&mut self, mut n: u64, deadline: Option<&dyn Fn() -> bool>) -> (u64, bool) {
-        let chunk = self.record_steps();
-        let mut done = 0;
-        while n > 0 && self.failure.is_none() {
-            // Align to the record grid so samples stay evenly spaced.
-            let into = self.sim.steps() % chunk;
-            let k = (chunk - into).min(n);
-            if let Err(e) = self.sim.step_n(k) {
-                self.fail(e.reason());
-                return (done, false);
-            }
-            n -= k;
-            done += k;
-            let on_grid = self.sim.steps().is_multiple_of(chunk);
-            // A ramp moves on at the record grid only, so it does not depend on the chunks.
-            if on_grid && let Some(ramp) = self.ramp {
-                self.follow_ramp(ramp);
-            }
-            let health = if on_grid {
-                self.record()
-            } else {
-                health_check(&self.sim.sample(), self.sim.model().derived.clearance)
-            };
-            if let Err(why) = health {
-                self.fail(why);
-                return (done, false);
-            }
-            if let Some(over) = deadline
-                && over()
-            {
-                return (done, n > 0);
-            }
-        }
-        (done, false)
+    /// Record the current sample as a landing on the record grid does (the start of a run).
+    fn record_now(&mut self) {
+        let every = self.record_steps();
+        let (sim, recorder, mut watch) = self.split(None);
+        let s = sim.sample();
+        let recorded = recorder.record(&s, every, true);
+        let _ = watch.landed(sim, recorder, &s, Some(recorded));
+    }
+
+    /// The simulation, its recorder and what the lab does at the landings of a drive.
+    fn split<'a>(
+        &'a mut self,
+        deadline: Option<&'a dyn Fn() -> bool>,
+    ) -> (&'a mut Simulation, &'a mut Recorder, LabWatch<'a>) {
+        let watch = LabWatch {
+            ramp: &mut self.ramp,
+            critical: &mut self.critical,
+            telemetry: &mut self.telemetry,
+            trace: &mut self.trace,
+            trace_cap: self.trace_cap,
+            deadline,
+        };
+        (&mut self.sim, &mut self.recorder, watch)
     }
 
     /// Recompute the window metrics (call once per frame).
@@ -493,26 +546,6 @@ impl Lab {
         self.ramp.is_some()
     }
 
-    /// Move the parameters on along `ramp` to the current time; at its end, take its
-    /// target and the critical speeds of it (not recomputed on the way: the screen reads
-    /// them of the parameters where the ramp ends).
-    fn follow_ramp(&mut self, ramp: Ramp) {
-        let t = self.sim.time();
-        let done = t + 0.5 * self.sim.params().dt >= ramp.t1;
-        let p = if done { ramp.to } else { ramp.at(t) };
-        // Every parameter lies between two valid sets, in its range; a relation broken on
-        // the way (none of the quiz's) would end the ramp at its start's parameters.
-        if self.sim.set_params(p).is_err() {
-            let _ = self.sim.set_params(ramp.from);
-            self.ramp = None;
-        }
-        self.recorder.set_model(self.sim.model());
-        if done {
-            self.ramp = None;
-            self.critical = critical_speeds(self.sim.params());
-        }
-    }
-
     /// The integrator stepping the live simulation.
     pub fn integrator(&self) -> Integrator {
         self.sim.integrator()
@@ -562,7 +595,7 @@ impl Lab {
         self.telemetry.reset();
         self.trace.clear();
         self.debt = 0.0;
-        let _ = self.record(); // the initial state (rest or steady drilling) is healthy
+        self.record_now(); // the initial state (rest or steady drilling) is healthy
         self.refresh_metrics();
         note
     }

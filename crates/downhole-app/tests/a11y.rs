@@ -188,7 +188,7 @@ fn the_help_lists_every_shortcut_from_the_keyboard() {
     h.run_steps(2);
     h.key_press(egui::Key::F1);
     h.run_steps(2);
-    assert!(h.state().settings.show_help, "F1 opens the help");
+    assert!(h.state().ui_state().show_help, "F1 opens the help");
     for (key, what) in downhole_app::app::help::SHORTCUTS {
         let shown =
             |s: &str| h.query_all_by(|n| n.value().is_some_and(|v| v == s)).next().is_some();

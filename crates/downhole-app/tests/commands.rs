@@ -33,14 +33,14 @@ fn observed(app: &DownholeApp) -> String {
         app.lab.speed,
         app.settings.view,
         app.settings.revealed,
-        app.lesson.as_ref().map(|l| l.lesson().id.clone()),
-        app.lesson.as_ref().map(|l| l.status().prediction_given),
-        app.quiz.as_ref().map(|q| (q.seed(), q.stage(), q.answers().len())),
+        app.lesson().run().map(|l| l.lesson().id.clone()),
+        app.lesson().run().map(|l| l.status().prediction_given),
+        app.quiz.run().map(|q| (q.seed(), q.stage(), q.answers().len())),
         app.map.open,
         app.map.spec,
         app.map.map.is_some(),
-        app.session.notices,
-        app.session.param_errors,
+        app.session().notices,
+        app.session().param_errors,
     )
 }
 
@@ -107,8 +107,8 @@ fn a_quiz_refuses_a_parameter_change_from_the_js_api_with_a_notice() {
     h.run_steps(1);
     assert_eq!(*h.state().lab.params(), before);
     assert!(
-        h.state().session.notices.iter().any(|n| n.contains("refused while a quiz runs")),
+        h.state().session().notices.iter().any(|n| n.contains("refused while a quiz runs")),
         "{:?}",
-        h.state().session.notices
+        h.state().session().notices
     );
 }

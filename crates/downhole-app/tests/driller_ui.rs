@@ -148,10 +148,10 @@ fn the_frame_length_comes_from_the_url_and_a_quiz_keeps_it() {
     let ctx = h.ctx.clone();
     h.state_mut().apply(&ctx, [Action::SetMwdFrame(4)]);
     assert_eq!(h.state().lab.telemetry_frame_s(), 30.0, "4 s is outside 5–60 s");
-    assert!(h.state().session.notices.iter().any(|n| n.contains("mwd_frame_s '4'")));
+    assert!(h.state().session().notices.iter().any(|n| n.contains("mwd_frame_s '4'")));
     h.state_mut().apply(&ctx, [Action::SetMwdFrame(24)]);
     assert_eq!((h.state().settings.mwd_frame_s, h.state().lab.telemetry_frame_s()), (24, 24.0));
-    h.state_mut().apply(&ctx, [Action::StartQuiz(Some(11))]);
+    h.state_mut().apply(&ctx, [Action::Quiz(downhole_app::quiz::QuizAction::Start(Some(11)))]);
     h.state_mut().apply(&ctx, [Action::SetMwdFrame(40), Action::SetMwd(Mwd::NoVibration)]);
     assert_eq!(h.state().lab.telemetry_frame_s(), 24.0, "a quiz runs with the length set");
     assert_eq!(h.state().settings.mwd, Mwd::Vibration);
@@ -161,15 +161,15 @@ fn the_frame_length_comes_from_the_url_and_a_quiz_keeps_it() {
 fn a_quiz_question_stays_hidden_until_its_verdict() {
     let mut h = harness("?quiz=11", [1280.0, 720.0]);
     h.run_steps(2);
-    assert!(h.state().quiz.is_some(), "the link starts the quiz");
+    assert!(h.state().quiz.is_running(), "the link starts the quiz");
     assert_eq!(h.state().settings.view, downhole_app::app::ViewMode::Driller);
     assert!(h.state().lab.stop_at().is_some());
     // To the decision time, stop by stop (the scenario's change ramps in steps).
-    while h.state().quiz.as_ref().unwrap().stage() == Stage::Observing {
+    while h.state().quiz.run().unwrap().stage() == Stage::Observing {
         assert!(h.state().lab.stop_at().is_some());
         fast_forward(&mut h, u64::MAX / 4);
     }
-    assert_eq!(h.state().quiz.as_ref().unwrap().stage(), Stage::Answering);
+    assert_eq!(h.state().quiz.run().unwrap().stage(), Stage::Answering);
     assert!(downhole_hidden(&h));
     // The reveal button is there but refuses; so does a reset.
     h.get_by_label("Reveal downhole").click();
@@ -181,14 +181,14 @@ fn a_quiz_question_stays_hidden_until_its_verdict() {
     h.run_steps(2);
     h.get_by_label(downhole_app::quiz::playbook(found)[0].label()).click();
     h.run_steps(2);
-    assert_eq!(h.state().quiz.as_ref().unwrap().stage(), Stage::Acting);
+    assert_eq!(h.state().quiz.run().unwrap().stage(), Stage::Acting);
     // To each stop of the procedure and the verdict; never without one, which would run
     // forever.
-    while h.state().quiz.as_ref().unwrap().stage() == Stage::Acting {
+    while h.state().quiz.run().unwrap().stage() == Stage::Acting {
         assert!(h.state().lab.stop_at().is_some());
         fast_forward(&mut h, u64::MAX / 4);
     }
-    let quiz = h.state().quiz.as_ref().unwrap();
+    let quiz = h.state().quiz.run().unwrap();
     assert_eq!(quiz.stage(), Stage::Verdict);
     assert!(quiz.score().0 >= 1, "named right: {:?}", quiz.score());
     assert!(h.query_by_label_contains("DOWNHOLE:").is_some(), "the verdict reveals it");

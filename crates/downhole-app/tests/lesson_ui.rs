@@ -55,19 +55,19 @@ fn the_hysteresis_lesson_by_keyboard_alone() {
     h.run_steps(2);
     tab_to_and_press(&mut h, "Lessons");
     tab_to_and_press(&mut h, "Hysteresis: stick-slip that started from rest survives");
-    assert_eq!(h.state().lesson.as_ref().map(|l| l.lesson().id.as_str()), Some("hysteresis"));
+    assert_eq!(h.state().lesson().run().map(|l| l.lesson().id.as_str()), Some("hysteresis"));
     assert!(h.state().lab.time() < 0.1, "the lesson restarts the run from its starting state");
     tab_to_and_press(&mut h, "Yes: it can fall into stick-slip and stay there");
-    assert_eq!(h.state().lesson.as_ref().and_then(|l| l.prediction()), Some(1));
+    assert_eq!(h.state().lesson().run().and_then(|l| l.prediction()), Some(1));
     // Step 1 is met only by the simulation: stick-slip above the critical speed.
-    run_until(&mut h, 40.0, |a| a.lesson.as_ref().is_some_and(|l| l.waiting()));
-    assert!(h.state().lesson.as_ref().is_some_and(|l| l.waiting()), "step 1 met");
+    run_until(&mut h, 40.0, |a| a.lesson().run().is_some_and(|l| l.waiting()));
+    assert!(h.state().lesson().run().is_some_and(|l| l.waiting()), "step 1 met");
     tab_to_and_press(&mut h, "Next step");
     tab_to_and_press(&mut h, "steady drilling");
-    run_until(&mut h, 30.0, |a| a.lesson.as_ref().is_some_and(|l| l.goal_met()));
-    let lesson = h.state().lesson.as_ref().expect("lesson");
+    run_until(&mut h, 30.0, |a| a.lesson().run().is_some_and(|l| l.goal_met()));
+    let lesson = h.state().lesson().run().expect("lesson");
     assert!(lesson.goal_met(), "goal met at step {}", lesson.step());
-    assert!(h.state().progress.is_done("hysteresis"));
+    assert!(h.state().lesson().progress().is_done("hysteresis"));
     assert!(h.query_by_label_contains("Goal met").is_some());
 }
 
@@ -75,12 +75,12 @@ fn the_hysteresis_lesson_by_keyboard_alone() {
 fn a_lesson_link_opens_it_and_a_wrong_id_says_what_is_known() {
     let mut h = harness("?lesson=tumbling", false);
     h.run_steps(2);
-    assert_eq!(h.state().lesson.as_ref().map(|l| l.lesson().id.as_str()), Some("tumbling"));
+    assert_eq!(h.state().lesson().run().map(|l| l.lesson().id.as_str()), Some("tumbling"));
     assert!(h.query_by_label_contains("First, predict:").is_some());
     let mut h = harness("?lesson=flying", false);
     h.run_steps(2);
-    assert!(h.state().lesson.is_none());
-    let notice = h.state().session.notices.join(" ");
+    assert!(h.state().lesson().run().is_none());
+    let notice = h.state().session().notices.join(" ");
     assert!(notice.contains("'flying'") && notice.contains("hysteresis"), "{notice}");
 }
 
@@ -90,7 +90,7 @@ fn snapshot_lesson_panel() {
     h.run_steps(2);
     h.get_by_label("More rotary speed, or less WOB").click();
     h.run_steps(1);
-    run_until(&mut h, 20.0, |a| a.lesson.as_ref().is_some_and(|l| l.waiting()));
+    run_until(&mut h, 20.0, |a| a.lesson().run().is_some_and(|l| l.waiting()));
     h.state_mut().lab.paused = true;
     h.run_steps(3);
     h.snapshot("lesson_panel");

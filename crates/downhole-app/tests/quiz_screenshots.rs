@@ -8,7 +8,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 use downhole_app::app::ViewMode;
-use downhole_app::quiz::{CrewAction, POOL, Question, QuizRun, Stage};
+use downhole_app::quiz::{CrewAction, POOL, Question, Stage};
 use downhole_app::{AppOptions, DownholeApp};
 use egui_kittest::Harness;
 
@@ -32,20 +32,20 @@ fn verdict(name: &str, id: &str, action: CrewAction) {
     {
         let app = h.state_mut();
         app.settings.view = ViewMode::Driller;
-        let quiz = QuizRun::with_questions(1, vec![Question::of(scenario)], &mut app.lab).unwrap();
-        app.quiz = Some(quiz);
+        app.quiz.start_with(1, vec![Question::of(scenario)], &mut app.lab).unwrap();
     }
-    let stage = |h: &Harness<'static, DownholeApp>| h.state().quiz.as_ref().unwrap().stage();
+    let stage = |h: &Harness<'static, DownholeApp>| h.state().quiz.run().unwrap().stage();
     while stage(&h) != Stage::Verdict {
         if stage(&h) == Stage::Answering {
             let found = h.state().lab.metrics().dysfunction();
-            h.state_mut().quiz_answer(found, action).unwrap();
+            let app = h.state_mut();
+            app.quiz.answer(&mut app.lab, found, action).unwrap();
         }
         h.state_mut().lab.advance_steps(u64::MAX / 4); // never past the stop
         h.run_steps(1);
     }
     h.run_steps(3);
-    let quiz = h.state().quiz.as_ref().unwrap();
+    let quiz = h.state().quiz.run().unwrap();
     let a = &quiz.answers()[0];
     println!(
         "{name}: {}\n  {}\n",

@@ -89,17 +89,17 @@ fn the_help_window_lists_the_shortcuts_and_tab_walks_the_controls() {
     h.run_steps(2);
     h.get_by_label("?").click();
     h.run_steps(2);
-    assert!(h.state().settings.show_help);
+    assert!(h.state().ui_state().show_help);
     assert!(h.query_by_label_contains("Tab / Shift+Tab").is_some(), "shortcuts listed");
     h.key_press(egui::Key::Escape);
     h.run_steps(2);
-    assert!(!h.state().settings.show_help, "Esc closes the help");
+    assert!(!h.state().ui_state().show_help, "Esc closes the help");
     h.key_press(egui::Key::F1);
     h.run_steps(2);
-    assert!(h.state().settings.show_help, "F1 opens it");
+    assert!(h.state().ui_state().show_help, "F1 opens it");
     h.key_press(egui::Key::F1);
     h.run_steps(2);
-    assert!(!h.state().settings.show_help);
+    assert!(!h.state().ui_state().show_help);
     // Tab moves the keyboard focus from control to control.
     let mut seen = std::collections::HashSet::new();
     for _ in 0..16 {
@@ -123,7 +123,7 @@ fn a_preset_loads_its_parameters() {
     let p = *h.state().lab.params();
     assert_eq!(p, downhole_model::preset("vertical").unwrap().params());
     assert_eq!(p.alpha_deg, 0.0);
-    assert_eq!(h.state().session.preset, Some("vertical"));
+    assert_eq!(h.state().session().preset, Some("vertical"));
 }
 
 #[test]
@@ -172,14 +172,14 @@ fn url_notices_are_shown_and_the_app_keeps_running() {
     h.run_steps(3);
     assert_eq!(h.state().lab.params().alpha_deg, 60.0);
     assert_eq!(h.state().lab.params().rpm, 60.0);
-    assert_eq!(h.state().session.notices.len(), 1);
+    assert_eq!(h.state().session().notices.len(), 1);
     assert!(h.query_by_label_contains("'abc'").is_some(), "notice visible");
     assert!(h.state().lab.time() > 0.0);
     let status = h.state().shared().borrow().status.to_json();
     assert!(status.contains("\"notices\":[\"URL: parameter 'rpm' = 'abc'"), "{status}");
     h.get_by_label("Dismiss").click();
     h.run_steps(1);
-    assert!(h.state().session.notices.is_empty());
+    assert!(h.state().session().notices.is_empty());
 }
 
 /// The near_buckling preset (WOB at 97 % of the 15 m span's Euler load) shows the

@@ -3,8 +3,10 @@
 //!
 //! This is what the CLI's `run` and `sweep`, the regime map's cells and the integration
 //! tests use, so they all agree on where the metrics window starts and how often it is
-//! sampled. A batch run is a [`Simulation`] (any integrator) feeding a [`Recorder`].
+//! sampled. A batch run is a [`Simulation`] (any integrator) feeding a [`Recorder`], driven
+//! by [`crate::drive`] like the live app's.
 
+use crate::drive::{DriveEnd, Landings, Watch, drive};
 use crate::dynamics::Sample;
 use crate::error::RunError;
 use crate::integrate::Integrator;
@@ -186,9 +188,9 @@ impl BatchRun {
         self.done >= self.steps || self.settled().is_some()
     }
 
-    /// Integrate until the run ends or about `max_steps` more output steps of `dt` have been
-    /// covered (at least one sampling interval), calling `on_row` for every row due. Returns
-    /// the summary once the run is finished, `None` while it is not.
+    /// Integrate until the run ends or `max_steps` more steps of `dt` (at least one) have been
+    /// covered, calling `on_row` for every row due ([`crate::drive`]). Returns the summary
+    /// once the run is finished, `None` while it is not.
     pub fn advance<F: FnMut(&Sample)>(
         &mut self,
         max_steps: u64,
@@ -199,27 +201,20 @@ impl BatchRun {
             self.started = true;
             on_row(&self.sim.sample());
         }
-        let stop_at = self.done.saturating_add(max_steps.max(1));
-        while !self.is_finished() && self.done < stop_at {
-            // Advance to the next step where something has to look at the state.
-            let next_row = (self.done / self.every + 1) * self.every;
-            let next_metric = (self.done / self.metrics_every + 1) * self.metrics_every;
-            let next = next_row.min(next_metric).min(self.steps);
-            self.sim
-                .step_n(next - self.done)
-                .map_err(|e| RunError::Diverged { t: next as f64 * dt, reason: e.reason() })?;
-            self.done = next;
-            let s = self.sim.sample();
-            if next.is_multiple_of(self.metrics_every) || next == self.steps {
-                self.recorder
-                    .record(&s, self.metrics_every, next >= self.half)
-                    .map_err(|reason| RunError::Diverged { t: s.t, reason })?;
-                if let Some(settle) = &mut self.settle {
-                    settle.push(&s, self.recorder.window());
-                }
-            }
-            if next.is_multiple_of(self.every) {
-                on_row(&s);
+        let at = Landings {
+            record_every: self.metrics_every,
+            look_every: self.every,
+            window_from: self.half,
+            last: Some(self.steps),
+        };
+        if !self.is_finished() {
+            let n = max_steps.max(1).min(self.steps - self.done);
+            let mut watch =
+                Rows { every: self.every, settle: &mut self.settle, on_row: &mut on_row };
+            let driven = drive(&mut self.sim, &mut self.recorder, at, n, &mut watch);
+            self.done += driven.steps;
+            if let DriveEnd::Failed { t, reason } = driven.end {
+                return Err(RunError::Diverged { t, reason });
             }
         }
         if !self.is_finished() {
@@ -260,6 +255,35 @@ impl BatchRun {
                 return Ok(summary);
             }
         }
+    }
+}
+
+/// What a batch run does at each landing of its drive: settle on every metrics sample,
+/// hand the rows due to the caller.
+struct Rows<'a, F> {
+    every: u64,
+    settle: &'a mut Option<SettleDetector>,
+    on_row: &'a mut F,
+}
+
+impl<F: FnMut(&Sample)> Watch for Rows<'_, F> {
+    fn landed(
+        &mut self,
+        sim: &Simulation,
+        recorder: &Recorder,
+        sample: &Sample,
+        recorded: Option<Result<MotionPhase, &'static str>>,
+    ) -> Result<bool, &'static str> {
+        if let Some(r) = recorded {
+            r?;
+            if let Some(settle) = self.settle {
+                settle.push(sample, recorder.window());
+            }
+        }
+        if sim.steps().is_multiple_of(self.every) {
+            (self.on_row)(sample);
+        }
+        Ok(self.settle.as_ref().and_then(SettleDetector::settled).is_none())
     }
 }
 

@@ -62,6 +62,7 @@ mod batch;
 mod bit;
 mod contact;
 mod derived;
+pub mod drive;
 mod dynamics;
 mod dysfunction;
 mod error;

@@ -99,7 +99,7 @@ impl Simulation {
 
     /// Simulated time (s): steps × dt, accumulated across live `dt` changes.
     pub fn time(&self) -> f64 {
-        self.t_offset + self.steps_since_dt as f64 * self.model.params.dt
+        self.time_after(0)
     }
 
     /// Number of steps of `dt` taken since start.
@@ -118,23 +118,17 @@ impl Simulation {
         self.step_n(1)
     }
 
+    /// Simulated time `n` steps of `dt` from now (s), on the same exact clock as
+    /// [`Simulation::time`].
+    pub fn time_after(&self, n: u64) -> f64 {
+        self.t_offset + (self.steps_since_dt + n) as f64 * self.model.params.dt
+    }
+
     /// Advance `n` steps of `dt`. On error the state and time stay where they were.
     pub fn step_n(&mut self, n: u64) -> Result<(), StepError> {
         let m = self.model;
         let f = |s: &State| m.rhs(s);
-        match &mut self.stepper {
-            AnyStepper::Rk4(rk) => {
-                rk.step_n(&f, n);
-                self.state = rk.state();
-            }
-            dense => {
-                let t = self.t_offset + (self.steps_since_dt + n) as f64 * m.params.dt;
-                while dense.time() < t {
-                    dense.step(&f)?;
-                }
-                self.state = dense.state_at(t);
-            }
-        }
+        self.state = self.stepper.advance_to(&f, self.time_after(n), n)?;
         self.steps += n;
         self.steps_since_dt += n;
         Ok(())

@@ -1,12 +1,13 @@
 //! What the user can ask for, from any panel, key or window: the panels return [`Action`]s
 //! and the frame loop applies them here, in one place ([`DownholeApp::apply`]).
 
-use downhole_model::{DriveTuning, Dysfunction, Params, Start};
+use downhole_model::{DriveTuning, Params, Start};
 
 use crate::app::DownholeApp;
 use crate::app::settings::ViewMode;
+use crate::lessons::LessonAction;
 use crate::map::MapAction;
-use crate::quiz::{CrewAction, QuizRun};
+use crate::quiz::QuizAction;
 use crate::state::shared::Command;
 use crate::state::url::{Mwd, telemetry_query, to_query};
 use crate::units::Units;
@@ -74,14 +75,8 @@ pub enum Action {
     SetShowWear(bool),
     /// A request from the regime map window.
     Map(MapAction),
-    /// Start a lesson (its starting state replaces the run).
-    StartLesson(&'static str),
-    /// Answer the lesson's prediction question.
-    AnswerPrediction(usize),
-    /// Go on to the lesson's next instruction.
-    LessonNext,
-    /// Leave the lesson (the run carries on).
-    CloseLesson,
+    /// A request from the lesson panel or the Lessons menu.
+    Lesson(LessonAction),
     /// Show the lab or the driller's view.
     SetView(ViewMode),
     /// In the driller's view: show or hide the downhole views.
@@ -94,16 +89,8 @@ pub enum Action {
     ToggleTimings,
     /// Open or close the narrow top bar's menu.
     ToggleMenu,
-    /// Start a crew quiz with this seed (a fresh one when `None`).
-    StartQuiz(Option<u64>),
-    /// Name the dysfunction of the current quiz question.
-    QuizName(Dysfunction),
-    /// Take this corrective action (after naming the dysfunction).
-    QuizAct(CrewAction),
-    /// The next quiz question after a verdict.
-    QuizNext,
-    /// Leave the quiz.
-    CloseQuiz,
+    /// A request from the quiz panel or the Lessons menu.
+    Quiz(QuizAction),
 }
 
 impl Action {
@@ -117,16 +104,16 @@ impl Action {
             Command::Play => vec![Self::SetPaused(false)],
             Command::Reset => vec![Self::Reset],
             Command::MapStart(spec) => vec![Self::StartMap(spec)],
-            Command::LessonStart(id) => vec![Self::StartLesson(id)],
-            Command::LessonAnswer(i) => vec![Self::AnswerPrediction(i)],
-            Command::LessonNext => vec![Self::LessonNext],
+            Command::LessonStart(id) => vec![Self::Lesson(LessonAction::Start(id))],
+            Command::LessonAnswer(i) => vec![Self::Lesson(LessonAction::AnswerPrediction(i))],
+            Command::LessonNext => vec![Self::Lesson(LessonAction::Next)],
             Command::View(v) => vec![Self::SetView(v)],
             Command::Reveal(on) => vec![Self::SetRevealed(on)],
             Command::Speed(x) => vec![Self::SetSpeed(x)],
-            Command::QuizNext => vec![Self::QuizNext],
-            Command::QuizStart(seed) => vec![Self::StartQuiz(Some(seed))],
+            Command::QuizNext => vec![Self::Quiz(QuizAction::Next)],
+            Command::QuizStart(seed) => vec![Self::Quiz(QuizAction::Start(Some(seed)))],
             Command::QuizAnswer(named, action) => {
-                vec![Self::QuizName(named), Self::QuizAct(action)]
+                vec![Self::Quiz(QuizAction::Name(named)), Self::Quiz(QuizAction::Act(action))]
             }
             Command::TestPanic | Command::TestAdvance(_) => return None,
         })
@@ -144,7 +131,7 @@ impl Action {
                 | Self::LoadPreset(_)
                 | Self::SetParam(..)
                 | Self::AllParamsToDefaults
-                | Self::StartLesson(_)
+                | Self::Lesson(LessonAction::Start(_))
                 | Self::Map(MapAction::LoadCell(_))
                 | Self::SetMwd(_)
                 | Self::SetMwdFrame(_)
@@ -172,88 +159,64 @@ impl DownholeApp {
         }
     }
 
-    /// Start lesson `id` in its starting state; an unknown id is a notice naming the known.
-    pub fn start_lesson(&mut self, id: String) {
-        let Some(lesson) = crate::lessons::find(&id) else {
-            let known: Vec<&str> = crate::lessons::all().iter().map(|l| l.id.as_str()).collect();
-            self.session.notices.push(format!(
-                "lesson '{}' is not one of {}",
-                crate::state::url::clip(&id),
-                known.join(", ")
-            ));
-            return;
-        };
-        match crate::lessons::start_lab(&mut self.lab, lesson) {
+    /// Start lesson `id` in its starting state (any quiz must be closed first: the guard
+    /// refuses the request while one runs); a failure is a notice.
+    pub fn start_lesson(&mut self, id: &str) {
+        match self.lesson.start(id, &mut self.lab) {
             Ok(()) => {
+                let lesson = self.lesson.run().map(crate::lessons::LessonRun::lesson);
                 self.session.preset = lesson
-                    .start
-                    .preset
-                    .as_deref()
+                    .and_then(|l| l.start.preset.as_deref())
                     .and_then(|p| downhole_model::preset(p).map(|p| p.id));
                 self.session.param_errors.clear();
-                self.lesson = Some(crate::lessons::LessonRun::new(lesson));
             }
-            Err(e) => self.session.notices.push(format!("lesson '{id}': {e}")),
+            Err(e) => self.session.notices.push(e),
         }
     }
 
-    /// Check the lesson against the simulation; a goal met is kept in the progress.
-    pub(crate) fn update_lesson(&mut self) {
-        let Some(run) = &mut self.lesson else { return };
-        run.update(&crate::lessons::vars::Vars::of_lab(&self.lab, self.settings.units));
-        if run.goal_met() && self.progress.complete(&run.lesson().id) {
-            self.keeping = crate::platform::store_progress(&self.progress.to_json());
-        }
-    }
-
-    /// Start a crew quiz (`None`: a seed from the clock), in the driller's view; any lesson
-    /// is closed. A failure is a notice.
+    /// Start a crew quiz (`None`: a seed from the clock), in the driller's view with the
+    /// downhole hidden; any lesson is closed. A failure is a notice.
     pub fn start_quiz(&mut self, seed: Option<u64>) {
         let seed = seed.unwrap_or_else(|| (crate::platform::now_s() * 1e3) as u64 % 100_000);
-        self.lesson = None;
+        self.lesson.close();
         self.settings.set_view(ViewMode::Driller);
         self.settings.revealed = false;
-        self.quiz_named = None;
-        match QuizRun::start(seed, &mut self.lab) {
-            Ok(q) => {
-                self.quiz = Some(q);
+        match self.quiz.start(seed, &mut self.lab) {
+            Ok(()) => {
                 self.session.preset = None;
                 self.session.param_errors.clear();
             }
-            Err(e) => self.session.notices.push(format!("quiz {seed}: {e}")),
+            Err(e) => self.session.notices.push(e),
         }
     }
 
-    /// Follow the quiz after the physics stepped: the verdict reveals the downhole views.
-    pub(crate) fn update_quiz(&mut self) {
-        let Some(quiz) = &mut self.quiz else { return };
-        if let Err(e) = quiz.update(&mut self.lab) {
-            self.session.notices.push(format!("quiz: {e}"));
+    /// Follow the lesson and the quiz after the physics stepped: a quiz's verdict reveals
+    /// the downhole views.
+    pub(crate) fn update_panels(&mut self) {
+        self.lesson.update(&self.lab, self.settings.units);
+        if let Err(e) = self.quiz.update(&mut self.lab) {
+            self.session.notices.push(e);
         }
-        if quiz.revealed() {
+        if self.quiz.run().is_some_and(crate::quiz::QuizRun::revealed) {
             self.settings.revealed = true;
         }
     }
 
-    /// Answer the current quiz question with the dysfunction picked and `action`; errors
-    /// (no question waiting, nothing picked) are returned naming what is missing.
-    pub fn quiz_answer(&mut self, named: Dysfunction, action: CrewAction) -> Result<(), String> {
-        let quiz = self.quiz.as_mut().ok_or("quiz_answer: no quiz is running")?;
-        quiz.answer(&mut self.lab, named, action)?;
-        self.quiz_named = Some(named);
-        Ok(())
-    }
-
-    /// The next quiz question (after a verdict): the downhole is hidden again.
-    pub fn quiz_next(&mut self) {
-        let Some(quiz) = &mut self.quiz else { return };
-        if let Err(e) = quiz.next(&mut self.lab) {
-            self.session.notices.push(format!("quiz: {e}"));
+    fn apply_quiz(&mut self, action: QuizAction) {
+        let result = match action {
+            QuizAction::Start(seed) => {
+                self.start_quiz(seed);
+                Ok(())
+            }
+            a => self.quiz.apply(a, &mut self.lab),
+        };
+        if let Err(e) = result {
+            self.session.notices.push(e);
         }
-        if !quiz.revealed() {
+        // The next question hides the downhole again.
+        if action == QuizAction::Next && self.quiz.hides_downhole() {
             self.settings.revealed = false;
         }
-        self.quiz_named = None;
     }
 
     /// Load a preset by id (parameters only; the motion carries on).
@@ -268,14 +231,14 @@ impl DownholeApp {
     /// The page's query: the quiz's seed while a quiz runs (its parameters would give the
     /// scenario away), else the parameters, the view and the lesson.
     pub fn page_query(&self) -> String {
-        if let Some(q) = &self.quiz {
-            return format!("quiz={}", q.seed());
+        if let Some(q) = self.quiz.page_query() {
+            return q;
         }
         let mut q = to_query(self.lab.params());
         if self.settings.view != ViewMode::Lab {
             q.push_str(&format!("&view={}", self.settings.view.id()));
         }
-        if let Some(run) = &self.lesson {
+        if let Some(run) = self.lesson.run() {
             q.push_str(&format!("&lesson={}", run.lesson().id));
         }
         let telemetry = telemetry_query(self.settings.mwd, self.settings.mwd_frame_s);
@@ -306,7 +269,7 @@ impl DownholeApp {
     }
 
     fn apply_one(&mut self, ctx: &egui::Context, action: Action) {
-        if self.quiz.is_some() && action.changes_the_run() {
+        if self.quiz.is_running() && action.changes_the_run() {
             self.session.notices.push(
                 "refused while a quiz runs: its questions run as drawn (close the quiz to change \
                  the run)"
@@ -348,8 +311,8 @@ impl DownholeApp {
                 self.session.param_errors.clear();
             }
             Action::ResetWear => self.lab.reset_wear(),
-            Action::ToggleHelp => settings.show_help = !settings.show_help,
-            Action::CloseHelp => settings.show_help = false,
+            Action::ToggleHelp => self.ui.show_help = !self.ui.show_help,
+            Action::CloseHelp => self.ui.show_help = false,
             Action::SetUnits(u) => settings.units = u,
             Action::ToggleProjector => settings.projector = !settings.projector,
             Action::ToggleDark => settings.dark = !settings.dark,
@@ -375,49 +338,22 @@ impl DownholeApp {
             Action::SetExaggeration(e) => settings.cross.exaggeration = e,
             Action::SetShowWear(on) => settings.cross.show_wear = on,
             Action::Map(m) => self.apply_map(m),
-            Action::StartLesson(id) => self.start_lesson(id.to_owned()),
-            Action::AnswerPrediction(i) => {
-                if let Some(run) = &mut self.lesson
-                    && let Err(e) = run.answer(i)
-                {
+            Action::Lesson(LessonAction::Start(id)) => self.start_lesson(id),
+            Action::Lesson(a) => {
+                if let Err(e) = self.lesson.apply(a) {
                     self.session.notices.push(e);
                 }
             }
-            Action::LessonNext => {
-                if let Some(run) = &mut self.lesson {
-                    run.next();
-                }
-            }
-            Action::CloseLesson => self.lesson = None,
             Action::SetView(v) => settings.set_view(v),
             Action::SetRevealed(on) => {
                 // A quiz question keeps the downhole hidden until its verdict.
-                let hidden = self.quiz.as_ref().is_some_and(|q| !q.revealed());
-                settings.revealed = on && !hidden;
+                settings.revealed = on && !self.quiz.hides_downhole();
             }
             Action::SetMwd(m) => settings.mwd = m,
             Action::SetMwdFrame(s) => self.set_mwd_frame_s(s),
             Action::ToggleTimings => settings.show_timings = !settings.show_timings,
-            Action::ToggleMenu => settings.menu_open = !settings.menu_open,
-            Action::StartQuiz(seed) => self.start_quiz(seed),
-            Action::QuizName(d) => self.quiz_named = Some(d),
-            Action::QuizAct(a) => match self.quiz_named {
-                Some(d) => {
-                    if let Err(e) = self.quiz_answer(d, a) {
-                        self.session.notices.push(e);
-                    }
-                }
-                None => self
-                    .session
-                    .notices
-                    .push("first name what is happening downhole, then pick the action".to_owned()),
-            },
-            Action::QuizNext => self.quiz_next(),
-            Action::CloseQuiz => {
-                self.quiz = None;
-                self.quiz_named = None;
-                self.lab.set_stop_at(None);
-            }
+            Action::ToggleMenu => self.ui.menu_open = !self.ui.menu_open,
+            Action::Quiz(q) => self.apply_quiz(q),
         }
     }
 

@@ -42,7 +42,7 @@ pub fn controls(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     // The sliders take what the value box and the label ("Rotary speed") leave, so
     // nothing is clipped in a narrower panel or at the projector's zoom.
     ui.spacing_mut().slider_width = (ui.available_width() - 200.0).clamp(90.0, 150.0);
-    if !s.settings.touch {
+    if !s.ui.touch {
         // Wide screens: the lesson heads the control panel (narrow ones show it first).
         actions.extend(lesson(ui, s));
     }
@@ -69,13 +69,13 @@ pub fn driller_controls(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
 
 /// The lesson panel, when a lesson is being taken.
 pub fn lesson(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
-    match s.lesson {
-        Some((run, vars)) => {
-            let a = lesson_panel(ui, run, vars, s.progress, s.keeping, s.settings.dark);
+    match (s.lesson.run(), s.lesson_vars) {
+        (Some(run), Some(vars)) => {
+            let a = lesson_panel(ui, run, vars, s.lesson, s.settings.dark);
             ui.add_space(6.0);
-            a
+            a.into_iter().map(Action::Lesson).collect()
         }
-        None => Vec::new(),
+        _ => Vec::new(),
     }
 }
 

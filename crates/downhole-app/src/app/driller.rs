@@ -59,10 +59,8 @@ fn telemetry_settings(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
 /// them; no controls while a quiz runs (its questions run as drawn).
 fn side(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     let mut actions = Vec::new();
-    match s.quiz {
-        Some((quiz, named)) => {
-            actions.extend(quiz_panel(ui, quiz, named, s.lab, s.settings.dark, s.settings.units));
-        }
+    match s.quiz.run() {
+        Some(quiz) => actions.extend(quiz_actions(ui, s, quiz)),
         None => {
             actions.extend(lesson(ui, s));
             actions.extend(driller_controls(ui, s));
@@ -73,9 +71,16 @@ fn side(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     actions
 }
 
+/// The quiz panel of `quiz`, its requests as the app's.
+fn quiz_actions(ui: &mut Ui, s: &Screen<'_>, quiz: &crate::quiz::QuizRun) -> Vec<Action> {
+    let d = s.settings;
+    let asked = quiz_panel(ui, quiz, s.quiz.named(), s.lab, d.dark, d.units);
+    asked.into_iter().map(Action::Quiz).collect()
+}
+
 /// The "Reveal downhole" switch (refused during a quiz question until its verdict).
 fn reveal_button(ui: &mut Ui, s: &Screen<'_>) -> Option<Action> {
-    let locked = s.quiz.is_some_and(|(q, _)| !q.revealed());
+    let locked = s.quiz.hides_downhole();
     let revealed = s.settings.revealed;
     let text = if revealed { "Hide downhole" } else { "Reveal downhole" };
     let r = ui
@@ -144,8 +149,8 @@ pub fn wide_driller(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
 pub fn narrow_driller(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     let d = s.settings;
     narrow_column(ui, s, |ui, actions| {
-        if let Some((quiz, named)) = s.quiz {
-            actions.extend(quiz_panel(ui, quiz, named, s.lab, d.dark, d.units));
+        if let Some(quiz) = s.quiz.run() {
+            actions.extend(quiz_actions(ui, s, quiz));
         } else {
             actions.extend(lesson(ui, s));
         }
@@ -157,7 +162,7 @@ pub fn narrow_driller(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         if d.revealed {
             downhole(ui, s, w, w.min(420.0));
         }
-        if s.quiz.is_none() {
+        if !s.quiz.is_running() {
             ui.separator();
             actions.extend(driller_controls(ui, s));
             ui.separator();

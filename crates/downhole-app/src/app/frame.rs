@@ -34,18 +34,17 @@ impl eframe::App for DownholeApp {
             self.session.action_note = note;
         }
         self.step_physics();
-        self.update_lesson();
-        self.update_quiz();
+        self.update_panels();
         let t_ui = now_s();
         let touch_screen = ui.input(|i| i.has_touch_screen());
-        self.settings.touch = touch_screen || ui.available_width() < NARROW_WIDTH;
-        self.theme.apply(&ctx, &self.settings);
+        self.ui.touch = touch_screen || ui.available_width() < NARROW_WIDTH;
+        self.theme.apply(&ctx, &self.settings, self.ui.touch);
 
         let actions = self.panels(ui);
         self.apply(&ctx, actions);
         self.save_settings();
         self.map_window(ui);
-        if self.settings.show_help {
+        if self.ui.show_help {
             let closed = help_window(&ctx);
             self.apply(&ctx, closed);
         }
@@ -84,7 +83,7 @@ impl DownholeApp {
     fn panels(&self, ui: &mut Ui) -> Vec<Action> {
         let vars = self
             .lesson
-            .as_ref()
+            .run()
             .map(|_| crate::lessons::vars::Vars::of_lab(&self.lab, self.settings.units));
         let screen = Screen {
             lab: &self.lab,
@@ -92,10 +91,10 @@ impl DownholeApp {
             session: &self.session,
             stats: self.fixed_steps.is_none().then_some(&self.stats),
             map_open: self.map.open,
-            lesson: self.lesson.as_ref().zip(vars.as_ref()),
-            progress: &self.progress,
-            keeping: self.keeping,
-            quiz: self.quiz.as_ref().map(|q| (q, self.quiz_named)),
+            ui: &self.ui,
+            lesson: &self.lesson,
+            lesson_vars: vars.as_ref(),
+            quiz: &self.quiz,
         };
         let mut actions = Vec::new();
         // On a narrow screen the top bar wraps onto several rows: it scrolls with the single
@@ -205,16 +204,7 @@ impl DownholeApp {
         status.revealed = self.settings.view == ViewMode::Lab || self.settings.revealed;
         status.yielding = self.yields_to_map();
         sh.map_status = self.map.status();
-        sh.lesson_status = match &self.lesson {
-            Some(run) => serde_json::to_string(&run.status()).unwrap_or_else(|_| "null".into()),
-            None => "null".to_owned(),
-        };
-        sh.quiz_status = match &self.quiz {
-            Some(q) => serde_json::to_string(&q.status()).unwrap_or_else(|_| "null".into()),
-            None => "null".to_owned(),
-        };
-        sh.quiz_stage = self.quiz.as_ref().map(crate::quiz::QuizRun::stage);
-        sh.lessons = crate::lessons::catalogue_json(&self.progress);
-        sh.lesson_choices = self.lesson.as_ref().map(|l| l.lesson().prediction.choices.len());
+        sh.lesson = self.lesson.status();
+        sh.quiz = self.quiz.status();
     }
 }

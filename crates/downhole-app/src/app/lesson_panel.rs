@@ -1,22 +1,22 @@
 //! The lesson panel: the goal, the prediction question, one instruction at a time with its
 //! live check, the explanations with the numbers measured, and the learner's progress. It
-//! draws a [`LessonRun`] and returns actions; the lesson advances only by the simulation.
+//! draws a [`LessonRun`] of the [`LessonPanel`] and returns [`LessonAction`]s; the lesson
+//! advances only by the simulation.
 
 use egui::{RichText, Ui};
 
-use crate::app::action::Action;
 use crate::colors;
-use crate::lessons::{Keeping, LessonRun, Progress, vars::Vars};
+use crate::lessons::{Keeping, LessonAction, LessonPanel, LessonRun, vars::Vars};
 
-/// Draw the lesson panel for `run` (the live values in `vars`); returns what was asked for.
+/// Draw the lesson panel for `run` of `panel` (the live values in `vars`); returns what was
+/// asked for.
 pub fn lesson_panel(
     ui: &mut Ui,
     run: &LessonRun,
     vars: &Vars,
-    progress: &Progress,
-    keeping: Keeping,
+    panel: &LessonPanel,
     dark: bool,
-) -> Vec<Action> {
+) -> Vec<LessonAction> {
     let mut actions = Vec::new();
     let lesson = run.lesson();
     // The lesson's own texts quote quantities in the display units too ({80 kN}).
@@ -27,7 +27,7 @@ pub fn lesson_panel(
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(format!("Lesson: {}", lesson.title)).strong().size(17.0));
             if ui.small_button("Close lesson").clicked() {
-                actions.push(Action::CloseLesson);
+                actions.push(LessonAction::Close);
             }
         });
         ui.label(RichText::new(format!("Goal: {}", fill(&lesson.goal))).italics());
@@ -39,7 +39,7 @@ pub fn lesson_panel(
                 ui.label(fill(&p.question));
                 for (i, choice) in p.choices.iter().enumerate() {
                     if ui.button(fill(choice)).clicked() {
-                        actions.push(Action::AnswerPrediction(i));
+                        actions.push(LessonAction::AnswerPrediction(i));
                     }
                 }
             }
@@ -56,7 +56,7 @@ pub fn lesson_panel(
             ui.label(text);
         }
         if run.waiting() && ui.button("Next step").clicked() {
-            actions.push(Action::LessonNext);
+            actions.push(LessonAction::Next);
         }
         if let Some(instruction) = run.instruction(vars)
             && !run.waiting()
@@ -85,12 +85,12 @@ pub fn lesson_panel(
             ui.label(RichText::new(verdict).small());
         }
         let total = crate::lessons::all().len();
-        let kept = match keeping {
+        let kept = match panel.keeping() {
             Keeping::Browser => "kept in this browser",
             Keeping::ThisVisit => "kept for this visit only",
         };
         ui.label(
-            RichText::new(format!("{} of {total} lessons done ({kept})", progress.count()))
+            RichText::new(format!("{} of {total} lessons done ({kept})", panel.progress().count()))
                 .small()
                 .weak(),
         );

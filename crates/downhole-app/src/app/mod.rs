@@ -2,8 +2,9 @@
 //! draws the top bar ([`top_bar`]), the banners ([`banners`]), one of the two layouts
 //! ([`layout`]: the views of the play area and the control panel, [`controls`],
 //! [`readout`], [`advanced`]), the regime map window and the help window ([`help`]), and
-//! applies what they return ([`action`]) in one place. The app's state is the lab, the map
-//! panel and a few small groups ([`settings`]); the look is [`style`], the exports
+//! applies what they return ([`action`]) in one place. The app's state is the lab, the map,
+//! lesson and quiz panels (each owning its state, like egui_demo_lib's windows) and a few
+//! small groups ([`settings`]); the look is [`style`], the exports
 //! [`export`], the keyboard shortcuts [`keyboard`], the frame spacing that leaves the CPU to
 //! a regime map's workers [`yielding`].
 
@@ -29,11 +30,13 @@ pub mod yielding;
 use downhole_model::PRESETS;
 
 pub use action::Action;
-pub use settings::{DisplaySettings, FrameStats, Session, ViewMode};
+pub use settings::{DisplaySettings, FrameStats, Session, UiState, ViewMode};
 
 use crate::lab::Lab;
+use crate::lessons::LessonPanel;
 use crate::map::MapPanel;
 use crate::platform;
+use crate::quiz::QuizPanel;
 use crate::state::saved::Saved;
 use crate::state::shared::SharedHandle;
 use crate::state::url::parse_query;
@@ -57,28 +60,27 @@ pub struct AppOptions {
     pub map_workers: usize,
 }
 
-/// The app.
+/// The app. Its parts are private but for those a test writes: the lab (to pause it or
+/// run it ahead), the settings (a snapshot's look), the map panel (a map of the test's own)
+/// and the quiz panel (a quiz of one chosen question); the rest is read through the methods
+/// below.
 pub struct DownholeApp {
     /// The running experiment.
     pub lab: Lab,
-    /// How things are shown (units, theme, projector, views' options, help).
+    /// How things are shown (units, theme, projector, views' options, view).
     pub settings: DisplaySettings,
-    /// Preset, notices, parameter errors and the last action's note.
-    pub session: Session,
-    /// Frame timing.
-    pub stats: FrameStats,
     /// The regime map window and its computation ([`crate::map`]).
     pub map: MapPanel,
-    /// The lesson being taken, if any ([`crate::lessons`]).
-    pub lesson: Option<crate::lessons::LessonRun>,
-    /// The lessons completed.
-    pub progress: crate::lessons::Progress,
-    /// Where the progress is kept.
-    pub keeping: crate::lessons::Keeping,
-    /// The crew quiz being taken, if any ([`crate::quiz`]).
-    pub quiz: Option<crate::quiz::QuizRun>,
-    /// The dysfunction the trainee has picked for the current question.
-    pub quiz_named: Option<downhole_model::Dysfunction>,
+    /// The crew quiz ([`crate::quiz`]).
+    pub quiz: QuizPanel,
+    /// The lesson being taken and the progress ([`crate::lessons`]).
+    lesson: LessonPanel,
+    /// This frame's screen state (touch, narrow menu, help window).
+    ui: UiState,
+    /// Preset, notices, parameter errors and the last action's note.
+    session: Session,
+    /// Frame timing.
+    stats: FrameStats,
     fixed_steps: Option<u64>,
     exports: export::Exports,
     shared: SharedHandle,
@@ -110,18 +112,15 @@ impl DownholeApp {
         let preset =
             q.preset.or_else(|| PRESETS.iter().find(|p| p.params() == q.params).map(|p| p.id));
         let (stored, keeping) = platform::load_progress();
-        let progress = stored.as_deref().map(crate::lessons::Progress::parse).unwrap_or_default();
         let mut app = Self {
             lab,
             settings,
+            map: MapPanel::new(opts.map_workers, platform::start_cell_pool, platform::now_s),
+            quiz: QuizPanel::default(),
+            lesson: LessonPanel::new(stored.as_deref(), keeping, platform::store_progress),
+            ui: UiState::default(),
             session: Session { preset, notices, ..Session::default() },
             stats: FrameStats::default(),
-            map: MapPanel::new(opts.map_workers, platform::start_cell_pool, platform::now_s),
-            lesson: None,
-            progress,
-            keeping,
-            quiz: None,
-            quiz_named: None,
             fixed_steps: opts.fixed_steps_per_frame,
             exports: export::Exports::new(
                 opts.export_dir.unwrap_or_else(|| std::path::PathBuf::from(".")),
@@ -132,7 +131,7 @@ impl DownholeApp {
             last_query: String::new(),
             last_saved: None,
         };
-        app.theme.apply(ctx, &app.settings);
+        app.theme.apply(ctx, &app.settings, app.ui.touch);
         if let Some(v) = q.view {
             match ViewMode::from_id(&v) {
                 Some(view) => app.settings.set_view(view),
@@ -148,7 +147,7 @@ impl DownholeApp {
         }
         app.set_mwd_frame_s(q.mwd_frame_s.unwrap_or(app.settings.mwd_frame_s));
         if let Some(id) = q.lesson {
-            app.start_lesson(id);
+            app.start_lesson(&id);
         }
         if let Some(seed) = q.quiz {
             app.start_quiz(Some(seed));
@@ -160,5 +159,20 @@ impl DownholeApp {
     /// The shared state handle (status + command queue).
     pub fn shared(&self) -> SharedHandle {
         self.shared.clone()
+    }
+
+    /// The lesson panel: the lesson being taken, the progress.
+    pub fn lesson(&self) -> &LessonPanel {
+        &self.lesson
+    }
+
+    /// Preset, notices, parameter errors and the last action's note.
+    pub fn session(&self) -> &Session {
+        &self.session
+    }
+
+    /// This frame's screen state (touch, narrow menu, help window).
+    pub fn ui_state(&self) -> &UiState {
+        &self.ui
     }
 }

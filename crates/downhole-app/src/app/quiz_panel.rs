@@ -1,16 +1,15 @@
 //! The crew quiz panel: the scenario's story and where the question stands, the two answers
 //! (what is happening downhole, what to do), the procedure's steps as they run, the verdict
 //! with the three-part score (the name, the playbook's action, the outcome in the model) and
-//! the numbers of the run, the score. It draws a [`QuizRun`] and returns actions; only the
-//! simulation decides what worked.
+//! the numbers of the run, the score. It draws a [`QuizRun`] and returns [`QuizAction`]s;
+//! only the simulation decides what worked.
 
 use downhole_model::Dysfunction;
 use egui::{RichText, Ui};
 
-use crate::app::action::Action;
 use crate::colors;
 use crate::lab::Lab;
-use crate::quiz::{CrewAction, Procedure, QuizRun, Stage, StepState};
+use crate::quiz::{CrewAction, Procedure, QuizAction, QuizRun, Stage, StepState};
 
 /// Draw the quiz panel; returns what was asked for.
 pub fn quiz_panel(
@@ -20,7 +19,7 @@ pub fn quiz_panel(
     lab: &Lab,
     dark: bool,
     units: crate::units::Units,
-) -> Vec<Action> {
+) -> Vec<QuizAction> {
     let mut actions = Vec::new();
     let accent = colors::text(colors::FAN, dark);
     let (index, total) = quiz.position();
@@ -32,7 +31,7 @@ pub fn quiz_panel(
             ui.label(RichText::new("Crew quiz").strong().size(17.0));
             ui.label(format!("question {} of {total} · score {score} / {max}", index + 1));
             if ui.small_button("Close quiz").clicked() {
-                actions.push(Action::CloseQuiz);
+                actions.push(QuizAction::Close);
             }
         });
         ui.label(
@@ -108,7 +107,7 @@ pub fn quiz_panel(
                 let last = index + 1 == total;
                 let next = if last { "See the score" } else { "Next question" };
                 if ui.button(next).clicked() {
-                    actions.push(Action::QuizNext);
+                    actions.push(QuizAction::Next);
                 }
             }
             Stage::Finished => finished(ui, quiz, &mut actions, accent),
@@ -177,7 +176,12 @@ fn steps(ui: &mut Ui, procedure: &Procedure, accent: egui::Color32, units: crate
 }
 
 /// The two questions at the decision time.
-fn answering(ui: &mut Ui, decision_s: f64, named: Option<Dysfunction>, actions: &mut Vec<Action>) {
+fn answering(
+    ui: &mut Ui,
+    decision_s: f64,
+    named: Option<Dysfunction>,
+    actions: &mut Vec<QuizAction>,
+) {
     ui.label(
         RichText::new(format!("Stopped at {decision_s:.0} s. What is happening downhole?"))
             .strong(),
@@ -185,7 +189,7 @@ fn answering(ui: &mut Ui, decision_s: f64, named: Option<Dysfunction>, actions: 
     ui.horizontal_wrapped(|ui| {
         for d in Dysfunction::ALL {
             if ui.selectable_label(named == Some(d), d.as_str()).clicked() {
-                actions.push(Action::QuizName(d));
+                actions.push(QuizAction::Name(d));
             }
         }
     });
@@ -194,7 +198,7 @@ fn answering(ui: &mut Ui, decision_s: f64, named: Option<Dysfunction>, actions: 
     ui.add_enabled_ui(named.is_some(), |ui| {
         for a in CrewAction::ALL {
             if ui.button(a.label()).clicked() {
-                actions.push(Action::QuizAct(a));
+                actions.push(QuizAction::Act(a));
             }
         }
     });
@@ -204,7 +208,7 @@ fn answering(ui: &mut Ui, decision_s: f64, named: Option<Dysfunction>, actions: 
 }
 
 /// The score and every answer, the three parts apart.
-fn finished(ui: &mut Ui, quiz: &QuizRun, actions: &mut Vec<Action>, accent: egui::Color32) {
+fn finished(ui: &mut Ui, quiz: &QuizRun, actions: &mut Vec<QuizAction>, accent: egui::Color32) {
     let (score, max) = quiz.score();
     ui.label(RichText::new(format!("Score: {score} of {max}")).size(20.0).strong().color(accent));
     let tick = |b: bool| if b { "(yes)" } else { "(no)" };
@@ -225,10 +229,10 @@ fn finished(ui: &mut Ui, quiz: &QuizRun, actions: &mut Vec<Action>, accent: egui
     });
     ui.horizontal_wrapped(|ui| {
         if ui.button("Again, same questions").clicked() {
-            actions.push(Action::StartQuiz(Some(quiz.seed())));
+            actions.push(QuizAction::Start(Some(quiz.seed())));
         }
         if ui.button("New quiz").clicked() {
-            actions.push(Action::StartQuiz(None));
+            actions.push(QuizAction::Start(None));
         }
     });
 }

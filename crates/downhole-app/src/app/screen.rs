@@ -2,8 +2,10 @@
 //! bar, the layouts and the control panel (which return [`crate::app::action::Action`]s and
 //! change nothing themselves).
 
-use crate::app::settings::{DisplaySettings, FrameStats, Session};
+use crate::app::settings::{DisplaySettings, FrameStats, Session, UiState};
 use crate::lab::Lab;
+use crate::lessons::{LessonPanel, vars::Vars};
+use crate::quiz::QuizPanel;
 
 /// The app as the panels see it.
 #[derive(Clone, Copy)]
@@ -18,12 +20,12 @@ pub struct Screen<'a> {
     pub stats: Option<&'a FrameStats>,
     /// Whether the regime map window is open.
     pub map_open: bool,
-    /// The lesson being taken, its live values, the progress and where it is kept.
-    pub lesson: Option<(&'a crate::lessons::LessonRun, &'a crate::lessons::vars::Vars)>,
-    /// The lessons completed.
-    pub progress: &'a crate::lessons::Progress,
-    /// Where the progress is kept.
-    pub keeping: crate::lessons::Keeping,
-    /// The crew quiz being taken, and the dysfunction picked for its question.
-    pub quiz: Option<(&'a crate::quiz::QuizRun, Option<downhole_model::Dysfunction>)>,
+    /// The screen's own state (touch, narrow menu).
+    pub ui: &'a UiState,
+    /// The lesson panel.
+    pub lesson: &'a LessonPanel,
+    /// The live values a lesson's texts and checks quote (`None` without a lesson).
+    pub lesson_vars: Option<&'a Vars>,
+    /// The quiz panel.
+    pub quiz: &'a QuizPanel,
 }

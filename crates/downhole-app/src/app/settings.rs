@@ -1,6 +1,6 @@
-//! The app's small groups of state besides the lab and the map: how things are shown
-//! ([`DisplaySettings`]), what this session has to tell the user ([`Session`]) and how fast
-//! the frames run ([`FrameStats`]).
+//! The app's small groups of state besides the lab and the panels: how things are shown
+//! ([`DisplaySettings`]), the screen's own state of the frame ([`UiState`]), what this
+//! session has to tell the user ([`Session`]) and how fast the frames run ([`FrameStats`]).
 
 use std::collections::BTreeMap;
 
@@ -11,7 +11,8 @@ use crate::views::{CrossOptions, Projection};
 
 pub use downhole_settings::view::ViewMode;
 
-/// How things are shown: nothing here changes the physics.
+/// How things are shown: nothing here changes the physics. The preferences saved with the
+/// settings are [`DisplaySettings::prefs`]; the rest lasts the visit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DisplaySettings {
     /// Display units.
@@ -20,8 +21,6 @@ pub struct DisplaySettings {
     pub dark: bool,
     /// Projector mode (larger zoom).
     pub projector: bool,
-    /// Touch-sized controls (a touch screen was used, or the screen is narrow).
-    pub touch: bool,
     /// Projection of the phase portrait.
     pub projection: Projection,
     /// Cross-section options.
@@ -30,8 +29,6 @@ pub struct DisplaySettings {
     pub trace_window_s: f64,
     /// Which traces are drawn.
     pub trace_set: crate::views::TraceSet,
-    /// The help window (shortcuts) is open.
-    pub show_help: bool,
     /// Which screen is shown.
     pub view: ViewMode,
     /// In the driller's view: the downhole views are shown.
@@ -40,8 +37,6 @@ pub struct DisplaySettings {
     pub lab_units: Option<Units>,
     /// The frame timings (fps, physics and UI ms) are shown in the top bar.
     pub show_timings: bool,
-    /// On a narrow screen: the top bar's menu is open.
-    pub menu_open: bool,
     /// What the rig's MWD sends up to the driller's view (vibration frames, or nothing: the
     /// harder level).
     pub mwd: Mwd,
@@ -56,17 +51,14 @@ impl Default for DisplaySettings {
             units: Units::Si,
             dark: true,
             projector: false,
-            touch: false,
             projection: Projection::Orbit,
             cross: CrossOptions::default(),
             trace_window_s: 10.0,
             trace_set: crate::views::TraceSet::All,
-            show_help: false,
             view: ViewMode::Lab,
             revealed: false,
             lab_units: None,
             show_timings: false,
-            menu_open: false,
             mwd: Mwd::default(),
             mwd_frame_s: MWD_FRAME_DEFAULT_S,
         }
@@ -114,6 +106,19 @@ impl DisplaySettings {
         self.mwd = p.mwd;
         self.mwd_frame_s = p.mwd_frame_s;
     }
+}
+
+/// The screen's own state, set by the frame or a click and never saved: how the controls are
+/// sized, and what is open.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct UiState {
+    /// Touch-sized controls (a touch screen was used, or the screen is narrow), set every
+    /// frame.
+    pub touch: bool,
+    /// On a narrow screen: the top bar's menu is open.
+    pub menu_open: bool,
+    /// The help window (shortcuts) is open.
+    pub show_help: bool,
 }
 
 /// What this session has to tell the user, and the preset it started from.

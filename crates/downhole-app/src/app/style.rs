@@ -33,17 +33,17 @@ impl Theme {
         Self { applied: None, prefs: Some(prefs) }
     }
 
-    /// Apply the theme, text sizes and zoom of `s` to `ctx`, unless already done.
-    pub fn apply(&mut self, ctx: &egui::Context, s: &DisplaySettings) {
+    /// Apply the theme, text sizes and zoom of `s` to `ctx` (touch-sized controls with
+    /// `touch`), unless already done.
+    pub fn apply(&mut self, ctx: &egui::Context, s: &DisplaySettings, touch: bool) {
         let prefs = *self.prefs.get_or_insert_with(platform::user_prefs);
-        let key = (s.dark, s.projector, s.touch, prefs);
+        let key = (s.dark, s.projector, touch, prefs);
         if self.applied == Some(key) {
             return;
         }
         self.applied = Some(key);
         ctx.set_theme(if s.dark { egui::Theme::Dark } else { egui::Theme::Light });
         crate::views::set_reduced_motion(ctx, prefs.reduced_motion);
-        let touch = s.touch;
         ctx.all_styles_mut(|s| {
             use egui::{FontFamily, FontId, TextStyle};
             s.text_styles = [
@@ -113,14 +113,14 @@ mod tests {
     fn the_preferences_are_applied() {
         let ctx = egui::Context::default();
         let mut plain = Theme::with_prefs(UserPrefs::default());
-        plain.apply(&ctx, &DisplaySettings::default());
+        plain.apply(&ctx, &DisplaySettings::default(), false);
         assert!(!crate::views::reduced_motion(&ctx));
         let dark_panel = ctx.style_of(egui::Theme::Dark).visuals.panel_fill;
         assert_ne!(dark_panel, Color32::BLACK, "the plain look is not the high-contrast one");
 
         let ctx = egui::Context::default();
         let prefs = UserPrefs { reduced_motion: true, more_contrast: true };
-        Theme::with_prefs(prefs).apply(&ctx, &DisplaySettings::default());
+        Theme::with_prefs(prefs).apply(&ctx, &DisplaySettings::default(), false);
         assert!(crate::views::reduced_motion(&ctx), "the trails stand still");
         assert!(ctx.global_style().animation_time <= 0.0, "no egui animations");
         for (theme, bg, fg) in [

@@ -10,6 +10,8 @@ use egui::{RichText, Ui};
 use crate::app::action::Action;
 use crate::app::screen::Screen;
 use crate::app::settings::ViewMode;
+use crate::lessons::LessonAction;
+use crate::quiz::QuizAction;
 use crate::units::Units;
 
 /// Draw the top bar; returns what was asked for.
@@ -37,7 +39,7 @@ pub fn top_bar(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
 /// the bar below it while the menu is open.
 pub fn narrow_top_bar(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     let mut actions = Vec::new();
-    let open = s.settings.menu_open;
+    let open = s.ui.menu_open;
     ui.horizontal_wrapped(|ui| {
         ui.heading(RichText::new("Downhole").strong());
         ui.label(RichText::new(format!("t = {:.1} s", s.lab.time())).monospace().strong());
@@ -132,9 +134,9 @@ fn action_note(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
 fn lessons_menu(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
     ui.menu_button("Lessons", |ui| {
         for l in crate::lessons::all() {
-            let done = if s.progress.is_done(&l.id) { " (done)" } else { "" };
+            let done = if s.lesson.progress().is_done(&l.id) { " (done)" } else { "" };
             if ui.button(format!("{}{done}", l.title)).on_hover_text(&l.goal).clicked() {
-                actions.push(Action::StartLesson(&l.id));
+                actions.push(Action::Lesson(LessonAction::Start(&l.id)));
                 ui.close();
             }
         }
@@ -144,7 +146,7 @@ fn lessons_menu(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
             .on_hover_text("Five scenarios seen only from the rig floor")
             .clicked()
         {
-            actions.push(Action::StartQuiz(None));
+            actions.push(Action::Quiz(QuizAction::Start(None)));
             ui.close();
         }
     });

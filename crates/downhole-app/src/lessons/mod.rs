@@ -2,7 +2,8 @@
 //! file an instructor can read, `assets/lessons.toml` (compiled in); this module reads and
 //! checks them ([`spec`]), evaluates their live checks on the model's own numbers
 //! ([`check`], [`vars`]), fills their explanations with the numbers measured on screen
-//! ([`template`]) and runs one lesson ([`run`]). A goal is met only when the simulation
+//! ([`template`]), runs one lesson ([`run`]) and keeps the panel's state and progress
+//! ([`panel`]). A goal is met only when the simulation
 //! meets it: nothing here changes the physics.
 //!
 //! ## The file format
@@ -36,11 +37,13 @@
 //! naming the lesson and the text.
 
 pub mod check;
+pub mod panel;
 pub mod run;
 pub mod spec;
 pub mod template;
 pub mod vars;
 
+pub use panel::{LessonAction, LessonPanel, LessonPanelStatus};
 pub use run::{Keeping, LessonRun, LessonStatus, PROGRESS_KEY, Progress, start_lab};
 
 /// The built-in lessons as `window.downhole.lessons()` lists them: `[{"id", "title",

@@ -2,15 +2,18 @@
 //! ([`pool`]), shown only through the driller's view; the trainee names the dysfunction and
 //! picks a corrective action from the playbook ([`mod@playbook`]), which is carried out as a
 //! procedure of timed steps and ramps ([`procedure`]); the quiz's stages run on the lab's
-//! stop times ([`run`]) and the verdict explains the outcome ([`verdict`]). `?quiz=SEED`
+//! stop times ([`run`]), the verdict explains the outcome ([`verdict`]) and [`panel`] keeps
+//! the panel's state. `?quiz=SEED`
 //! gives a class the same questions.
 
+pub mod panel;
 pub mod playbook;
 pub mod pool;
 pub mod procedure;
 pub mod run;
 pub mod verdict;
 
+pub use panel::{QuizAction, QuizPanel, QuizPanelStatus};
 pub use playbook::{CrewAction, playbook};
 pub use pool::{POOL, Question, Scenario, draw};
 pub use procedure::{Procedure, Step, StepKind, StepState};

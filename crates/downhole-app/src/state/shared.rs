@@ -9,7 +9,8 @@ use std::rc::Rc;
 use downhole_map::MapSpec;
 use downhole_model::Dysfunction;
 
-use crate::quiz::{CrewAction, Stage};
+use crate::lessons::LessonPanelStatus;
+use crate::quiz::{CrewAction, QuizPanelStatus, Stage};
 use downhole_settings::view::ViewMode;
 
 use crate::state::saved::Prefs;
@@ -65,16 +66,10 @@ pub struct Shared {
     pub status: Status,
     /// Latest status of the regime map (`None` before the first map).
     pub map_status: Option<MapStatus>,
-    /// The lesson being taken, as JSON (`null` without one).
-    pub lesson_status: String,
-    /// The quiz being taken, as JSON (`null` without one).
-    pub quiz_status: String,
-    /// The stage of the quiz being taken, if any (to refuse an answer nobody waits for).
-    pub quiz_stage: Option<Stage>,
-    /// The built-in lessons with the learner's progress, as JSON.
-    pub lessons: String,
-    /// Choices of the lesson being taken's prediction, if a lesson is being taken.
-    pub lesson_choices: Option<usize>,
+    /// The lesson panel's status (the lesson being taken, the catalogue with the progress).
+    pub lesson: LessonPanelStatus,
+    /// The quiz panel's status (the quiz being taken and its stage).
+    pub quiz: QuizPanelStatus,
     /// Commands not yet applied.
     pub commands: Vec<Command>,
     /// Notices from before the app started (e.g. unreadable saved settings), added to the
@@ -154,7 +149,7 @@ impl Shared {
     /// Queue the answer to the lesson's prediction; the error names the choice and the
     /// allowed range (checked against the published lesson status).
     pub fn lesson_answer(&mut self, choice: f64) -> Result<(), String> {
-        let n = self.lesson_choices.ok_or("lesson_answer: no lesson is being taken")?;
+        let n = self.lesson.choices.ok_or("lesson_answer: no lesson is being taken")?;
         if !(choice.is_finite() && choice >= 0.0 && choice.fract() == 0.0 && choice < n as f64) {
             return Err(format!(
                 "lesson_answer: choice {choice} is not a whole number from 0 to {}",
@@ -167,7 +162,7 @@ impl Shared {
 
     /// Queue "next step" of the lesson.
     pub fn lesson_next(&mut self) -> Result<(), String> {
-        self.lesson_choices.ok_or("lesson_next: no lesson is being taken")?;
+        self.lesson.choices.ok_or("lesson_next: no lesson is being taken")?;
         self.push(Command::LessonNext);
         Ok(())
     }
@@ -190,9 +185,9 @@ impl Shared {
 
     /// Queue the next quiz question (after a verdict).
     pub fn quiz_next(&mut self) -> Result<(), String> {
-        match self.quiz_stage {
+        match self.quiz.stage {
             Some(Stage::Verdict) => {
-                self.quiz_stage = Some(Stage::Observing);
+                self.quiz.stage = Some(Stage::Observing);
                 self.push(Command::QuizNext);
                 Ok(())
             }
@@ -213,7 +208,7 @@ impl Shared {
 
     /// Queue the start of a quiz with `seed`.
     pub fn quiz_start(&mut self, seed: u64) {
-        self.quiz_stage = Some(Stage::Observing);
+        self.quiz.stage = Some(Stage::Observing);
         self.push(Command::QuizStart(seed));
     }
 
@@ -236,9 +231,9 @@ impl Shared {
                 known.join(", ")
             )
         })?;
-        match self.quiz_stage {
+        match self.quiz.stage {
             Some(Stage::Answering) => {
-                self.quiz_stage = Some(Stage::Acting);
+                self.quiz.stage = Some(Stage::Acting);
                 self.push(Command::QuizAnswer(named, act));
                 Ok(())
             }
@@ -294,7 +289,7 @@ mod tests {
         assert!(sh.view("cockpit").unwrap_err().contains("lab, driller"));
         sh.view("driller").unwrap();
         assert!(sh.lesson_answer(0.0).unwrap_err().contains("no lesson"));
-        sh.lesson_choices = Some(3);
+        sh.lesson.choices = Some(3);
         let e = sh.lesson_answer(3.0).unwrap_err();
         assert_eq!(e, "lesson_answer: choice 3 is not a whole number from 0 to 2");
         assert!(sh.lesson_answer(1.5).is_err() && sh.lesson_answer(f64::NAN).is_err());
@@ -307,7 +302,7 @@ mod tests {
         sh.quiz_start(7);
         let e = sh.quiz_answer("stick_slip", "raise_rpm").unwrap_err();
         assert!(e.contains("not 'answering'"), "{e}");
-        sh.quiz_stage = Some(Stage::Answering);
+        sh.quiz.stage = Some(Stage::Answering);
         let e = sh.quiz_answer("wobble", "raise_rpm").unwrap_err();
         assert!(e.contains("'wobble'") && e.contains("backward_whirl"), "{e}");
         let e = sh.quiz_answer("stick_slip", "pray").unwrap_err();

@@ -102,6 +102,23 @@ pub trait Stepper {
 
     /// Counters so far.
     fn stats(&self) -> StepStats;
+
+    /// Advance to time `t`, `n` steps of the caller's grid ahead, and give the state there:
+    /// by default, steps until the current step reaches `t` and reads the dense output. A
+    /// method whose own steps are the grid's overrides this (RK4: `n` steps at once).
+    #[inline]
+    fn advance_to<F: Fn(&State) -> State>(
+        &mut self,
+        f: &F,
+        t: f64,
+        n: u64,
+    ) -> Result<State, StepError> {
+        let _ = n;
+        while self.time() < t {
+            self.step(f)?;
+        }
+        Ok(self.state_at(t))
+    }
 }
 
 /// Which integrator a run uses.
@@ -261,5 +278,15 @@ impl Stepper for AnyStepper {
 
     fn stats(&self) -> StepStats {
         each_stepper!(self, s => s.stats())
+    }
+
+    #[inline]
+    fn advance_to<F: Fn(&State) -> State>(
+        &mut self,
+        f: &F,
+        t: f64,
+        n: u64,
+    ) -> Result<State, StepError> {
+        each_stepper!(self, s => s.advance_to(f, t, n))
     }
 }

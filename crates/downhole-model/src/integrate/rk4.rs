@@ -93,6 +93,18 @@ impl Stepper for Rk4 {
     fn stats(&self) -> StepStats {
         StepStats { accepted: self.n, rhs_evaluations: 4 * self.n, ..StepStats::default() }
     }
+
+    /// `n` of its own steps, batched ([`Rk4::step_n`]): the grid is RK4's step.
+    #[inline]
+    fn advance_to<F: Fn(&State) -> State>(
+        &mut self,
+        f: &F,
+        _t: f64,
+        n: u64,
+    ) -> Result<State, StepError> {
+        self.step_n(f, n);
+        Ok(self.y)
+    }
 }
 
 #[cfg(test)]

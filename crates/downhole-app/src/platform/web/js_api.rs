@@ -41,12 +41,12 @@ pub const CALLS: &[Call] = &[
     }),
     ("map_start", |sh, a| JsValue::from_str(&map_start(sh, &a[0], &a[1], &a[2]))),
     ("map_status", |sh, _| JsValue::from_str(&map_status_json(sh.borrow().map_status.as_ref()))),
-    ("lessons", |sh, _| JsValue::from_str(&sh.borrow().lessons)),
+    ("lessons", |sh, _| JsValue::from_str(&sh.borrow().lesson.catalogue_json)),
     ("lesson_start", |sh, a| match a[0].as_string() {
         Some(id) => outcome(sh.borrow_mut().lesson_start(&id)),
         None => JsValue::from_str("lesson_start(id): id must be a string"),
     }),
-    ("lesson_status", |sh, _| JsValue::from_str(&sh.borrow().lesson_status)),
+    ("lesson_status", |sh, _| JsValue::from_str(&sh.borrow().lesson.lesson_json)),
     ("lesson_answer", |sh, a| match a[0].as_f64() {
         Some(choice) => outcome(sh.borrow_mut().lesson_answer(choice)),
         None => JsValue::from_str("lesson_answer(choice): choice must be a number"),
@@ -64,7 +64,7 @@ pub const CALLS: &[Call] = &[
         Ok(seed) => queued(sh, |s| s.quiz_start(seed)),
         Err(e) => JsValue::from_str(&e),
     }),
-    ("quiz_status", |sh, _| JsValue::from_str(&sh.borrow().quiz_status)),
+    ("quiz_status", |sh, _| JsValue::from_str(&sh.borrow().quiz.quiz_json)),
     ("quiz_answer", |sh, a| match (a[0].as_string(), a[1].as_string()) {
         (Some(state), Some(action)) => outcome(sh.borrow_mut().quiz_answer(&state, &action)),
         _ => JsValue::from_str("quiz_answer(state, action): both must be strings"),
