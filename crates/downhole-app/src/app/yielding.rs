@@ -3,14 +3,10 @@
 //! the map window says so. A map computed on the UI thread (no workers) is not yielded to:
 //! its cells are computed in the frames.
 //!
-//! Why a fixed interval and not one measured from the frame's cost: with Chromium's default
-//! flags the page draws WebGL2 through ANGLE on SwiftShader's Vulkan, and the rendering runs
-//! in the GPU process after the frame has returned, at a higher priority than the page's
-//! workers: about 0.9 CPU-seconds per frame, none of it visible to the page's clock. Measured
-//! on the 2-core test machine (standard map, 2 workers, `tests/e2e/measure_yield_probe.js`):
-//! redrawing at 1.6 frames/s the map took 60–69 s, at 1 frame/s 32 s, at one frame every 2 s
-//! 9.5–11.5 s, against 13–15 s under the SwiftShader-GL flags of the e2e tests (issue 13).
-//! The live physics keeps going between frames: each frame steps up to its time budget.
+//! A fixed interval, not one measured from the frame's cost: the page cannot see what its
+//! frames cost the browser (the measurements: `benchmarks/README.md`, "The live view while a
+//! map computes"). The live physics keeps going between frames: each frame steps up to its
+//! time budget.
 
 /// The live view's frame interval while a map computes off the UI thread (s).
 pub const MAP_FRAME_INTERVAL_S: f64 = 2.0;
