@@ -84,6 +84,7 @@ mod sweep;
 mod telemetry;
 mod top_drive;
 mod validate;
+mod well;
 
 pub use batch::{
     BatchRun, MAX_WINDOW_SAMPLES, METRICS_INTERVAL_S, RunSummary, run, run_summary, run_with,
@@ -131,6 +132,9 @@ pub use telemetry::{
     TELEMETRY_HISTORY, TelemetryFrame,
 };
 pub use top_drive::{DriveTuning, PIPE_INERTIA, STICK_SLIP_FREQUENCY, TopDrive};
+pub use well::{
+    POISSON_RATIO, WELL_SPECS, Well, WellSpec, WellTorsion, torsional_period_s, well_spec,
+};
 
 /// Wrap an angle in degrees into (−180°, 180°].
 pub fn wrap_deg(a: f64) -> f64 {

@@ -216,9 +216,9 @@ impl fmt::Display for Num {
 /// A parameter's allowed range, displayed as `min to max unit`.
 #[derive(Clone, Copy, Debug)]
 pub struct RangeText {
-    min: f64,
-    max: f64,
-    unit: &'static str,
+    pub(crate) min: f64,
+    pub(crate) max: f64,
+    pub(crate) unit: &'static str,
 }
 
 impl fmt::Display for RangeText {

@@ -1,0 +1,251 @@
+//! The well and the drill string in a driller's words (MODEL.md section 9): the bit's
+//! measured depth, the drill pipe's outer diameter and bore, and the length of the BHA
+//! (collars). With the collar size, the steel and the rest of [`Params`] they give the two
+//! torsional parameters no driller knows, `k_tors` and `j_bha`.
+//!
+//! Units: metres, as the names say (`_m`); the app shows them in feet and inches. The table
+//! [`WELL_SPECS`] is the one list of names, defaults, ranges and meanings, checked the way
+//! [`crate::PARAM_SPECS`] is (the same [`ParamError`] texts).
+
+use core::f64::consts::PI;
+
+use crate::math::sqrt;
+use crate::params::{ParamError, Params, RangeText};
+
+/// Poisson's ratio of the steel, for the shear modulus `G = youngs / (2 (1 + ν))`.
+pub const POISSON_RATIO: f64 = 0.3;
+
+/// Description of one key of a well: the same fields as [`crate::ParamSpec`].
+#[derive(Clone, Copy, Debug)]
+pub struct WellSpec {
+    /// Public name (`--set depth_m=4500`, a scenario file's `[well]` key, the URL).
+    pub name: &'static str,
+    /// Default value (m): the description of [`Params::default`]'s string.
+    pub default: f64,
+    /// Unit of the value.
+    pub unit: &'static str,
+    /// Smallest allowed value (inclusive).
+    pub min: f64,
+    /// Largest allowed value (inclusive).
+    pub max: f64,
+    /// One-line meaning.
+    pub meaning: &'static str,
+    get: fn(&Well) -> f64,
+    set: fn(&mut Well, f64),
+}
+
+impl WellSpec {
+    /// Read this key of a well.
+    pub fn get(&self, w: &Well) -> f64 {
+        (self.get)(w)
+    }
+
+    /// The allowed range as text, e.g. `500 to 8000 m`.
+    pub fn range_text(&self) -> RangeText {
+        RangeText { min: self.min, max: self.max, unit: self.unit }
+    }
+
+    /// Check a value against this key's range (not against the other keys).
+    pub fn check(&self, value: f64) -> Result<(), ParamError> {
+        if !value.is_finite() || value < self.min || value > self.max {
+            return Err(ParamError::OutOfRange {
+                name: self.name,
+                value,
+                min: self.min,
+                max: self.max,
+                unit: self.unit,
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The well and string above the modelled span: what a driller gives instead of `k_tors`
+/// and `j_bha`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
+pub struct Well {
+    /// Measured depth of the bit (m).
+    pub depth_m: f64,
+    /// Drill-pipe outer diameter (m).
+    pub pipe_od_m: f64,
+    /// Drill-pipe bore (m).
+    pub pipe_id_m: f64,
+    /// Length of the BHA, the collars above the bit (m).
+    pub bha_length_m: f64,
+}
+
+/// One inch (m).
+const INCH: f64 = 0.0254;
+
+/// Every key of a [`Well`], with its default (MODEL.md section 9's default well), unit and
+/// range.
+pub static WELL_SPECS: &[WellSpec] = &[
+    WellSpec {
+        name: "depth_m",
+        default: 3220.0,
+        unit: "m",
+        min: 500.0,
+        max: 8000.0,
+        meaning: "measured depth of the bit",
+        get: |w| w.depth_m,
+        set: |w, v| w.depth_m = v,
+    },
+    WellSpec {
+        name: "pipe_od_m",
+        default: 5.0 * INCH,
+        unit: "m",
+        min: 0.06,
+        max: 0.2,
+        meaning: "drill-pipe outer diameter (5 in)",
+        get: |w| w.pipe_od_m,
+        set: |w, v| w.pipe_od_m = v,
+    },
+    WellSpec {
+        name: "pipe_id_m",
+        default: 4.276 * INCH,
+        unit: "m",
+        min: 0.02,
+        max: 0.19,
+        meaning: "drill-pipe bore (4.276 in)",
+        get: |w| w.pipe_id_m,
+        set: |w, v| w.pipe_id_m = v,
+    },
+    WellSpec {
+        name: "bha_length_m",
+        default: 192.0,
+        unit: "m",
+        min: 10.0,
+        max: 1000.0,
+        meaning: "length of the BHA (collars) above the bit",
+        get: |w| w.bha_length_m,
+        set: |w, v| w.bha_length_m = v,
+    },
+];
+
+/// The key `name` of a well, if there is one.
+pub fn well_spec(name: &str) -> Option<&'static WellSpec> {
+    WELL_SPECS.iter().find(|s| s.name == name)
+}
+
+impl Default for Well {
+    fn default() -> Self {
+        let mut w = Self { depth_m: 0.0, pipe_od_m: 0.0, pipe_id_m: 0.0, bha_length_m: 0.0 };
+        for s in WELL_SPECS {
+            (s.set)(&mut w, s.default);
+        }
+        w
+    }
+}
+
+/// The torsional parameters a well gives, and what they mean on the rig.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WellTorsion {
+    /// Torsional stiffness of the drill pipe (N·m/rad).
+    pub k_tors: f64,
+    /// Torsional inertia of the BHA plus a third of the pipe (kg·m²).
+    pub j_bha: f64,
+}
+
+/// Polar second moment of area of a tube (m⁴).
+fn polar_moment(od: f64, id: f64) -> f64 {
+    PI * (od * od * od * od - id * id * id * id) / 32.0
+}
+
+/// The first torsional period of the string with the top drive held, `2π √(j_bha / k_tors)`
+/// (s): the period of stick-slip's swing.
+pub fn torsional_period_s(p: &Params) -> f64 {
+    2.0 * PI * sqrt(p.j_bha / p.k_tors)
+}
+
+impl Well {
+    /// Set key `name` after checking its range (the relations are checked by
+    /// [`Well::validate`]). On error nothing changes.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        let s = well_spec(name)
+            .ok_or(ParamError::Unknown { name: crate::params::NameBuf::new(name) })?;
+        s.check(value)?;
+        (s.set)(self, value);
+        Ok(())
+    }
+
+    /// Check every key against its range and the relations: the BHA shorter than the well,
+    /// the bore narrower than the pipe.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for s in WELL_SPECS {
+            s.check(s.get(self))?;
+        }
+        if self.bha_length_m >= self.depth_m {
+            return Err(ParamError::Inconsistent {
+                name: "bha_length_m",
+                value: self.bha_length_m,
+                rule: "bha_length_m < depth_m",
+                other: self.depth_m,
+            });
+        }
+        if self.pipe_id_m >= self.pipe_od_m {
+            return Err(ParamError::Inconsistent {
+                name: "pipe_id_m",
+                value: self.pipe_id_m,
+                rule: "pipe_id_m < pipe_od_m",
+                other: self.pipe_od_m,
+            });
+        }
+        Ok(())
+    }
+
+    /// Length of drill pipe above the BHA (m).
+    pub fn pipe_length_m(&self) -> f64 {
+        self.depth_m - self.bha_length_m
+    }
+
+    /// `k_tors` and `j_bha` of this well with the collars, steel and modulus of `p`
+    /// (MODEL.md section 9). The well should be valid ([`Well::validate`]).
+    pub fn torsion(&self, p: &Params) -> WellTorsion {
+        let shear_modulus = p.youngs / (2.0 * (1.0 + POISSON_RATIO));
+        let pipe = polar_moment(self.pipe_od_m, self.pipe_id_m);
+        let pipe_length = self.pipe_length_m();
+        let collars = polar_moment(p.collar_od, p.collar_id);
+        WellTorsion {
+            k_tors: shear_modulus * pipe / pipe_length,
+            j_bha: p.rho_steel * collars * self.bha_length_m
+                + p.rho_steel * pipe * pipe_length / 3.0,
+        }
+    }
+
+    /// `p` with the `k_tors` and `j_bha` of this well, checked: the well's own keys and
+    /// relations first, then the parameter set (a string whose stiffness is outside
+    /// `k_tors`'s range, or too stiff for the step, is refused with the model's error).
+    pub fn apply(&self, p: &Params) -> Result<Params, ParamError> {
+        self.validate()?;
+        let t = self.torsion(p);
+        let mut out = *p;
+        out.set_unchecked_relations("k_tors", t.k_tors)?;
+        out.set_unchecked_relations("j_bha", t.j_bha)?;
+        out.validate()?;
+        Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_relations_name_both_keys() {
+        let mut w = Well::default();
+        w.set("bha_length_m", 600.0).unwrap();
+        w.set("depth_m", 550.0).unwrap();
+        let e = w.validate().unwrap_err().to_string();
+        assert!(e.contains("'bha_length_m'") && e.contains("depth_m"), "{e}");
+        let mut w = Well::default();
+        w.set("pipe_id_m", 0.13).unwrap();
+        let e = w.validate().unwrap_err().to_string();
+        assert!(e.contains("pipe_id_m < pipe_od_m"), "{e}");
+        let e = Well::default().set("depth_m", 9000.0).unwrap_err().to_string();
+        assert_eq!(e, "parameter 'depth_m' = 9000 is outside the allowed range 500 to 8000 m");
+        assert!(Well::default().set("depth_m", f64::NAN).is_err());
+        assert!(Well::default().set("depth", 1000.0).is_err(), "unknown key");
+    }
+}

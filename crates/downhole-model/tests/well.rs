@@ -1,0 +1,105 @@
+//! The well in a driller's words (MODEL.md section 9): the default well is the description
+//! of the default string (its `k_tors`, `j_bha` and period as section 9 works them out), the
+//! stiffness goes as one over the pipe's length, and in runs a deeper well stick-slips more
+//! slowly and keeps stick-slipping to a higher rotary speed.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
+
+use downhole_model::{
+    BIT_STICK_THRESHOLD, Params, Well, preset, run, torsional_period_s, well_spec,
+};
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * b.abs()
+}
+
+/// The horizontal preset at `rpm` with the well at `depth_m` (same pipe and BHA).
+fn horizontal_at(depth_m: f64, rpm: f64) -> Params {
+    let mut p = preset("horizontal").unwrap().params();
+    p.set("rpm", rpm).unwrap();
+    let mut w = Well::default();
+    w.set("depth_m", depth_m).unwrap();
+    w.apply(&p).unwrap()
+}
+
+#[test]
+fn the_default_well_is_the_default_string() {
+    let p = Params::default();
+    let w = Well::default();
+    let t = w.torsion(&p);
+    // MODEL.md section 9: 317.0 N·m/rad, 200.3 kg·m², 4.99 s.
+    assert!(close(t.k_tors, 317.0, 0.005), "k_tors {}", t.k_tors);
+    assert!(close(t.j_bha, 200.3, 0.005), "j_bha {}", t.j_bha);
+    let applied = w.apply(&p).unwrap();
+    assert!(close(torsional_period_s(&applied), 4.99, 0.005));
+    // ... and so the table's defaults, which stay exactly as they are.
+    assert!(close(t.k_tors, p.k_tors, 0.005) && close(t.j_bha, p.j_bha, 0.005));
+    assert_eq!((p.k_tors, p.j_bha), (317.0, 200.0));
+    assert_eq!(well_spec("depth_m").map(|s| s.default), Some(3220.0));
+}
+
+#[test]
+fn twice_the_pipe_is_half_the_stiffness() {
+    let p = Params::default();
+    let w = Well::default();
+    let mut long = w;
+    long.set("depth_m", w.bha_length_m + 2.0 * w.pipe_length_m()).unwrap();
+    let (k1, k2) = (w.torsion(&p).k_tors, long.torsion(&p).k_tors);
+    assert!(close(k2, 0.5 * k1, 1e-12), "{k1} {k2}");
+}
+
+#[test]
+fn the_period_follows_the_depth_as_section_9_says() {
+    for (depth, period) in [(2000.0, 3.47), (4500.0, 6.52), (6000.0, 8.28)] {
+        let t = torsional_period_s(&horizontal_at(depth, 60.0));
+        assert!(close(t, period, 0.005), "{depth} m: {t} s, section 9 says {period} s");
+    }
+}
+
+#[test]
+fn a_bad_well_is_refused_and_the_parameters_stay() {
+    let p = Params::default();
+    let mut w = Well::default();
+    w.set("bha_length_m", 900.0).unwrap();
+    w.set("depth_m", 800.0).unwrap();
+    let e = w.apply(&p).unwrap_err().to_string();
+    assert!(e.contains("bha_length_m < depth_m"), "{e}");
+    let mut w = Well::default();
+    w.set("pipe_id_m", 0.19).unwrap();
+    assert!(w.apply(&p).unwrap_err().to_string().contains("pipe_id_m < pipe_od_m"));
+}
+
+/// Over the second half of 60 s from rest: the bit's mean stick-slip period (s, from the
+/// starts of its sticks; `None` with fewer than two) and the share of the time stuck.
+fn stick_slip(p: &Params) -> (Option<f64>, f64) {
+    let mut onsets = Vec::new();
+    let mut stuck = false;
+    let summary = run(p, 60.0, 10, |s| {
+        let now = s.state.phi_dot < BIT_STICK_THRESHOLD;
+        if now && !stuck && s.t >= 30.0 {
+            onsets.push(s.t);
+        }
+        stuck = now;
+    })
+    .unwrap();
+    let period = (onsets.len() >= 2)
+        .then(|| (onsets[onsets.len() - 1] - onsets[0]) / (onsets.len() - 1) as f64);
+    (period, summary.metrics.bit_stick_fraction)
+}
+
+#[test]
+fn a_deeper_well_stick_slips_more_slowly_and_to_a_higher_rpm() {
+    let periods: Vec<f64> = [2000.0, 4000.0, 6000.0]
+        .iter()
+        .map(|&d| stick_slip(&horizontal_at(d, 60.0)).0.expect("stick-slip at 60 rpm"))
+        .collect();
+    assert!(periods[0] < periods[1] && periods[1] < periods[2], "periods {periods:?}");
+    // MODEL.md section 9 at 90 rpm: stuck 0 % at 2 000 m, about 20 % at 4 500 m, 25 % at
+    // 6 000 m; all smooth at 110 rpm.
+    let stuck: Vec<f64> =
+        [2000.0, 4500.0, 6000.0].iter().map(|&d| stick_slip(&horizontal_at(d, 90.0)).1).collect();
+    println!(
+        "stick-slip periods at 60 rpm, 2/4/6 km: {periods:?} s; stuck at 90 rpm, 2/4.5/6 km: {stuck:?}"
+    );
+    assert!(stuck[0] < 0.01 && stuck[1] > 0.1 && stuck[2] > stuck[1], "stuck {stuck:?}");
+    assert!(stick_slip(&horizontal_at(6000.0, 110.0)).1 < 0.01, "smooth at 110 rpm");
+}
