@@ -50,8 +50,8 @@ fn check_input_error(e: &CliError, input: &str) {
 /// file, then `scenario::finish`, as `downhole run --scenario FILE` does) never panics on any
 /// bytes; what it accepts validates and holds only in-range values; what it rejects is a
 /// one-line input error that says where it comes from. The parsers alone, on the input read
-/// as (lossy) UTF-8, accept only known parameters in range, and applying what they accept
-/// either validates or is rejected naming a parameter.
+/// as (lossy) UTF-8, accept only known parameters and well keys in range, and applying what
+/// they accept either validates or is rejected naming a parameter.
 pub fn scenario_text(data: &[u8]) {
     let (toml_path, json_path) = scratch_paths();
     for path in [toml_path, json_path] {
@@ -76,6 +76,11 @@ pub fn scenario_text(data: &[u8]) {
                 downhole_model::spec(name).unwrap_or_else(|| panic!("unknown {name} accepted"));
             assert!(spec.check(value).is_ok(), "{name} = {value} accepted out of range");
             p.set_unchecked_relations(name, value).unwrap_or_else(|e| panic!("{e}"));
+        }
+        for &(name, value) in &scenario.well {
+            let spec = downhole_model::well_spec(name)
+                .unwrap_or_else(|| panic!("unknown well key {name} accepted"));
+            assert!(spec.check(value).is_ok(), "well {name} = {value} accepted out of range");
         }
         if let Ok(valid) = finish(p) {
             assert!(valid.validate().is_ok());

@@ -1,9 +1,9 @@
 //! `downhole params`: the parameter table (name, default, unit, range, meaning), as aligned
-//! text, Markdown or JSON.
+//! text, Markdown or JSON, then the well's keys, which derive `k_tors` and `j_bha`.
 
 use crate::cli::{ParamsArgs, ParamsFormat};
 use crate::error::{CliError, CliResult};
-use downhole_model::{PARAM_SPECS, ParamSpec};
+use downhole_model::{PARAM_SPECS, WELL_SPECS};
 use serde::Serialize;
 
 /// A number as the table shows it: plain for ordinary magnitudes, scientific otherwise
@@ -13,14 +13,51 @@ pub fn fmt_num(v: f64) -> String {
     if v != 0.0 && !(1e-3..1e5).contains(&a) { format!("{v:e}") } else { format!("{v}") }
 }
 
+/// One row of the table: a parameter, or a key of the well.
+struct Row {
+    name: &'static str,
+    default: f64,
+    unit: &'static str,
+    min: f64,
+    max: f64,
+    meaning: String,
+    group: &'static str,
+}
+
+/// What a well key's meaning adds: what it is for.
+const WELL_NOTE: &str = "; a well key: with the others it derives k_tors and j_bha";
+
+/// Every row: the parameters, then the well's keys.
+fn rows() -> Vec<Row> {
+    let params = PARAM_SPECS.iter().map(|s| Row {
+        name: s.name,
+        default: s.default,
+        unit: s.unit,
+        min: s.min,
+        max: s.max,
+        meaning: s.meaning.to_owned(),
+        group: s.group.title(),
+    });
+    let well = WELL_SPECS.iter().map(|s| Row {
+        name: s.name,
+        default: s.default,
+        unit: s.unit,
+        min: s.min,
+        max: s.max,
+        meaning: format!("{}{WELL_NOTE}", s.meaning),
+        group: "Well",
+    });
+    params.chain(well).collect()
+}
+
 /// The columns of one table row.
-fn cells(s: &ParamSpec) -> [String; 5] {
+fn cells(s: &Row) -> [String; 5] {
     [
         s.name.to_owned(),
         fmt_num(s.default),
         s.unit.to_owned(),
         format!("{} to {}", fmt_num(s.min), fmt_num(s.max)),
-        s.meaning.to_owned(),
+        s.meaning.clone(),
     ]
 }
 
@@ -28,7 +65,7 @@ const HEADINGS: [&str; 5] = ["name", "default", "unit", "range", "meaning"];
 
 /// The aligned plain-text table.
 pub fn table() -> String {
-    let rows: Vec<[String; 5]> = PARAM_SPECS.iter().map(cells).collect();
+    let rows: Vec<[String; 5]> = rows().iter().map(cells).collect();
     let mut widths = HEADINGS.map(str::len);
     for r in &rows {
         for (w, c) in widths.iter_mut().zip(r) {
@@ -61,7 +98,7 @@ pub fn table() -> String {
 pub fn markdown() -> String {
     let mut out =
         String::from("| name | default | unit | range | meaning |\n|---|---|---|---|---|\n");
-    for s in PARAM_SPECS {
+    for s in &rows() {
         let [n, d, u, r, m] = cells(s);
         out.push_str(&format!("| `{n}` | {d} | {u} | {r} | {m} |\n"));
     }
@@ -76,14 +113,14 @@ struct JsonSpec {
     unit: &'static str,
     min: f64,
     max: f64,
-    meaning: &'static str,
+    meaning: String,
     group: &'static str,
 }
 
 /// The JSON array.
 pub fn json() -> CliResult<String> {
-    let specs: Vec<JsonSpec> = PARAM_SPECS
-        .iter()
+    let specs: Vec<JsonSpec> = rows()
+        .into_iter()
         .map(|s| JsonSpec {
             name: s.name,
             default: s.default,
@@ -91,7 +128,7 @@ pub fn json() -> CliResult<String> {
             min: s.min,
             max: s.max,
             meaning: s.meaning,
-            group: s.group.title(),
+            group: s.group,
         })
         .collect();
     serde_json::to_string_pretty(&specs)

@@ -5,9 +5,10 @@ use crate::cli::{IntegratorChoice, Operation, ParamSources, RunArgs, StartChoice
 use crate::error::{CliError, CliResult};
 use crate::integrator_opt::choose;
 use crate::output::{AtomicCsv, check_dest};
-use crate::scenario::{assemble, finish};
+use crate::scenario::{Case, assemble_case, finish};
 use downhole_model::{
-    BatchRun, Integrator, Metrics, MotionPhase, Params, RunError, RunSummary, Start,
+    BatchRun, Integrator, Metrics, MotionPhase, Params, RunError, RunSummary, Start, Well,
+    torsional_period_s,
 };
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
@@ -95,13 +96,19 @@ pub struct SummaryJson<'a> {
     pub max_penetration: f64,
     /// Every parameter, by public name.
     pub params: &'a Params,
+    /// The well the string's `k_tors` and `j_bha` were derived from (`null` when the string
+    /// was given by its parameters).
+    pub well: Option<Well>,
+    /// The string's first torsional period with the top drive held, `2π √(j_bha / k_tors)`
+    /// (s): stick-slip's swing.
+    pub torsional_period_s: f64,
 }
 
 impl<'a> SummaryJson<'a> {
     /// Build the summary of a finished run.
     pub fn new(
         summary: &'a RunSummary,
-        params: &'a Params,
+        case: &'a Case,
         integrator: Integrator,
         start: Start,
         elapsed: Duration,
@@ -123,14 +130,16 @@ impl<'a> SummaryJson<'a> {
             rejected_steps: summary.rejected_steps,
             phase_fractions: PhaseFractions::from_counts(&summary.phase_counts),
             max_penetration: summary.max_penetration,
-            params,
+            params: &case.params,
+            well: case.well,
+            torsional_period_s: torsional_period_s(&case.params),
         }
     }
 }
 
-/// Assemble the parameters of `downhole run` and `downhole stability` (precedence: defaults < preset < scenario <
-/// --set < shorthands) and check them.
-pub fn run_params(sources: &ParamSources, operation: &Operation) -> CliResult<Params> {
+/// Assemble the case of `downhole run` and `downhole stability` (precedence: defaults <
+/// preset < scenario < --set < shorthands) and check its parameters.
+pub fn run_case(sources: &ParamSources, operation: &Operation) -> CliResult<Case> {
     let mut shorthands = Vec::new();
     for (flag, name, value) in [
         ("--alpha", "alpha_deg", &operation.alpha),
@@ -141,13 +150,15 @@ pub fn run_params(sources: &ParamSources, operation: &Operation) -> CliResult<Pa
             shorthands.push((flag, name, v.as_str()));
         }
     }
-    finish(assemble(sources, &shorthands)?)
+    let case = assemble_case(sources, &shorthands)?;
+    Ok(Case { params: finish(case.params)?, ..case })
 }
 
 /// Execute `downhole run`.
 pub fn execute(args: &RunArgs) -> CliResult<()> {
     let integrator = choose(args.integrator, args.rtol.as_deref(), IntegratorChoice::Rk4)?;
-    let params = run_params(&args.sources, &args.operation)?;
+    let case = run_case(&args.sources, &args.operation)?;
+    let params = case.params;
     let start = match args.start {
         StartChoice::Rest => Start::Rest,
         StartChoice::Steady => Start::SteadyDrilling,
@@ -186,7 +197,7 @@ pub fn execute(args: &RunArgs) -> CliResult<()> {
             out.persist()?;
             if args.summary {
                 let json = serde_json::to_string_pretty(&SummaryJson::new(
-                    &summary, &params, integrator, start, elapsed,
+                    &summary, &case, integrator, start, elapsed,
                 ))
                 .map_err(|e| CliError::Io(format!("cannot format the summary: {e}")))?;
                 println!("{json}");

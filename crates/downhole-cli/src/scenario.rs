@@ -6,17 +6,31 @@
 //! ([`Params::set_unchecked_relations`]); the relations between parameters are checked once at
 //! the end ([`Params::validate`]), so a file may change `hole_d` and `collar_od` together.
 //!
-//! Scenario files are TOML (`.toml`) or JSON (`.json`), chosen by extension: one flat table /
+//! Scenario files are TOML (`.toml`) or JSON (`.json`), chosen by extension: one table /
 //! object whose keys are public parameter names with numeric values, plus an optional
-//! `preset` key naming a preset.
+//! `preset` key naming a preset and an optional `well` table / object (`depth_m`,
+//! `pipe_od_m`, `pipe_id_m`, `bha_length_m`: [`downhole_model::Well`]). `--set depth_m=4500`
+//! sets a well key like a parameter. A well gives `k_tors` and `j_bha` (MODEL.md section 9),
+//! derived once every layer is in, with the final collar and steel; one file, or the command
+//! line, may not set `k_tors` or `j_bha` by hand *and* a well key (a later layer's hand value
+//! wins over an earlier layer's well: a preset or file followed by `--set k_tors=…`).
 
 use crate::cli::ParamSources;
 use crate::error::{CliError, CliResult};
-use downhole_model::{PARAM_SPECS, ParamSpec, Params, Preset, preset, spec};
+use downhole_model::{
+    PARAM_SPECS, ParamSpec, Params, Preset, WELL_SPECS, Well, WellSpec, preset, spec, well_spec,
+};
 use std::path::Path;
 
 /// The key of a scenario file that names a preset instead of a parameter.
 pub const PRESET_KEY: &str = "preset";
+
+/// The key of a scenario file's table of well keys.
+pub const WELL_KEY: &str = "well";
+
+/// The parameters a well derives: a file or a command line sets them by hand or sets a well,
+/// not both.
+const WELL_DERIVED: [&str; 2] = ["k_tors", "j_bha"];
 
 /// A scenario file, parsed and checked key by key (relations are checked later).
 #[derive(Debug, Clone, Default)]
@@ -25,6 +39,17 @@ pub struct Scenario {
     pub preset: Option<&'static Preset>,
     /// Parameter values in file order: (public name, value).
     pub values: Vec<(&'static str, f64)>,
+    /// The `well` table's values in file order: (well key, value).
+    pub well: Vec<(&'static str, f64)>,
+}
+
+/// A run's case: its parameters and, when one was given, the well they were derived from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Case {
+    /// The parameters (relations not yet checked: [`finish`]).
+    pub params: Params,
+    /// The well, when a file or `--set` gave one (`k_tors` and `j_bha` are then its).
+    pub well: Option<Well>,
 }
 
 /// "0 to 300 rpm": the allowed range of a parameter, as the model's errors write it.
@@ -52,6 +77,36 @@ pub fn lookup(name: &str, context: &str) -> CliResult<&'static ParamSpec> {
     })
 }
 
+/// Look up a well key by name; `context` says where the name came from.
+fn lookup_well(name: &str, context: &str) -> CliResult<&'static WellSpec> {
+    well_spec(name).ok_or_else(|| {
+        let known: Vec<&str> = WELL_SPECS.iter().map(|s| s.name).collect();
+        CliError::Input(format!(
+            "{context}: unknown well key '{name}' (the well's keys: {})",
+            known.join(", ")
+        ))
+    })
+}
+
+/// A `--set` or scenario key: a parameter or a key of the well.
+#[derive(Clone, Copy, Debug)]
+pub enum Key {
+    /// A model parameter.
+    Param(&'static ParamSpec),
+    /// A key of the well.
+    Well(&'static WellSpec),
+}
+
+impl Key {
+    /// Its public name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Param(s) => s.name,
+            Self::Well(s) => s.name,
+        }
+    }
+}
+
 /// Look up a preset by id; `context` says where the id came from.
 pub fn lookup_preset(id: &str, context: &str) -> CliResult<&'static Preset> {
     preset(id).ok_or_else(|| {
@@ -68,17 +123,26 @@ pub fn parse_value(s: &ParamSpec, text: &str, context: &str) -> CliResult<f64> {
     s.parse(text).map_err(|e| CliError::Input(format!("{context}: {e}")))
 }
 
-/// Parse a `name=value` assignment (the argument of `--set`).
-pub fn parse_assignment(arg: &str) -> CliResult<(&'static ParamSpec, f64)> {
+/// Parse a `name=value` assignment (the argument of `--set`): a parameter or a well key.
+pub fn parse_assignment(arg: &str) -> CliResult<(Key, f64)> {
     let context = format!("--set {arg}");
     let Some((name, value)) = arg.split_once('=') else {
         return Err(CliError::Input(format!(
             "--set '{arg}' is malformed: expected NAME=VALUE, e.g. --set rpm=120"
         )));
     };
-    let s = lookup(name.trim(), &context)?;
+    let name = name.trim();
+    if let Some(w) = well_spec(name) {
+        let t = value.trim();
+        let v: f64 = t.parse().map_err(|_| {
+            CliError::Input(format!("{context}: well key '{name}' = '{t}' is not a number"))
+        })?;
+        w.check(v).map_err(|e| CliError::Input(format!("{context}: {e}")))?;
+        return Ok((Key::Well(w), v));
+    }
+    let s = lookup(name, &context)?;
     let v = parse_value(s, value, &context)?;
-    Ok((s, v))
+    Ok((Key::Param(s), v))
 }
 
 /// A value of a scenario file, in one line of at most 60 characters, for error messages.
@@ -95,6 +159,8 @@ fn short(text: &str) -> String {
 enum RawValue {
     Number(f64),
     Text(String),
+    /// A table (TOML) or object (JSON): only the `well` key holds one.
+    Table(Vec<(String, RawValue)>),
     Other(String),
 }
 
@@ -118,7 +184,18 @@ fn check_entries(entries: Vec<(String, RawValue)>, context: &str) -> CliResult<S
                         known_presets()
                     )));
                 }
+                RawValue::Table(_) => {
+                    return Err(CliError::Input(format!(
+                        "{context}: key 'preset' is a table, it must be a preset name (known \
+                         presets: {})",
+                        known_presets()
+                    )));
+                }
             }
+            continue;
+        }
+        if key == WELL_KEY {
+            scenario.well = check_well(value, context)?;
             continue;
         }
         let s = lookup(&key, context)?;
@@ -141,9 +218,40 @@ fn check_entries(entries: Vec<(String, RawValue)>, context: &str) -> CliResult<S
                     range_text(s)
                 )));
             }
+            RawValue::Table(_) => {
+                return Err(CliError::Input(format!(
+                    "{context}: parameter '{key}' is a table, expected a number (allowed range {})",
+                    range_text(s)
+                )));
+            }
         }
     }
     Ok(scenario)
+}
+
+/// Check a scenario file's `well` table: each key a well key with a number in its range.
+fn check_well(value: RawValue, context: &str) -> CliResult<Vec<(&'static str, f64)>> {
+    let known = || WELL_SPECS.iter().map(|s| s.name).collect::<Vec<_>>().join(", ");
+    let RawValue::Table(entries) = value else {
+        return Err(CliError::Input(format!(
+            "{context}: key 'well' must be a table of the well's keys ({})",
+            known()
+        )));
+    };
+    let context = format!("{context} [well]");
+    let mut out = Vec::new();
+    for (key, v) in entries {
+        let s = lookup_well(&key, &context)?;
+        let RawValue::Number(v) = v else {
+            return Err(CliError::Input(format!(
+                "{context}: well key '{key}' is not a number (allowed range {})",
+                s.range_text()
+            )));
+        };
+        s.check(v).map_err(|e| CliError::Input(format!("{context}: {e}")))?;
+        out.push((s.name, v));
+    }
+    Ok(out)
 }
 
 /// 1-based line of a byte offset in `text`.
@@ -158,19 +266,35 @@ pub fn parse_toml(text: &str, context: &str) -> CliResult<Scenario> {
             e.span().map(|s| format!(" at line {}", line_of(text, s.start))).unwrap_or_default();
         CliError::Input(format!("{context}: TOML syntax error{line}: {}", short(e.message())))
     })?;
-    let entries = table
-        .into_iter()
-        .map(|(k, v)| {
-            let raw = match v {
-                toml::Value::Integer(i) => RawValue::Number(i as f64),
-                toml::Value::Float(f) => RawValue::Number(f),
-                toml::Value::String(s) => RawValue::Text(s),
-                other => RawValue::Other(other.to_string()),
-            };
-            (k, raw)
-        })
-        .collect();
-    check_entries(entries, context)
+    check_entries(table.into_iter().map(|(k, v)| (k, toml_raw(v))).collect(), context)
+}
+
+/// A TOML value as an entry of a scenario file.
+fn toml_raw(v: toml::Value) -> RawValue {
+    match v {
+        toml::Value::Integer(i) => RawValue::Number(i as f64),
+        toml::Value::Float(f) => RawValue::Number(f),
+        toml::Value::String(s) => RawValue::Text(s),
+        toml::Value::Table(t) => {
+            RawValue::Table(t.into_iter().map(|(k, v)| (k, toml_raw(v))).collect())
+        }
+        other => RawValue::Other(other.to_string()),
+    }
+}
+
+/// A JSON value as an entry of a scenario file.
+fn json_raw(v: serde_json::Value) -> RawValue {
+    match v {
+        serde_json::Value::Number(n) => match n.as_f64() {
+            Some(f) => RawValue::Number(f),
+            None => RawValue::Other(n.to_string()),
+        },
+        serde_json::Value::String(s) => RawValue::Text(s),
+        serde_json::Value::Object(m) => {
+            RawValue::Table(m.into_iter().map(|(k, v)| (k, json_raw(v))).collect())
+        }
+        other => RawValue::Other(other.to_string()),
+    }
 }
 
 /// Parse the text of a JSON scenario.
@@ -183,21 +307,7 @@ pub fn parse_json(text: &str, context: &str) -> CliResult<Scenario> {
             short(&value.to_string())
         )));
     };
-    let entries = map
-        .into_iter()
-        .map(|(k, v)| {
-            let raw = match v {
-                serde_json::Value::Number(n) => match n.as_f64() {
-                    Some(f) => RawValue::Number(f),
-                    None => RawValue::Other(n.to_string()),
-                },
-                serde_json::Value::String(s) => RawValue::Text(s),
-                other => RawValue::Other(other.to_string()),
-            };
-            (k, raw)
-        })
-        .collect();
-    check_entries(entries, context)
+    check_entries(map.into_iter().map(|(k, v)| (k, json_raw(v))).collect(), context)
 }
 
 /// Read and parse a scenario file, TOML or JSON by extension.
@@ -241,7 +351,60 @@ pub fn finish(p: Params) -> CliResult<Params> {
 /// `--preset`, scenario file, `--set`, then `shorthands` (name, text) in the order given.
 /// Relations are *not* checked yet (see [`finish`]), so a sweep can add its axes first.
 pub fn assemble(sources: &ParamSources, shorthands: &[(&str, &str, &str)]) -> CliResult<Params> {
+    assemble_case(sources, shorthands).map(|c| c.params)
+}
+
+/// Where the string's torsion was last set: by a well, or by hand (`k_tors`, `j_bha`).
+#[derive(Clone, Copy, PartialEq)]
+enum Torsion {
+    Preset,
+    ByWell,
+    ByHand,
+}
+
+/// One source's keys (a file, or the command line): refuses a well key and a hand-set
+/// `k_tors` or `j_bha` together, naming both.
+#[derive(Default)]
+struct Layer {
+    well_key: Option<&'static str>,
+    hand_key: Option<&'static str>,
+}
+
+impl Layer {
+    fn saw(&mut self, key: Key, context: &str) -> CliResult<()> {
+        match key {
+            Key::Well(w) => self.well_key = self.well_key.or(Some(w.name)),
+            Key::Param(s) if WELL_DERIVED.contains(&s.name) => {
+                self.hand_key = self.hand_key.or(Some(s.name));
+            }
+            Key::Param(_) => {}
+        }
+        match (self.hand_key, self.well_key) {
+            (Some(hand), Some(well)) => Err(CliError::Input(format!(
+                "{context}: '{hand}' and the well's '{well}' both set the string's torsion; \
+                 give one or the other (a well derives k_tors and j_bha)"
+            ))),
+            _ => Ok(()),
+        }
+    }
+
+    /// What this layer leaves the torsion to, after `before`.
+    fn torsion(&self, before: Torsion) -> Torsion {
+        match (self.well_key, self.hand_key) {
+            (Some(_), _) => Torsion::ByWell,
+            (None, Some(_)) => Torsion::ByHand,
+            (None, None) => before,
+        }
+    }
+}
+
+/// [`assemble`], keeping the well the parameters were derived from.
+pub fn assemble_case(sources: &ParamSources, shorthands: &[(&str, &str, &str)]) -> CliResult<Case> {
     let mut p = Params::default();
+    let mut well: Option<Well> = None;
+    // Where the well was last set, for its errors.
+    let mut well_from = String::new();
+    let mut torsion = Torsion::Preset;
     if let Some(id) = &sources.preset {
         let pr = lookup_preset(id, "--preset")?;
         apply_preset(&mut p, pr, "--preset")?;
@@ -252,20 +415,56 @@ pub fn assemble(sources: &ParamSources, shorthands: &[(&str, &str, &str)]) -> Cl
         if let Some(pr) = sc.preset {
             apply_preset(&mut p, pr, &context)?;
         }
+        let mut layer = Layer::default();
         for (name, value) in sc.values {
+            layer.saw(Key::Param(lookup(name, &context)?), &context)?;
             put(&mut p, name, value, &context)?;
         }
+        for (name, value) in sc.well {
+            layer.saw(Key::Well(lookup_well(name, &context)?), &context)?;
+            set_well(&mut well, name, value, &context)?;
+            well_from = format!("{context} [well]");
+        }
+        torsion = layer.torsion(torsion);
     }
+    let mut layer = Layer::default();
     for arg in &sources.set {
-        let (s, v) = parse_assignment(arg)?;
-        put(&mut p, s.name, v, &format!("--set {arg}"))?;
+        let context = format!("--set {arg}");
+        let (key, v) = parse_assignment(arg)?;
+        layer.saw(key, "the command line")?;
+        match key {
+            Key::Param(s) => put(&mut p, s.name, v, &context)?,
+            Key::Well(w) => {
+                set_well(&mut well, w.name, v, &context)?;
+                well_from = "the well of the command line (--set)".to_owned();
+            }
+        }
     }
+    torsion = layer.torsion(torsion);
     for &(flag, name, text) in shorthands {
         let s = lookup(name, flag)?;
         let v = parse_value(s, text, &format!("{flag} {text}"))?;
         put(&mut p, name, v, flag)?;
     }
-    Ok(p)
+    match (well, torsion) {
+        (Some(w), Torsion::ByWell) => {
+            w.validate().map_err(|e| CliError::Input(format!("{well_from}: {e}")))?;
+            let t = w.torsion(&p);
+            let context = format!("{well_from}: the string it derives");
+            put(&mut p, "k_tors", t.k_tors, &context)?;
+            put(&mut p, "j_bha", t.j_bha, &context)?;
+            Ok(Case { params: p, well: Some(w) })
+        }
+        // A later layer set the string by hand: a custom string, no well.
+        _ => Ok(Case { params: p, well: None }),
+    }
+}
+
+/// Set a well key, starting from the default well.
+fn set_well(well: &mut Option<Well>, name: &str, value: f64, context: &str) -> CliResult<()> {
+    well.get_or_insert_with(Well::default)
+        .set(name, value)
+        .map_err(|e| CliError::Input(format!("{context}: {e}")))
 }
 
 #[cfg(test)]
@@ -275,8 +474,11 @@ mod tests {
     #[test]
     fn assignment_parses_and_checks() {
         let (s, v) = parse_assignment("rpm=120").unwrap();
-        assert_eq!((s.name, v), ("rpm", 120.0));
-        for bad in ["rpm", "rpm=nan", "rpm=inf", "rpm=-1", "rpm=abc", "bogus=1", "=1"] {
+        assert_eq!((s.name(), v), ("rpm", 120.0));
+        let (s, v) = parse_assignment("depth_m=4500").unwrap();
+        assert_eq!((s.name(), v), ("depth_m", 4500.0));
+        for bad in ["rpm", "rpm=nan", "rpm=inf", "rpm=-1", "rpm=abc", "bogus=1", "=1", "depth_m=99"]
+        {
             let e = parse_assignment(bad).unwrap_err();
             assert_eq!(e.exit_code(), 2, "{bad}");
             assert!(!e.to_string().contains('\n'), "{bad}: {e}");

@@ -4,7 +4,7 @@
 
 use crate::cli::StabilityArgs;
 use crate::error::{CliError, CliResult};
-use crate::run_cmd::run_params;
+use crate::run_cmd::run_case;
 use downhole_model::{CriticalSpeed, DriveTuning, Params, critical_speed, drilling_stability};
 use serde::Serialize;
 
@@ -101,7 +101,7 @@ pub fn report(params: &Params) -> CliResult<String> {
 
 /// Execute `downhole stability`.
 pub fn execute(args: &StabilityArgs) -> CliResult<()> {
-    let params = run_params(&args.sources, &args.operation)?;
+    let params = run_case(&args.sources, &args.operation)?.params;
     println!("{}", report(&params)?);
     Ok(())
 }
