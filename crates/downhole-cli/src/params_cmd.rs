@@ -3,7 +3,7 @@
 
 use crate::cli::{ParamsArgs, ParamsFormat};
 use crate::error::{CliError, CliResult};
-use downhole_model::{PARAM_SPECS, WELL_SPECS};
+use downhole_model::{PARAM_SPECS, ParamSpec, WELL_SPECS};
 use serde::Serialize;
 
 /// A number as the table shows it: plain for ordinary magnitudes, scientific otherwise
@@ -13,7 +13,8 @@ pub fn fmt_num(v: f64) -> String {
     if v != 0.0 && !(1e-3..1e5).contains(&a) { format!("{v:e}") } else { format!("{v}") }
 }
 
-/// One row of the table: a parameter, or a key of the well.
+/// One row of the table: a parameter, or a key of the well (also the JSON of one entry).
+#[derive(Serialize)]
 struct Row {
     name: &'static str,
     default: f64,
@@ -27,27 +28,23 @@ struct Row {
 /// What a well key's meaning adds: what it is for.
 const WELL_NOTE: &str = "; a well key: with the others it derives k_tors and j_bha";
 
+/// The row of `s`, its meaning followed by `note`.
+fn row<T>(s: &ParamSpec<T>, note: &str) -> Row {
+    Row {
+        name: s.name,
+        default: s.default,
+        unit: s.unit,
+        min: s.min,
+        max: s.max,
+        meaning: format!("{}{note}", s.meaning),
+        group: s.group.title(),
+    }
+}
+
 /// Every row: the parameters, then the well's keys.
 fn rows() -> Vec<Row> {
-    let params = PARAM_SPECS.iter().map(|s| Row {
-        name: s.name,
-        default: s.default,
-        unit: s.unit,
-        min: s.min,
-        max: s.max,
-        meaning: s.meaning.to_owned(),
-        group: s.group.title(),
-    });
-    let well = WELL_SPECS.iter().map(|s| Row {
-        name: s.name,
-        default: s.default,
-        unit: s.unit,
-        min: s.min,
-        max: s.max,
-        meaning: format!("{}{WELL_NOTE}", s.meaning),
-        group: "Well",
-    });
-    params.chain(well).collect()
+    let params = PARAM_SPECS.iter().map(|s| row(s, ""));
+    params.chain(WELL_SPECS.iter().map(|s| row(s, WELL_NOTE))).collect()
 }
 
 /// The columns of one table row.
@@ -105,33 +102,9 @@ pub fn markdown() -> String {
     out
 }
 
-/// One parameter as JSON.
-#[derive(Serialize)]
-struct JsonSpec {
-    name: &'static str,
-    default: f64,
-    unit: &'static str,
-    min: f64,
-    max: f64,
-    meaning: String,
-    group: &'static str,
-}
-
 /// The JSON array.
 pub fn json() -> CliResult<String> {
-    let specs: Vec<JsonSpec> = rows()
-        .into_iter()
-        .map(|s| JsonSpec {
-            name: s.name,
-            default: s.default,
-            unit: s.unit,
-            min: s.min,
-            max: s.max,
-            meaning: s.meaning,
-            group: s.group,
-        })
-        .collect();
-    serde_json::to_string_pretty(&specs)
+    serde_json::to_string_pretty(&rows())
         .map_err(|e| CliError::Io(format!("cannot format the table: {e}")))
 }
 

@@ -133,11 +133,7 @@ pub fn parse_assignment(arg: &str) -> CliResult<(Key, f64)> {
     };
     let name = name.trim();
     if let Some(w) = well_spec(name) {
-        let t = value.trim();
-        let v: f64 = t.parse().map_err(|_| {
-            CliError::Input(format!("{context}: well key '{name}' = '{t}' is not a number"))
-        })?;
-        w.check(v).map_err(|e| CliError::Input(format!("{context}: {e}")))?;
+        let v = w.parse(value).map_err(|e| CliError::Input(format!("{context}: {e}")))?;
         return Ok((Key::Well(w), v));
     }
     let s = lookup(name, &context)?;

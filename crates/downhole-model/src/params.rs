@@ -25,6 +25,9 @@ pub enum ParamGroup {
     Bit,
     /// Numerical integration.
     Numerics,
+    /// The well and drill string above the span ([`crate::Well`]): not parameters of the
+    /// model, they derive `k_tors` and `j_bha`.
+    Well,
 }
 
 impl ParamGroup {
@@ -38,13 +41,15 @@ impl ParamGroup {
             Self::Torsion => "Torsional chain and top drive",
             Self::Bit => "Bit-rock interaction",
             Self::Numerics => "Numerics",
+            Self::Well => "Well",
         }
     }
 }
 
-/// Description of one public parameter.
+/// Description of one public parameter of a `T`: of the model's [`Params`] (the default),
+/// or of a [`crate::Well`] ([`crate::WellSpec`]).
 #[derive(Clone, Copy, Debug)]
-pub struct ParamSpec {
+pub struct ParamSpec<T: 'static = Params> {
     /// Public name (CLI `--set name=value`, URL query key, scenario file key).
     pub name: &'static str,
     /// Default value, in the unit of [`ParamSpec::unit`].
@@ -59,19 +64,19 @@ pub struct ParamSpec {
     pub meaning: &'static str,
     /// Group for display.
     pub group: ParamGroup,
-    get: fn(&Params) -> f64,
-    pub(crate) set: fn(&mut Params, f64),
+    pub(crate) get: fn(&T) -> f64,
+    pub(crate) set: fn(&mut T, f64),
 }
 
-impl ParamSpec {
+impl<T> ParamSpec<T> {
     /// Read this parameter from a parameter set.
-    pub fn get(&self, p: &Params) -> f64 {
+    pub fn get(&self, p: &T) -> f64 {
         (self.get)(p)
     }
 
     /// Write this parameter without any check. Whatever is built this way must pass
     /// [`Params::validate`] before it is used ([`crate::Simulation`] and [`crate::run`] do so).
-    pub fn write_unchecked(&self, p: &mut Params, value: f64) {
+    pub fn write_unchecked(&self, p: &mut T, value: f64) {
         (self.set)(p, value);
     }
 
@@ -216,9 +221,9 @@ impl fmt::Display for Num {
 /// A parameter's allowed range, displayed as `min to max unit`.
 #[derive(Clone, Copy, Debug)]
 pub struct RangeText {
-    pub(crate) min: f64,
-    pub(crate) max: f64,
-    pub(crate) unit: &'static str,
+    min: f64,
+    max: f64,
+    unit: &'static str,
 }
 
 impl fmt::Display for RangeText {
@@ -271,41 +276,49 @@ impl fmt::Display for ParamError {
 
 impl core::error::Error for ParamError {}
 
-macro_rules! params {
-    ($( $(#[doc = $doc:expr])* $name:ident : $default:expr, $unit:expr, [$min:expr, $max:expr], $group:ident, $meaning:expr; )*) => {
-        /// Every model parameter, in the unit its public name implies (SI unless the name
-        /// ends in `_deg`, `_kn` or is `rpm`). Defaults are those of MODEL.md section 2.
+/// A struct of named `f64` values, its `Default` and its table of [`ParamSpec`]s, from one
+/// list of `name: default, unit, [min, max], group, meaning;`.
+macro_rules! spec_table {
+    ($(#[doc = $sdoc:expr])* struct $struct:ident; $(#[doc = $tdoc:expr])* table $table:ident;
+     $( $(#[doc = $doc:expr])* $name:ident : $default:expr, $unit:expr, [$min:expr, $max:expr], $group:ident, $meaning:expr; )*) => {
+        $(#[doc = $sdoc])*
         #[derive(Clone, Copy, Debug, PartialEq)]
         #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
         #[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
-        pub struct Params {
+        pub struct $struct {
             $( $(#[doc = $doc])* pub $name: f64, )*
         }
 
-        impl Default for Params {
+        impl Default for $struct {
             fn default() -> Self {
                 Self { $( $name: $default, )* }
             }
         }
 
-        /// The parameter table: name, default, unit, range, meaning, group, in MODEL.md order.
-        pub static PARAM_SPECS: &[ParamSpec] = &[
-            $( ParamSpec {
+        $(#[doc = $tdoc])*
+        pub static $table: &[$crate::params::ParamSpec<$struct>] = &[
+            $( $crate::params::ParamSpec {
                 name: stringify!($name),
                 default: $default,
                 unit: $unit,
                 min: $min,
                 max: $max,
                 meaning: $meaning,
-                group: ParamGroup::$group,
+                group: $crate::params::ParamGroup::$group,
                 get: |p| p.$name,
                 set: |p, v| p.$name = v,
             }, )*
         ];
     };
 }
+pub(crate) use spec_table;
 
-params! {
+spec_table! {
+    /// Every model parameter, in the unit its public name implies (SI unless the name
+    /// ends in `_deg`, `_kn` or is `rpm`). Defaults are those of MODEL.md section 2.
+    struct Params;
+    /// The parameter table: name, default, unit, range, meaning, group, in MODEL.md order.
+    table PARAM_SPECS;
     /// Well inclination (°): 0 vertical, 90 horizontal.
     alpha_deg: 90.0, "deg", [0.0, 90.0], Operation, "well inclination (0 vertical, 90 horizontal)";
     /// Weight on bit (kN).

@@ -10,133 +10,37 @@
 use core::f64::consts::PI;
 
 use crate::math::sqrt;
-use crate::params::{ParamError, Params, RangeText};
+use crate::params::{ParamError, ParamSpec, Params, spec_table};
 
 /// Poisson's ratio of the steel, for the shear modulus `G = youngs / (2 (1 + ν))`.
 pub const POISSON_RATIO: f64 = 0.3;
 
-/// Description of one key of a well: the same fields as [`crate::ParamSpec`].
-#[derive(Clone, Copy, Debug)]
-pub struct WellSpec {
-    /// Public name (`--set depth_m=4500`, a scenario file's `[well]` key, the URL).
-    pub name: &'static str,
-    /// Default value (m): the description of [`Params::default`]'s string.
-    pub default: f64,
-    /// Unit of the value.
-    pub unit: &'static str,
-    /// Smallest allowed value (inclusive).
-    pub min: f64,
-    /// Largest allowed value (inclusive).
-    pub max: f64,
-    /// One-line meaning.
-    pub meaning: &'static str,
-    get: fn(&Well) -> f64,
-    set: fn(&mut Well, f64),
-}
+/// Description of one key of a well: its name, default, unit, range and meaning.
+pub type WellSpec = ParamSpec<Well>;
 
-impl WellSpec {
-    /// Read this key of a well.
-    pub fn get(&self, w: &Well) -> f64 {
-        (self.get)(w)
-    }
-
-    /// The allowed range as text, e.g. `500 to 8000 m`.
-    pub fn range_text(&self) -> RangeText {
-        RangeText { min: self.min, max: self.max, unit: self.unit }
-    }
-
-    /// Check a value against this key's range (not against the other keys).
-    pub fn check(&self, value: f64) -> Result<(), ParamError> {
-        if !value.is_finite() || value < self.min || value > self.max {
-            return Err(ParamError::OutOfRange {
-                name: self.name,
-                value,
-                min: self.min,
-                max: self.max,
-                unit: self.unit,
-            });
-        }
-        Ok(())
-    }
-}
-
-/// The well and string above the modelled span: what a driller gives instead of `k_tors`
-/// and `j_bha`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
-pub struct Well {
+spec_table! {
+    /// The well and string above the modelled span: what a driller gives instead of
+    /// `k_tors` and `j_bha`. Metres; the defaults are MODEL.md section 9's default well, the
+    /// description of [`Params::default`]'s string.
+    struct Well;
+    /// Every key of a [`Well`], with its default, unit and range.
+    table WELL_SPECS;
     /// Measured depth of the bit (m).
-    pub depth_m: f64,
-    /// Drill-pipe outer diameter (m).
-    pub pipe_od_m: f64,
-    /// Drill-pipe bore (m).
-    pub pipe_id_m: f64,
+    depth_m: 3220.0, "m", [500.0, 8000.0], Well, "measured depth of the bit";
+    /// Drill-pipe outer diameter (m): 5 in.
+    pipe_od_m: 5.0 * INCH, "m", [0.06, 0.2], Well, "drill-pipe outer diameter (5 in)";
+    /// Drill-pipe bore (m): 4.276 in.
+    pipe_id_m: 4.276 * INCH, "m", [0.02, 0.19], Well, "drill-pipe bore (4.276 in)";
     /// Length of the BHA, the collars above the bit (m).
-    pub bha_length_m: f64,
+    bha_length_m: 192.0, "m", [10.0, 1000.0], Well, "length of the BHA (collars) above the bit";
 }
 
 /// One inch (m).
 const INCH: f64 = 0.0254;
 
-/// Every key of a [`Well`], with its default (MODEL.md section 9's default well), unit and
-/// range.
-pub static WELL_SPECS: &[WellSpec] = &[
-    WellSpec {
-        name: "depth_m",
-        default: 3220.0,
-        unit: "m",
-        min: 500.0,
-        max: 8000.0,
-        meaning: "measured depth of the bit",
-        get: |w| w.depth_m,
-        set: |w, v| w.depth_m = v,
-    },
-    WellSpec {
-        name: "pipe_od_m",
-        default: 5.0 * INCH,
-        unit: "m",
-        min: 0.06,
-        max: 0.2,
-        meaning: "drill-pipe outer diameter (5 in)",
-        get: |w| w.pipe_od_m,
-        set: |w, v| w.pipe_od_m = v,
-    },
-    WellSpec {
-        name: "pipe_id_m",
-        default: 4.276 * INCH,
-        unit: "m",
-        min: 0.02,
-        max: 0.19,
-        meaning: "drill-pipe bore (4.276 in)",
-        get: |w| w.pipe_id_m,
-        set: |w, v| w.pipe_id_m = v,
-    },
-    WellSpec {
-        name: "bha_length_m",
-        default: 192.0,
-        unit: "m",
-        min: 10.0,
-        max: 1000.0,
-        meaning: "length of the BHA (collars) above the bit",
-        get: |w| w.bha_length_m,
-        set: |w, v| w.bha_length_m = v,
-    },
-];
-
 /// The key `name` of a well, if there is one.
 pub fn well_spec(name: &str) -> Option<&'static WellSpec> {
     WELL_SPECS.iter().find(|s| s.name == name)
-}
-
-impl Default for Well {
-    fn default() -> Self {
-        let mut w = Self { depth_m: 0.0, pipe_od_m: 0.0, pipe_id_m: 0.0, bha_length_m: 0.0 };
-        for s in WELL_SPECS {
-            (s.set)(&mut w, s.default);
-        }
-        w
-    }
 }
 
 /// The torsional parameters a well gives, and what they mean on the rig.
