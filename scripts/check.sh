@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Command 2: every check and test of the project, failing fast with a clear message.
-#   install-deps, cargo fmt, clippy (host and wasm32), cargo test (unit, integration, property,
-#   kittest snapshots), cargo doc with warnings as errors (broken intra-doc links fail), the
+#   install-deps, cargo fmt, clippy (host and wasm32), the workspace's tests (unit, integration,
+#   property, kittest snapshots; cargo-nextest where present, then the doctests), cargo doc with warnings as errors (broken intra-doc links fail), the
 #   no_std build for x86_64-unknown-none, native vs wasm, the cargo-fuzz targets (in the
 #   background, beside the builds from cargo doc to the bundle), trunk build --release, and
 #   the headless-Chromium end-to-end tests in tests/e2e.
@@ -128,6 +128,17 @@ fuzz_wait() {
   return "$rc"
 }
 
+# The workspace's tests: with cargo-nextest where the machine has it (every test binary side by
+# side, one process per test: 286 s against cargo test's 415 s on 2 cores, the binaries
+# built), then the doctests, which nextest does not run; plain cargo test otherwise.
+workspace_tests() {
+  if cargo nextest --version >/dev/null 2>&1; then
+    cargo nextest run --workspace && cargo test --workspace --doc
+  else
+    cargo test --workspace
+  fi
+}
+
 e2e() {
   [ -f "$ROOT/dist/index.html" ] || { echo "dist/index.html missing: trunk build did not produce the bundle" >&2; return 1; }
   node --test --test-concurrency=1 "$ROOT"/tests/e2e/*.test.js
@@ -161,7 +172,7 @@ use_node20_if_installed   # install-deps may just have added Node.js 20 (a child
 section "cargo fmt --check"                    cargo fmt --all --check
 section "clippy (host, all targets)"           cargo clippy --workspace --all-targets -- -D warnings
 section "clippy (app, map worker, wasm bench, DOM mirror; wasm32)" cargo clippy -p downhole-app -p downhole-map -p downhole-wasm-bench -p egui-dom-a11y --target wasm32-unknown-unknown -- -D warnings
-section "cargo test (workspace)"               cargo test --workspace
+section "tests (workspace; nextest, doctests)"  workspace_tests
 # Mutation testing of the force laws (contact, bit, fluid, top drive): any missed mutant fails.
 section "mutation testing (force laws)"        bash "$ROOT/scripts/mutants.sh" --ci
 fuzz_start

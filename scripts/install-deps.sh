@@ -74,13 +74,20 @@ cargo_tool() {
   fi
   log "installing $crate $version (found: ${have:-none}); $about"
   local t0=$SECONDS
-  run cargo install "$crate" --version "$version" "$@" --force
+  run env "${TOOL_PROFILE[@]}" cargo install "$crate" --version "$version" "$@" --force
   log "$crate installed in $((SECONDS - t0)) s"
   installed+=("$crate $version")
 }
 
 # --locked: without it a newer lightningcss alpha is picked and fails to compile.
-cargo_tool trunk trunk "$TRUNK_VERSION" "about 8 minutes on 2 cores" trunk --locked
+# Trunk's release profile is for shipping it (fat LTO, one codegen unit); here it only has to
+# run: no LTO, 16 codegen units, opt-level 1 (16 min of CPU in all, against more than 16.5 min
+# for its own profile before the LTO link even starts; docs/DEVELOPING.md).
+TOOL_PROFILE=(CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16
+  CARGO_PROFILE_RELEASE_OPT_LEVEL=1)
+cargo_tool trunk trunk "$TRUNK_VERSION" "about 11 minutes on 2 cores" trunk --locked
+# The other tools' profiles have no LTO: as they are.
+TOOL_PROFILE=(CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-auto}")
 # check.sh runs the fuzz targets.
 [ "$SERVE_ONLY" = 1 ] || cargo_tool cargo-fuzz cargo-fuzz "$CARGO_FUZZ_VERSION" "about 1 minute" "cargo fuzz" --locked
 
