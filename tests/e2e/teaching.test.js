@@ -25,13 +25,19 @@ const call = (page, name, ...args) =>
   page.evaluate(([n, a]) => window.downhole[n](...a), [name, args]);
 const json = async (page, name, ...args) => JSON.parse(await call(page, name, ...args));
 
+/** The lesson's live check follows the run a frame at a time; the page (?test_hooks=1)
+ * fast-forwards this much simulated time per frame on top of the clock's (about what one
+ * frame steps at speed 5 anyway), so the checks see the same run, only sooner. */
+const LESSON_FORWARD_S = 0.5;
+
 /** Wait until `pred(lesson_status())` or the simulated time passes `until_t`; returns the last status. */
 async function lessonUntil(page, pred, untilT) {
   for (;;) {
     const l = await json(page, 'lesson_status');
     const s = await h.status(page);
     if (pred(l) || s.t >= untilT) return { lesson: l, t: s.t };
-    await page.waitForTimeout(250);
+    assert.equal(await call(page, 'test_advance', LESSON_FORWARD_S), null);
+    await until(page, async () => (await h.status(page)).t >= s.t + LESSON_FORWARD_S, 'a frame with the fast forward');
   }
 }
 
@@ -61,7 +67,7 @@ async function takeLesson(page, id, moves, budgetS) {
 
 test('two lessons: the sliders the right way meet the goal, the wrong way do not', { timeout: TEST_TIMEOUT_MS }, async () => {
   const problems = [];
-  const { page } = await open('lessons', '', problems);
+  const { page } = await open('lessons', '?test_hooks=1', problems);
   assert.equal(await call(page, 'speed', 5), null);
   const list = await json(page, 'lessons');
   assert.ok(list.length >= 6 && list.some((l) => l.id === 'low_side'), JSON.stringify(list));

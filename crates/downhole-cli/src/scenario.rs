@@ -70,9 +70,12 @@ fn known_presets() -> String {
 /// Look up a parameter by name; `context` says where the name came from.
 pub fn lookup(name: &str, context: &str) -> CliResult<&'static ParamSpec> {
     spec(name).ok_or_else(|| {
+        let well: Vec<&str> = WELL_SPECS.iter().map(|s| s.name).collect();
         CliError::Input(format!(
-            "{context}: unknown parameter '{name}' (known parameters: {})",
-            known_params()
+            "{context}: unknown parameter '{name}' (known parameters: {}; the well's keys, in a \
+             [well] table or with --set: {})",
+            known_params(),
+            well.join(", ")
         ))
     })
 }
@@ -229,8 +232,14 @@ fn check_entries(entries: Vec<(String, RawValue)>, context: &str) -> CliResult<S
 fn check_well(value: RawValue, context: &str) -> CliResult<Vec<(&'static str, f64)>> {
     let known = || WELL_SPECS.iter().map(|s| s.name).collect::<Vec<_>>().join(", ");
     let RawValue::Table(entries) = value else {
+        let given = match value {
+            RawValue::Number(v) => v.to_string(),
+            RawValue::Text(t) => format!("\"{}\"", short(&t)),
+            RawValue::Other(o) => short(&o),
+            RawValue::Table(_) => String::new(),
+        };
         return Err(CliError::Input(format!(
-            "{context}: key 'well' must be a table of the well's keys ({})",
+            "{context}: key 'well' = {given} must be a table of the well's keys ({})",
             known()
         )));
     };
@@ -239,8 +248,13 @@ fn check_well(value: RawValue, context: &str) -> CliResult<Vec<(&'static str, f6
     for (key, v) in entries {
         let s = lookup_well(&key, &context)?;
         let RawValue::Number(v) = v else {
+            let given = match v {
+                RawValue::Text(t) => format!("\"{}\"", short(&t)),
+                RawValue::Other(o) => short(&o),
+                _ => "a table".to_owned(),
+            };
             return Err(CliError::Input(format!(
-                "{context}: well key '{key}' is not a number (allowed range {})",
+                "{context}: well key '{key}' = {given} is not a number (allowed range {})",
                 s.range_text()
             )));
         };
@@ -350,47 +364,42 @@ pub fn assemble(sources: &ParamSources, shorthands: &[(&str, &str, &str)]) -> Cl
     assemble_case(sources, shorthands).map(|c| c.params)
 }
 
-/// Where the string's torsion was last set: by a well, or by hand (`k_tors`, `j_bha`).
-#[derive(Clone, Copy, PartialEq)]
-enum Torsion {
-    Preset,
-    ByWell,
-    ByHand,
-}
-
 /// One source's keys (a file, or the command line): refuses a well key and a hand-set
-/// `k_tors` or `j_bha` together, naming both.
+/// `k_tors` or `j_bha` together, naming both with their values.
 #[derive(Default)]
 struct Layer {
-    well_key: Option<&'static str>,
-    hand_key: Option<&'static str>,
+    well_key: Option<(&'static str, f64)>,
+    hand: Vec<(&'static str, f64)>,
 }
 
 impl Layer {
-    fn saw(&mut self, key: Key, context: &str) -> CliResult<()> {
+    fn saw(&mut self, key: Key, value: f64, context: &str) -> CliResult<()> {
         match key {
-            Key::Well(w) => self.well_key = self.well_key.or(Some(w.name)),
-            Key::Param(s) if WELL_DERIVED.contains(&s.name) => {
-                self.hand_key = self.hand_key.or(Some(s.name));
-            }
+            Key::Well(w) => self.well_key = self.well_key.or(Some((w.name, value))),
+            Key::Param(s) if WELL_DERIVED.contains(&s.name) => self.hand.push((s.name, value)),
             Key::Param(_) => {}
         }
-        match (self.hand_key, self.well_key) {
-            (Some(hand), Some(well)) => Err(CliError::Input(format!(
-                "{context}: '{hand}' and the well's '{well}' both set the string's torsion; \
-                 give one or the other (a well derives k_tors and j_bha)"
+        match (self.hand.first(), self.well_key) {
+            (Some((hand, hv)), Some((well, wv))) => Err(CliError::Input(format!(
+                "{context}: '{hand}' = {hv} and the well's '{well}' = {wv} both set the string's \
+                 torsion; give one or the other (a well derives k_tors and j_bha)"
             ))),
             _ => Ok(()),
         }
     }
+}
 
-    /// What this layer leaves the torsion to, after `before`.
-    fn torsion(&self, before: Torsion) -> Torsion {
-        match (self.well_key, self.hand_key) {
-            (Some(_), _) => Torsion::ByWell,
-            (None, Some(_)) => Torsion::ByHand,
-            (None, None) => before,
+/// The hand values of `k_tors` and `j_bha` that come after the last layer with a well key:
+/// the layers' own, in order, kept only past the last well.
+#[derive(Default)]
+struct HandAfterWell(Vec<(&'static str, f64)>);
+
+impl HandAfterWell {
+    fn after(&mut self, layer: &Layer) {
+        if layer.well_key.is_some() {
+            self.0.clear();
         }
+        self.0.extend_from_slice(&layer.hand);
     }
 }
 
@@ -400,7 +409,7 @@ pub fn assemble_case(sources: &ParamSources, shorthands: &[(&str, &str, &str)]) 
     let mut well: Option<Well> = None;
     // Where the well was last set, for its errors.
     let mut well_from = String::new();
-    let mut torsion = Torsion::Preset;
+    let mut hand = HandAfterWell::default();
     if let Some(id) = &sources.preset {
         let pr = lookup_preset(id, "--preset")?;
         apply_preset(&mut p, pr, "--preset")?;
@@ -413,47 +422,52 @@ pub fn assemble_case(sources: &ParamSources, shorthands: &[(&str, &str, &str)]) 
         }
         let mut layer = Layer::default();
         for (name, value) in sc.values {
-            layer.saw(Key::Param(lookup(name, &context)?), &context)?;
+            layer.saw(Key::Param(lookup(name, &context)?), value, &context)?;
             put(&mut p, name, value, &context)?;
         }
         for (name, value) in sc.well {
-            layer.saw(Key::Well(lookup_well(name, &context)?), &context)?;
+            layer.saw(Key::Well(lookup_well(name, &context)?), value, &context)?;
             set_well(&mut well, name, value, &context)?;
             well_from = format!("{context} [well]");
         }
-        torsion = layer.torsion(torsion);
+        hand.after(&layer);
     }
     let mut layer = Layer::default();
     for arg in &sources.set {
         let context = format!("--set {arg}");
         let (key, v) = parse_assignment(arg)?;
-        layer.saw(key, "the command line")?;
+        layer.saw(key, v, "the command line")?;
         match key {
             Key::Param(s) => put(&mut p, s.name, v, &context)?,
             Key::Well(w) => {
                 set_well(&mut well, w.name, v, &context)?;
-                well_from = "the well of the command line (--set)".to_owned();
+                well_from = "the command line (--set)".to_owned();
             }
         }
     }
-    torsion = layer.torsion(torsion);
+    hand.after(&layer);
     for &(flag, name, text) in shorthands {
         let s = lookup(name, flag)?;
         let v = parse_value(s, text, &format!("{flag} {text}"))?;
         put(&mut p, name, v, flag)?;
     }
-    match (well, torsion) {
-        (Some(w), Torsion::ByWell) => {
-            w.validate().map_err(|e| CliError::Input(format!("{well_from}: {e}")))?;
-            let t = w.torsion(&p);
-            let context = format!("{well_from}: the string it derives");
-            put(&mut p, "k_tors", t.k_tors, &context)?;
-            put(&mut p, "j_bha", t.j_bha, &context)?;
-            Ok(Case { params: p, well: Some(w) })
-        }
-        // A later layer set the string by hand: a custom string, no well.
-        _ => Ok(Case { params: p, well: None }),
+    let Some(w) = well else { return Ok(Case { params: p, well: None }) };
+    w.validate().map_err(|e| CliError::Input(format!("{well_from}: {e}")))?;
+    let t = w.torsion(&p);
+    for (name, value) in [("k_tors", t.k_tors), ("j_bha", t.j_bha)] {
+        p.set_unchecked_relations(name, value).map_err(|e| {
+            CliError::Input(format!(
+                "{well_from}: the well (depth_m = {}, pipe_od_m = {}, pipe_id_m = {}, \
+                 bha_length_m = {}) gives a string the model cannot take: {e}",
+                w.depth_m, w.pipe_od_m, w.pipe_id_m, w.bha_length_m
+            ))
+        })?;
     }
+    // A later hand value overrides the well's: the string is then a custom one.
+    for &(name, value) in &hand.0 {
+        put(&mut p, name, value, "a hand-set value after the well")?;
+    }
+    Ok(Case { params: p, well: hand.0.is_empty().then_some(w) })
 }
 
 /// Set a well key, starting from the default well.

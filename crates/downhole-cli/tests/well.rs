@@ -74,10 +74,22 @@ fn one_source_sets_the_string_by_hand_or_by_a_well_not_both() {
     let v = summary(dir.path(), &["--preset", "horizontal", "--set", "k_tors=250"]).expect("runs");
     assert_eq!(v["params"]["k_tors"].as_f64(), Some(250.0));
     std::fs::write(dir.path().join("w.toml"), "[well]\ndepth_m = 5000\n").unwrap();
+    let by_well = summary(dir.path(), &["--scenario", "w.toml"]).expect("runs");
     let v = summary(dir.path(), &["--scenario", "w.toml", "--set", "k_tors=250"]).expect("runs");
     assert_eq!(v["params"]["k_tors"].as_f64(), Some(250.0));
+    assert_eq!(v["params"]["j_bha"], by_well["params"]["j_bha"], "the other stays the well's");
     assert!(v["well"].is_null(), "a custom string has no well");
-    assert_eq!(entries(dir.path()), ["both.toml", "r.csv", "w.toml"], "no file from a refusal");
+    // The well is checked even when a later hand value overrides it.
+    std::fs::write(dir.path().join("bad.toml"), "[well]\ndepth_m = 800\nbha_length_m = 900\n")
+        .unwrap();
+    let (_, e) = summary(dir.path(), &["--scenario", "bad.toml", "--set", "k_tors=250"])
+        .expect_err("a bad well");
+    assert!(e.contains("bha_length_m < depth_m") && e.contains("bad.toml"), "{e}");
+    assert_eq!(
+        entries(dir.path()),
+        ["bad.toml", "both.toml", "r.csv", "w.toml"],
+        "no file from a refusal"
+    );
 }
 
 #[test]
@@ -86,14 +98,26 @@ fn a_bad_well_is_one_line_naming_the_key_and_writes_nothing() {
     std::fs::write(dir.path().join("not_a_table.toml"), "well = 3\n").unwrap();
     std::fs::write(dir.path().join("unknown.json"), r#"{"well": {"depth": 4000}}"#).unwrap();
     std::fs::write(dir.path().join("text.toml"), "[well]\ndepth_m = \"deep\"\n").unwrap();
-    let cases: [(&[&str], &[&str]); 7] = [
+    // 1 m of 8 in pipe is far too stiff for the model: named by the well's keys and values.
+    let stiff: &[&str] = &[
+        "--set",
+        "pipe_od_m=0.2",
+        "--set",
+        "pipe_id_m=0.1",
+        "--set",
+        "depth_m=600",
+        "--set",
+        "bha_length_m=599",
+    ];
+    let cases: [(&[&str], &[&str]); 8] = [
+        (stiff, &["depth_m = 600", "bha_length_m = 599", "'k_tors'", "1 to 1e6"]),
         (&["--set", "depth_m=9000"], &["'depth_m' = 9000", "500 to 8000 m"]),
-        (&["--set", "depth_m=deep"], &["'depth_m'", "not a number"]),
+        (&["--set", "depth_m=deep"], &["'depth_m' = 'deep'", "not a number", "500 to 8000 m"]),
         (&["--set", "depth_m=600", "--set", "bha_length_m=700"], &["bha_length_m < depth_m"]),
         (&["--set", "pipe_id_m=0.15"], &["pipe_id_m < pipe_od_m"]),
-        (&["--scenario", "not_a_table.toml"], &["'well' must be a table", "depth_m"]),
+        (&["--scenario", "not_a_table.toml"], &["'well' = 3 must be a table", "depth_m"]),
         (&["--scenario", "unknown.json"], &["unknown well key 'depth'", "bha_length_m"]),
-        (&["--scenario", "text.toml"], &["'depth_m' is not a number", "500 to 8000 m"]),
+        (&["--scenario", "text.toml"], &["'depth_m' = \"deep\" is not a number", "500 to 8000 m"]),
     ];
     for (args, says) in cases {
         let (code, e) = summary(dir.path(), args).expect_err("refused");

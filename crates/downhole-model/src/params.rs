@@ -237,7 +237,9 @@ impl fmt::Display for ParamError {
         match self {
             Self::Unknown { name } => write!(f, "unknown parameter '{}'", name.as_str()),
             Self::NotANumber { name, text } => {
-                let range = spec(name).map(|s| s.range_text());
+                let range = spec(name)
+                    .map(|s| s.range_text())
+                    .or_else(|| crate::well::well_spec(name).map(|s| s.range_text()));
                 match range {
                     Some(r) => write!(
                         f,
