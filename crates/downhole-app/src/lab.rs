@@ -9,7 +9,7 @@ pub use downhole_model::WEAR_SECTORS;
 use downhole_model::drive::{DriveEnd, Landings, Watch, drive};
 use downhole_model::{
     CriticalSpeed, DriveTuning, Integrator, LateralState, Metrics, MotionPhase, MudPulse, Params,
-    Recorder, Sample, Simulation, Start, State, TorsionalState, critical_speed, health_check,
+    Recorder, Sample, Simulation, Start, State, TorsionalState, Well, critical_speed, health_check,
 };
 
 /// The states are named once the metrics window covers this much simulated time (s); until
@@ -80,6 +80,9 @@ pub struct Lab {
     stop_at: Option<f64>,
     /// A change of the parameters being ramped ([`Lab::ramp_params`]).
     ramp: Option<Ramp>,
+    /// The well the string's `k_tors` and `j_bha` come from, if the case was given as one
+    /// ([`Lab::set_well`]); `None` for a string given by its parameters.
+    well: Option<Well>,
 }
 
 /// Parameters moving linearly from `from` (at `t0`) to `to` (at `t1`), as a driller's hands
@@ -210,6 +213,7 @@ impl Lab {
             telemetry: MudPulse::default(),
             stop_at: None,
             ramp: None,
+            well: None,
         };
         lab.critical = critical_speeds(lab.sim.params());
         lab.record_now(); // the initial state is at rest: healthy
@@ -501,21 +505,35 @@ impl Lab {
     /// Change one parameter live by public name (the model validates it); the state
     /// carries on. On error nothing changes and the model's message is returned.
     pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), String> {
-        let dt = self.params().dt;
+        let old = *self.params();
         self.sim.set_param(name, value).map_err(|e| e.to_string())?;
         self.ramp = None;
-        self.after_params_change(dt);
+        self.after_params_change(old);
         Ok(())
     }
 
     /// Replace every parameter live (e.g. a preset); the state carries on. A ramp in
     /// progress stops where it is.
     pub fn set_params(&mut self, params: Params) -> Result<(), String> {
-        let dt = self.params().dt;
+        let old = *self.params();
         self.sim.set_params(params).map_err(|e| e.to_string())?;
         self.ramp = None;
-        self.after_params_change(dt);
+        self.after_params_change(old);
         Ok(())
+    }
+
+    /// Take the string of well `w` (its `k_tors` and `j_bha`, MODEL.md section 9, with the
+    /// live collars and steel); the state carries on. On error nothing changes.
+    pub fn set_well(&mut self, w: Well) -> Result<(), String> {
+        let p = w.apply(self.params()).map_err(|e| e.to_string())?;
+        self.set_params(p)?;
+        self.well = Some(w);
+        Ok(())
+    }
+
+    /// The well the string comes from, if the case was given as one.
+    pub fn well(&self) -> Option<&Well> {
+        self.well.as_ref()
     }
 
     /// Move the parameters linearly to `to` over the next `over_s` of simulated time (at
@@ -561,7 +579,22 @@ impl Lab {
     /// After a live change: the phase tracker's reference load, and, when the step changed,
     /// buffers re-sized so they still span [`METRICS_WINDOW_S`] and [`TRACE_S`] (the
     /// metrics window starts afresh; the trace keeps its newest samples).
-    fn after_params_change(&mut self, old_dt: f64) {
+    fn after_params_change(&mut self, old: Params) {
+        // The well stays while the string is the one it gave: then a new collar or steel
+        // changes the string with it. A string set otherwise (by hand, a preset, a lesson)
+        // is a custom one.
+        if let Some(w) = self.well {
+            let p = *self.params();
+            let same_string = p.k_tors == old.k_tors && p.j_bha == old.j_bha;
+            self.well = None;
+            if same_string && let Ok(derived) = w.apply(&p) {
+                if derived != p {
+                    let _ = self.sim.set_params(derived);
+                }
+                self.well = Some(w);
+            }
+        }
+        let old_dt = old.dt;
         self.recorder.set_model(self.sim.model());
         self.critical = critical_speeds(self.sim.params());
         if self.params().dt != old_dt {
@@ -635,6 +668,36 @@ fn unreachable_default() -> Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_well_follows_the_collars_and_a_hand_set_string_is_custom() {
+        let (mut lab, _) = Lab::new(Params::default());
+        let mut w = Well::default();
+        w.set("depth_m", 4500.0).unwrap();
+        lab.set_well(w).unwrap();
+        let t = w.torsion(lab.params());
+        assert_eq!((lab.params().k_tors, lab.params().j_bha), (t.k_tors, t.j_bha));
+        // Bigger collars: the well stays and j_bha follows them.
+        lab.set_param("collar_od", 0.178).unwrap();
+        assert_eq!(lab.well(), Some(&w));
+        assert_eq!(lab.params().j_bha, w.torsion(lab.params()).j_bha);
+        // The top drive's tuning does not touch the string.
+        lab.set_param("kp", 4000.0).unwrap();
+        assert_eq!(lab.well(), Some(&w));
+        // k_tors by hand: a custom string, kept as set.
+        lab.set_param("k_tors", 250.0).unwrap();
+        assert_eq!((lab.well(), lab.params().k_tors), (None, 250.0));
+        // A well the model cannot take changes nothing.
+        let mut stiff = Well::default();
+        for (k, v) in
+            [("pipe_od_m", 0.2), ("pipe_id_m", 0.1), ("depth_m", 600.0), ("bha_length_m", 599.0)]
+        {
+            stiff.set(k, v).unwrap();
+        }
+        let before = *lab.params();
+        assert!(lab.set_well(stiff).unwrap_err().contains("'k_tors'"));
+        assert_eq!((*lab.params(), lab.well()), (before, None));
+    }
 
     #[test]
     fn stepping_records_on_a_fixed_grid_and_reset_clears() {

@@ -92,7 +92,11 @@ impl<T> ParamSpec<T> {
         let t = text.trim();
         let value: f64 = t
             .parse()
-            .map_err(|_| ParamError::NotANumber { name: self.name, text: NameBuf::new(t) })?;
+            .map_err(|_| ParamError::NotANumber {
+                name: self.name,
+                text: NameBuf::new(t),
+                range: self.range_text(),
+            })?;
         self.check(value)?;
         Ok(value)
     }
@@ -139,6 +143,8 @@ pub enum ParamError {
         name: &'static str,
         /// The text that was given (truncated to 48 bytes).
         text: NameBuf,
+        /// The parameter's allowed range.
+        range: RangeText,
     },
     /// The integration step is too large for the fastest mode of the model.
     StepTooLarge {
@@ -219,7 +225,7 @@ impl fmt::Display for Num {
 }
 
 /// A parameter's allowed range, displayed as `min to max unit`.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RangeText {
     min: f64,
     max: f64,
@@ -236,19 +242,11 @@ impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Unknown { name } => write!(f, "unknown parameter '{}'", name.as_str()),
-            Self::NotANumber { name, text } => {
-                let range = spec(name)
-                    .map(|s| s.range_text())
-                    .or_else(|| crate::well::well_spec(name).map(|s| s.range_text()));
-                match range {
-                    Some(r) => write!(
-                        f,
-                        "parameter '{name}' = '{}' is not a number (allowed range {r})",
-                        text.as_str()
-                    ),
-                    None => write!(f, "parameter '{name}' = '{}' is not a number", text.as_str()),
-                }
-            }
+            Self::NotANumber { name, text, range } => write!(
+                f,
+                "parameter '{name}' = '{}' is not a number (allowed range {range})",
+                text.as_str()
+            ),
             Self::OutOfRange { name, value, min, max, unit } => write!(
                 f,
                 "parameter '{name}' = {} is outside the allowed range {} to {} {unit}",

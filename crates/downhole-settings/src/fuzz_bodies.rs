@@ -6,7 +6,7 @@
 //! panics, or a result that breaks one of the invariants below.
 
 use crate::saved::{self, Saved};
-use crate::url::{parse_query, percent_decode, to_query};
+use crate::url::{parse_query, percent_decode, to_query_with_well};
 use downhole_model::{PARAM_SPECS, Params, preset};
 
 /// Percent-encode every byte except unreserved ASCII (RFC 3986), so that [`percent_decode`]
@@ -34,10 +34,11 @@ fn check_notice(n: &str, what: &str) {
 ///
 /// Invariants: [`parse_query`] never panics; the parameters it returns validate; each is the
 /// base value (the preset's, else the default) or a value that the query gave for that very
-/// key; when there is no notice, each parameter key's last value in the query is the value
-/// used; every notice starts with `URL:` and is one short line; the query that
-/// [`to_query`] writes for the result reads back to the same parameters without a notice;
-/// and [`percent_decode`] inverts percent-encoding of the text.
+/// key (`k_tors` and `j_bha` with a well: the well's); when there is no notice, each
+/// parameter key's last value in the query is the value used; every notice starts with
+/// `URL:` and is one short line; the query that [`to_query_with_well`] writes for the result
+/// reads back to the same parameters and well without a notice; and [`percent_decode`]
+/// inverts percent-encoding of the text.
 pub fn url_query(data: &[u8]) {
     let text = String::from_utf8_lossy(data);
     let q = parse_query(&text);
@@ -59,8 +60,14 @@ pub fn url_query(data: &[u8]) {
             (percent_decode(k).trim().to_owned(), percent_decode(v).trim().to_owned())
         })
         .collect();
+    let derived = q.well.map(|w| w.torsion(&q.params));
     for s in PARAM_SPECS {
         let (v, b) = (s.get(&q.params), s.get(&base));
+        if let Some(t) = derived.filter(|_| matches!(s.name, "k_tors" | "j_bha")) {
+            let want = if s.name == "k_tors" { t.k_tors } else { t.j_bha };
+            assert_eq!(v.to_bits(), want.to_bits(), "{text:?}: {} is not the well's", s.name);
+            continue;
+        }
         if v.to_bits() != b.to_bits() {
             assert!(
                 pairs.iter().any(|(k, t)| k == s.name && s.parse(t).ok() == Some(v)),
@@ -85,8 +92,9 @@ pub fn url_query(data: &[u8]) {
         assert!(n.starts_with("URL: "), "{text:?}: notice {n:?}");
         check_notice(n, &text);
     }
-    let again = parse_query(&to_query(&q.params));
+    let again = parse_query(&to_query_with_well(&q.params, q.well.as_ref()));
     assert_eq!(again.params, q.params, "{text:?}: to_query does not read back");
+    assert_eq!(again.well, q.well, "{text:?}: the well does not read back");
     assert!(again.notices.is_empty(), "{text:?}: to_query reads back with {:?}", again.notices);
     assert_eq!(percent_decode(&percent_encode(&text)), text, "percent-encoding of {text:?}");
 }

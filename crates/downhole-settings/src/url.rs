@@ -1,19 +1,26 @@
 //! The URL query, read and written in this one place: the parameter set it asks for (plus
-//! the notices to show for anything that could not be used), the query that restores a
-//! parameter set, the driller's view's telemetry (`mwd=`, `mwd_frame_s=`), the `test_hooks`
+//! the notices to show for anything that could not be used), the well it describes
+//! (`depth_m=`, `pipe_od_m=`, `pipe_id_m=`, `bha_length_m=`: [`downhole_model::Well`], which
+//! derives `k_tors` and `j_bha`), the query that restores a parameter set and its well, the driller's view's telemetry (`mwd=`, `mwd_frame_s=`), the `test_hooks`
 //! key, the origins allowed to drive an embedded app (`embed=`) and whether a query sets
 //! anything at all. Pure functions, tested natively.
 
 use downhole_model::{
-    PARAM_SPECS, Params, TELEMETRY_FRAME_MAX_S, TELEMETRY_FRAME_MIN_S, TELEMETRY_FRAME_S, preset,
-    spec,
+    PARAM_SPECS, Params, TELEMETRY_FRAME_MAX_S, TELEMETRY_FRAME_MIN_S, TELEMETRY_FRAME_S,
+    WELL_SPECS, Well, preset, spec, well_spec,
 };
+
+/// The parameters a well derives: a query that sets one of them by hand does not use a well.
+const WELL_DERIVED: [&str; 2] = ["k_tors", "j_bha"];
 
 /// What a URL query asked for.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Query {
-    /// The parameters to start with (defaults or the preset, with the valid overrides).
+    /// The parameters to start with (defaults or the preset, with the valid overrides; with
+    /// a well, its `k_tors` and `j_bha`).
     pub params: Params,
+    /// The well the query describes, if it gave a well key and the well could be used.
+    pub well: Option<Well>,
     /// The preset named by `preset=`, if it exists.
     pub preset: Option<&'static str>,
     /// The lesson named by `lesson=` (checked by the app, which knows the lessons).
@@ -330,7 +337,15 @@ pub fn parse_query(query: &str) -> Query {
             None
         }
     });
+    let mut well: Option<Well> = None;
     for (k, v) in pairs.iter().filter(|(k, _)| !APP_KEYS.contains(&k.as_str())) {
+        if let Some(w) = well_spec(k) {
+            let current = well.get_or_insert_with(Well::default);
+            if let Err(e) = w.parse(v).and_then(|value| current.set(w.name, value)) {
+                notices.push(format!("URL: {e}; using {} {}", w.default, w.unit));
+            }
+            continue;
+        }
         let Some(s) = spec(k) else {
             notices.push(format!(
                 "URL: unknown parameter '{}' (value '{}') ignored",
@@ -381,8 +396,30 @@ pub fn parse_query(query: &str) -> Query {
             }
         }
     }
+    let well = well.and_then(|w| match well_params(&w, &params, &set_keys) {
+        Ok(p) => {
+            params = p;
+            Some(w)
+        }
+        Err(e) => {
+            notices.push(format!("URL: {e}; the well was not used"));
+            None
+        }
+    });
     let notices = notices.iter().map(|n| one_line(n)).collect();
-    Query { params, preset: preset_id, lesson, quiz, view, mwd, mwd_frame_s, notices }
+    Query { params, well, preset: preset_id, lesson, quiz, view, mwd, mwd_frame_s, notices }
+}
+
+/// `params` with the string `w` derives: refused when the query also set `k_tors` or `j_bha`
+/// by hand (naming both keys), when the well is invalid, or when its string is not one the
+/// model takes.
+fn well_params(w: &Well, params: &Params, set_keys: &[&str]) -> Result<Params, String> {
+    if let Some(hand) = set_keys.iter().find(|k| WELL_DERIVED.contains(k)) {
+        return Err(format!(
+            "'{hand}' and a well key both set the string's torsion (give one or the other)"
+        ));
+    }
+    w.apply(params).map_err(|e| e.to_string())
 }
 
 /// A notice as one line of visible text: every control character (a `%0A` newline of the
@@ -399,12 +436,27 @@ fn fmt_value(v: f64) -> String {
 /// The query string (without `?`) that restores `params`: always the three operating
 /// parameters, plus every other parameter that differs from its default.
 pub fn to_query(params: &Params) -> String {
+    to_query_with_well(params, None)
+}
+
+/// [`to_query`] of a case with a well: its depth and the well's other keys that differ from
+/// the default well, and not the `k_tors` and `j_bha` it derives.
+pub fn to_query_with_well(params: &Params, well: Option<&Well>) -> String {
     let mut parts = Vec::new();
     for s in PARAM_SPECS {
         let v = s.get(params);
         let always = matches!(s.name, "alpha_deg" | "wob_kn" | "rpm");
-        if always || v != s.default {
+        let derived = well.is_some() && WELL_DERIVED.contains(&s.name);
+        if !derived && (always || v != s.default) {
             parts.push(format!("{}={}", s.name, fmt_value(v)));
+        }
+    }
+    if let Some(w) = well {
+        for s in WELL_SPECS {
+            let v = s.get(w);
+            if s.name == "depth_m" || v != s.default {
+                parts.push(format!("{}={}", s.name, fmt_value(v)));
+            }
         }
     }
     parts.join("&")
@@ -695,6 +747,43 @@ mod tests {
         assert!(r.notices[0].contains("'86\u{fffd}1'"), "{:?}", r.notices);
         assert!(r.notices[1].contains("'\u{fffd}x'"), "{:?}", r.notices);
         assert!(r.notices.iter().all(|n| !n.chars().any(char::is_control)));
+    }
+
+    #[test]
+    fn a_well_in_the_query_derives_the_string_and_reads_back() {
+        let q = parse_query("?preset=horizontal&depth_m=4500&pipe_od_m=0.1397&pipe_id_m=0.1186");
+        assert!(q.notices.is_empty(), "{:?}", q.notices);
+        let w = q.well.expect("a well");
+        assert_eq!((w.depth_m, w.pipe_od_m, w.bha_length_m), (4500.0, 0.1397, 192.0));
+        let t = w.torsion(&q.params);
+        assert_eq!((q.params.k_tors, q.params.j_bha), (t.k_tors, t.j_bha));
+        let written = to_query_with_well(&q.params, Some(&w));
+        assert!(written.contains("depth_m=4500") && !written.contains("k_tors"), "{written}");
+        let again = parse_query(&written);
+        assert_eq!((again.params, again.well), (q.params, q.well));
+        // The default well's depth is written too: the string stays the well's on reading.
+        let default = parse_query("depth_m=3220");
+        let written = to_query_with_well(&default.params, default.well.as_ref());
+        assert!(written.ends_with("&depth_m=3220"), "{written}");
+        assert_eq!(parse_query(&written).params.k_tors, default.params.k_tors);
+    }
+
+    #[test]
+    fn a_bad_well_or_a_hand_set_string_beside_it_is_named_and_not_used() {
+        for (query, says) in [
+            ("depth_m=9000", "'depth_m' = 9000 is outside the allowed range 500 to 8000 m"),
+            ("depth_m=deep", "'depth_m' = 'deep' is not a number (allowed range 500 to 8000 m)"),
+            ("depth_m=600&bha_length_m=700", "bha_length_m < depth_m"),
+            ("k_tors=250&depth_m=4000", "'k_tors' and a well key both set the string's torsion"),
+        ] {
+            let q = parse_query(query);
+            assert!(q.notices.iter().any(|n| n.contains(says)), "{query}: {:?}", q.notices);
+            assert!(q.params.validate().is_ok(), "{query}");
+        }
+        let q = parse_query("k_tors=250&depth_m=4000");
+        assert_eq!((q.params.k_tors, q.well), (250.0, None), "the hand value stays");
+        let q = parse_query("depth_m=600&bha_length_m=700");
+        assert_eq!((q.params.k_tors, q.well), (Params::default().k_tors, None));
     }
 
     #[test]

@@ -71,11 +71,13 @@ fn value() -> impl Strategy<Value = String> {
     ]
 }
 
-/// A key: a parameter name (sometimes escaped), an app key, or garbage.
+/// A key: a parameter name (sometimes escaped), a well key, an app key, or garbage.
 fn key() -> impl Strategy<Value = String> {
     let names: Vec<String> = PARAM_SPECS.iter().map(|s| s.name.to_owned()).collect();
+    let well: Vec<String> = downhole_model::WELL_SPECS.iter().map(|s| s.name.to_owned()).collect();
     prop_oneof![
         4 => proptest::sample::select(names.clone()),
+        1 => proptest::sample::select(well),
         1 => proptest::sample::select(names).prop_map(|n| format!("%{:02x}{}", n.as_bytes()[0], &n[1..])),
         1 => proptest::sample::select(vec!["preset".to_owned(), "lesson".to_owned(), "quiz".to_owned(), "view".to_owned()]),
         1 => "[a-z_%=+]{0,6}",

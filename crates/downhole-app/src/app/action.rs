@@ -9,7 +9,7 @@ use crate::lessons::LessonAction;
 use crate::map::MapAction;
 use crate::quiz::QuizAction;
 use crate::state::shared::Command;
-use crate::state::url::{Mwd, telemetry_query, to_query};
+use crate::state::url::{Mwd, telemetry_query, to_query_with_well};
 use crate::units::Units;
 use crate::views::Projection;
 
@@ -234,7 +234,7 @@ impl DownholeApp {
         if let Some(q) = self.quiz.page_query() {
             return q;
         }
-        let mut q = to_query(self.lab.params());
+        let mut q = to_query_with_well(self.lab.params(), self.lab.well());
         if self.settings.view != ViewMode::Lab {
             q.push_str(&format!("&view={}", self.settings.view.id()));
         }

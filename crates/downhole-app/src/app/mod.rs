@@ -95,9 +95,14 @@ impl DownholeApp {
     /// Create the app.
     pub fn new(ctx: &egui::Context, opts: AppOptions) -> Self {
         let q = parse_query(&opts.query);
-        let (lab, err) = Lab::new(q.params);
+        let (mut lab, err) = Lab::new(q.params);
         let mut notices = q.notices;
         notices.extend(err);
+        if let Some(w) = q.well
+            && let Err(e) = lab.set_well(w)
+        {
+            notices.push(format!("URL: the well was not used: {e}"));
+        }
         let shared = opts.shared.unwrap_or_default();
         let mut settings = DisplaySettings::default();
         {
