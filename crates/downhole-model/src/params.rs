@@ -90,13 +90,11 @@ impl<T> ParamSpec<T> {
     /// This is the one parsing path of every front end.
     pub fn parse(&self, text: &str) -> Result<f64, ParamError> {
         let t = text.trim();
-        let value: f64 = t
-            .parse()
-            .map_err(|_| ParamError::NotANumber {
-                name: self.name,
-                text: NameBuf::new(t),
-                range: self.range_text(),
-            })?;
+        let value: f64 = t.parse().map_err(|_| ParamError::NotANumber {
+            name: self.name,
+            text: NameBuf::new(t),
+            range: self.range_text(),
+        })?;
         self.check(value)?;
         Ok(value)
     }
