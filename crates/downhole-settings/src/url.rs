@@ -340,9 +340,14 @@ pub fn parse_query(query: &str) -> Query {
     let mut well: Option<Well> = None;
     for (k, v) in pairs.iter().filter(|(k, _)| !APP_KEYS.contains(&k.as_str())) {
         if let Some(w) = well_spec(k) {
-            let current = well.get_or_insert_with(Well::default);
-            if let Err(e) = w.parse(v).and_then(|value| current.set(w.name, value)) {
-                notices.push(format!("URL: {e}; using {} {}", w.default, w.unit));
+            // A well only from a value that is used: a bad one alone gives no well.
+            let next = w.parse(v).and_then(|value| {
+                let mut next = well.unwrap_or_default();
+                next.set(w.name, value).map(|()| next)
+            });
+            match next {
+                Ok(next) => well = Some(next),
+                Err(e) => notices.push(format!("URL: {e}; using {} {}", w.default, w.unit)),
             }
             continue;
         }
@@ -780,6 +785,8 @@ mod tests {
             assert!(q.notices.iter().any(|n| n.contains(says)), "{query}: {:?}", q.notices);
             assert!(q.params.validate().is_ok(), "{query}");
         }
+        assert_eq!(parse_query("depth_m=deep").well, None, "a bad value alone is no well");
+        assert_eq!(parse_query("depth_m=deep").params, Params::default());
         let q = parse_query("k_tors=250&depth_m=4000");
         assert_eq!((q.params.k_tors, q.well), (250.0, None), "the hand value stays");
         let q = parse_query("depth_m=600&bha_length_m=700");
