@@ -1,8 +1,10 @@
-//! Downhole's settings as text: everything the app reads from outside that is not a file
-//! the user picks, and the units it shows numbers in. Pure functions on plain data, no UI and
+//! Downhole's settings as text: everything the app reads from outside (the address, the saved
+//! settings, a case file the user opens), and the units it shows numbers in. Pure functions on plain data, no UI and
 //! no platform code, so that they are tested, fuzzed and mutation-tested natively without
 //! building egui (`docs/TESTING.md`).
 //!
+//! - [`case_file`]: the case file (parameters, preset and well as TOML or JSON), read and
+//!   written for the CLI and the app;
 //! - [`url`]: the URL query, read and written in this one place (parameters, preset, display
 //!   keys, `test_hooks`, the origins allowed to embed the app);
 //! - [`saved`]: the settings saved in the browser (`localStorage["downhole.v1"]`);
@@ -15,6 +17,7 @@
 //! each key, its unit and its range); every notice for bad input is one line that names the
 //! key, the value and the allowed range.
 
+pub mod case_file;
 pub mod fuzz_bodies;
 pub mod saved;
 pub mod units;
