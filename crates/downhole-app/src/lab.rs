@@ -21,6 +21,9 @@ pub const STATES_NAMED_AFTER_S: f64 = 1.0;
 pub const RECORD_INTERVAL_S: f64 = 1e-3;
 /// Length of the metrics window (s of simulated time), MODEL.md's default for the app.
 pub const METRICS_WINDOW_S: f64 = 5.0;
+/// How far back the stick-slip period is measured (s of simulated time): two or three
+/// cycles of a deep well's.
+pub const STICK_SLIP_PERIOD_WINDOW_S: f64 = 30.0;
 /// Length of the recorded trace (s of simulated time).
 pub const TRACE_S: f64 = 40.0;
 /// Simulated time advanced by one press of "Step" (s).
@@ -52,6 +55,29 @@ pub struct Advance {
     pub budget_hit: bool,
 }
 
+/// Where the live string's `k_tors` and `j_bha` come from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StringCase {
+    /// Derived from this well (MODEL.md section 9).
+    Well(Well),
+    /// The presets' own values, which the default well describes to 0.2 %: shown as that
+    /// well, run with the exact values.
+    Presets,
+    /// Set by hand (advanced parameters, a file or a link with `k_tors` or `j_bha`): a
+    /// "custom string".
+    Custom,
+}
+
+impl StringCase {
+    /// The well to show and to start a change from: this well, else the default well.
+    pub fn shown_well(&self) -> Well {
+        match self {
+            Self::Well(w) => *w,
+            Self::Presets | Self::Custom => Well::default(),
+        }
+    }
+}
+
 /// The experiment. Cloning it forks the run: both copies carry on from the same state (the
 /// quiz's pool test answers one question several ways from the same decision).
 #[derive(Clone)]
@@ -80,6 +106,9 @@ pub struct Lab {
     stop_at: Option<f64>,
     /// A change of the parameters being ramped ([`Lab::ramp_params`]).
     ramp: Option<Ramp>,
+    /// When the string (`k_tors`, `j_bha`) last changed, or the run was reset (s): the
+    /// stick-slip period is measured from there.
+    string_since: f64,
     /// The well the string's `k_tors` and `j_bha` come from, if the case was given as one
     /// ([`Lab::set_well`]); `None` for a string given by its parameters.
     well: Option<Well>,
@@ -213,6 +242,7 @@ impl Lab {
             telemetry: MudPulse::default(),
             stop_at: None,
             ramp: None,
+            string_since: 0.0,
             well: None,
         };
         lab.critical = critical_speeds(lab.sim.params());
@@ -281,6 +311,15 @@ impl Lab {
     /// Current motion phase.
     pub fn phase(&self) -> MotionPhase {
         self.recorder.phase()
+    }
+
+    /// The bit's stick-slip period measured in the trace (s): over the last
+    /// [`STICK_SLIP_PERIOD_WINDOW_S`], since the string last changed or the run was reset;
+    /// `None` before two sticks have started in that time.
+    pub fn stick_slip_period_s(&self) -> Option<f64> {
+        let from = self.string_since.max(self.time() - STICK_SLIP_PERIOD_WINDOW_S);
+        let samples = self.trace.iter().filter(|r| r.s.t > from);
+        downhole_model::stick_slip_period_s(samples.map(|r| (r.s.t, r.s.state.phi_dot)))
     }
 
     /// The recorded trace, oldest first.
@@ -531,9 +570,28 @@ impl Lab {
         Ok(())
     }
 
+    /// Take a whole case: `params`, whose `k_tors` and `j_bha` are `well`'s when there is one
+    /// (as a case file gives them); the state carries on. On error nothing changes.
+    pub fn set_case(&mut self, params: Params, well: Option<Well>) -> Result<(), String> {
+        self.set_params(params)?;
+        self.well = well;
+        Ok(())
+    }
+
     /// The well the string comes from, if the case was given as one.
     pub fn well(&self) -> Option<&Well> {
         self.well.as_ref()
+    }
+
+    /// The string as the Well section shows it: from a well, the presets' own (which the
+    /// default well describes, MODEL.md section 9), or set by hand.
+    pub fn string(&self) -> StringCase {
+        let (p, d) = (self.params(), Params::default());
+        match self.well {
+            Some(w) => StringCase::Well(w),
+            None if p.k_tors == d.k_tors && p.j_bha == d.j_bha => StringCase::Presets,
+            None => StringCase::Custom,
+        }
     }
 
     /// Move the parameters linearly to `to` over the next `over_s` of simulated time (at
@@ -594,6 +652,9 @@ impl Lab {
                 self.well = Some(w);
             }
         }
+        if self.params().k_tors != old.k_tors || self.params().j_bha != old.j_bha {
+            self.string_since = self.time();
+        }
         let old_dt = old.dt;
         self.recorder.set_model(self.sim.model());
         self.critical = critical_speeds(self.sim.params());
@@ -614,6 +675,7 @@ impl Lab {
     /// more, from rest, and the returned note says so.
     pub fn reset(&mut self) -> Option<String> {
         self.failure = None;
+        self.string_since = 0.0;
         self.ramp = None;
         self.sim.reset();
         let mut note = None;

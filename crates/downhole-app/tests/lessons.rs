@@ -43,9 +43,22 @@ fn set(lab: &mut Lab, name: &str, v: f64) {
     lab.set_param(name, v).unwrap_or_else(|e| panic!("{e}"));
 }
 
+/// Set the well's depth, the rest of the well kept.
+fn deeper_only(lab: &mut Lab, depth_m: f64) {
+    let mut w = lab.string().shown_well();
+    w.set("depth_m", depth_m).unwrap_or_else(|e| panic!("{e}"));
+    lab.set_well(w).unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// Set the depth and start again from rest, as the lesson says.
+fn deeper(lab: &mut Lab, depth_m: f64) {
+    deeper_only(lab, depth_m);
+    let _ = lab.reset();
+}
+
 #[test]
 fn every_lesson_is_completed_the_right_way_and_not_the_wrong_way() {
-    let cases: [(&str, &[Move], &[Move]); 7] = [
+    let cases: [(&str, &[Move], &[Move]); 8] = [
         (
             "low_side",
             &[|l| set(l, "alpha_deg", 60.0), |l| set(l, "alpha_deg", 10.0)],
@@ -60,6 +73,12 @@ fn every_lesson_is_completed_the_right_way_and_not_the_wrong_way() {
             "hysteresis",
             &[nothing, |l| l.set_start(Start::SteadyDrilling).expect("steady")],
             &[nothing, nothing],
+        ),
+        (
+            "depth",
+            &[nothing, |l| set(l, "rpm", 90.0), |l| deeper(l, 6000.0), |l| set(l, "rpm", 120.0)],
+            // Deeper but not started again from rest: the bit keeps drilling smoothly.
+            &[nothing, |l| set(l, "rpm", 90.0), |l| deeper_only(l, 6000.0), nothing],
         ),
         ("creep_fan", &[nothing, |l| set(l, "ecc", 0.0)], &[nothing, |l| set(l, "ecc", 0.004)]),
         ("tumbling", &[|l| set(l, "alpha_deg", 30.0)], &[|l| set(l, "alpha_deg", 60.0)]),

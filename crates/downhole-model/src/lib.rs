@@ -106,7 +106,7 @@ pub use metrics::{
     AT_REST_SPEED, BIT_STICK_THRESHOLD, CONTACT_FULL, CONTACT_NONE, FAN_TUMBLING_DEG, LateralState,
     MIN_SPIN_REVS, Metrics, MetricsWindow, OFF_WALL_WHIRL_RATIO_THRESHOLD, ORBIT_THRESHOLD,
     ROLL_SLIDING, ROLL_SLIP_THRESHOLD, SET_SPEED_STOPPED, SSI_SMOOTH, TorsionalState,
-    WHIRL_RATIO_THRESHOLD,
+    WHIRL_RATIO_THRESHOLD, stick_slip_period_s,
 };
 pub use params::{
     NameBuf, Num, PARAM_SPECS, ParamError, ParamGroup, ParamSpec, Params, RangeText, spec,
@@ -133,7 +133,8 @@ pub use telemetry::{
 };
 pub use top_drive::{DriveTuning, PIPE_INERTIA, STICK_SLIP_FREQUENCY, TopDrive};
 pub use well::{
-    POISSON_RATIO, WELL_SPECS, Well, WellSpec, WellTorsion, torsional_period_s, well_spec,
+    BIT_SIZES, BitSize, COLLAR_SIZES, DRILL_PIPE_SIZES, POISSON_RATIO, TubeSize, WELL_SPECS, Well,
+    WellSpec, WellTorsion, bit_size, torsional_period_s, tube_size, well_spec, with_bit,
 };
 
 /// Wrap an angle in degrees into (−180°, 180°].

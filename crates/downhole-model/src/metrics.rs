@@ -18,6 +18,27 @@ pub const MIN_SPIN_REVS: f64 = 0.1;
 /// Bit speed below which a sample counts as bit stick (rad/s).
 pub const BIT_STICK_THRESHOLD: f64 = 0.1;
 
+/// The mean period of the bit's stick-slip in a record of `(t, bit speed)` samples in time
+/// order (s, rad/s): the mean time between the starts of its sticks (the speed falling below
+/// [`BIT_STICK_THRESHOLD`]); `None` with fewer than two starts.
+pub fn stick_slip_period_s(samples: impl IntoIterator<Item = (f64, f64)>) -> Option<f64> {
+    let (mut first, mut last, mut starts) = (0.0, 0.0, 0u32);
+    // A record that opens stuck has not seen that stick start.
+    let mut stuck = true;
+    for (t, phi_dot) in samples {
+        let now = phi_dot < BIT_STICK_THRESHOLD;
+        if now && !stuck {
+            if starts == 0 {
+                first = t;
+            }
+            last = t;
+            starts += 1;
+        }
+        stuck = now;
+    }
+    (starts >= 2).then(|| (last - first) / f64::from(starts - 1))
+}
+
 /// One sample as the window keeps it.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct WindowSample {

@@ -132,6 +132,92 @@ impl Well {
     }
 }
 
+/// A tube from a table of standard oilfield sizes (drill pipe or drill collars), named as
+/// the rig names it: nominal size in inches.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TubeSize {
+    /// Nominal outer diameter, as the rig says it ("5", "6½").
+    pub od_in: &'static str,
+    /// What tells two bores of one size apart: the pipe's nominal weight ("19.50 lb/ft"), or
+    /// the collar's bore ("2 13/16").
+    pub grade: &'static str,
+    /// Outer diameter (m).
+    pub od_m: f64,
+    /// Bore (m).
+    pub id_m: f64,
+}
+
+/// A bit (and so the hole it drills) from the table of standard sizes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BitSize {
+    /// Nominal diameter, as the rig says it ("8½").
+    pub name_in: &'static str,
+    /// Diameter (m): the hole's diameter, and twice the bit's radius.
+    pub d_m: f64,
+}
+
+const fn pipe(od_in: &'static str, grade: &'static str, od: f64, id: f64) -> TubeSize {
+    TubeSize { od_in, grade, od_m: od * INCH, id_m: id * INCH }
+}
+
+/// Drill pipe, API 5DP sizes with their common nominal weights and bores (in).
+pub const DRILL_PIPE_SIZES: [TubeSize; 13] = [
+    pipe("3½", "13.30 lb/ft", 3.5, 2.764),
+    pipe("3½", "15.50 lb/ft", 3.5, 2.602),
+    pipe("4", "14.00 lb/ft", 4.0, 3.340),
+    pipe("4½", "16.60 lb/ft", 4.5, 3.826),
+    pipe("4½", "20.00 lb/ft", 4.5, 3.640),
+    pipe("5", "19.50 lb/ft", 5.0, 4.276),
+    pipe("5", "25.60 lb/ft", 5.0, 4.000),
+    pipe("5½", "21.90 lb/ft", 5.5, 4.778),
+    pipe("5½", "24.70 lb/ft", 5.5, 4.670),
+    pipe("5⅞", "23.40 lb/ft", 5.875, 5.153),
+    pipe("5⅞", "26.30 lb/ft", 5.875, 5.045),
+    pipe("6⅝", "25.20 lb/ft", 6.625, 5.965),
+    pipe("6⅝", "27.70 lb/ft", 6.625, 5.901),
+];
+
+/// Drill collars, common OD × bore (in). The 6½ × 2 13/16 in collar is the default's
+/// (`collar_od` 0.1651 m, `collar_id` 0.0714 m).
+pub const COLLAR_SIZES: [TubeSize; 7] = [
+    pipe("4¾", "2¼", 4.75, 2.25),
+    pipe("6¼", "2 13/16", 6.25, 2.8125),
+    TubeSize { od_in: "6½", grade: "2 13/16", od_m: 0.1651, id_m: 0.0714 },
+    pipe("6¾", "2 13/16", 6.75, 2.8125),
+    pipe("8", "2 13/16", 8.0, 2.8125),
+    pipe("9½", "3", 9.5, 3.0),
+    pipe("11", "3", 11.0, 3.0),
+];
+
+const fn bit(name_in: &'static str, d: f64) -> BitSize {
+    BitSize { name_in, d_m: d * INCH }
+}
+
+/// Bits, and the holes they drill (in). The 8½ in bit is the default's (`hole_d` 0.2159 m).
+pub const BIT_SIZES: [BitSize; 6] = [
+    bit("6", 6.0),
+    bit("6⅛", 6.125),
+    bit("8½", 8.5),
+    bit("9⅞", 9.875),
+    bit("12¼", 12.25),
+    bit("17½", 17.5),
+];
+
+/// The entry of `sizes` with this outer diameter and bore (to 0.1 mm), if there is one.
+pub fn tube_size(sizes: &[TubeSize], od_m: f64, id_m: f64) -> Option<&TubeSize> {
+    sizes.iter().find(|s| (s.od_m - od_m).abs() < 1e-4 && (s.id_m - id_m).abs() < 1e-4)
+}
+
+/// The bit of this diameter (to 0.1 mm), if it is a standard size.
+pub fn bit_size(d_m: f64) -> Option<&'static BitSize> {
+    BIT_SIZES.iter().find(|b| (b.d_m - d_m).abs() < 1e-4)
+}
+
+/// `p` drilled with bit `d_m`: the hole's diameter and the bit's radius together.
+pub fn with_bit(p: &Params, d_m: f64) -> Params {
+    Params { hole_d: d_m, bit_r: d_m / 2.0, ..*p }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -151,5 +237,25 @@ mod tests {
         assert_eq!(e, "parameter 'depth_m' = 9000 is outside the allowed range 500 to 8000 m");
         assert!(Well::default().set("depth_m", f64::NAN).is_err());
         assert!(Well::default().set("depth", 1000.0).is_err(), "unknown key");
+    }
+
+    /// The tables hold the defaults, and every size fits its key's range.
+    #[test]
+    fn the_size_tables_hold_the_defaults() {
+        let (p, w) = (Params::default(), Well::default());
+        assert!(tube_size(&DRILL_PIPE_SIZES, w.pipe_od_m, w.pipe_id_m).is_some());
+        assert!(tube_size(&COLLAR_SIZES, p.collar_od, p.collar_id).is_some());
+        assert_eq!(bit_size(p.hole_d).map(|b| b.name_in), Some("8½"));
+        for s in DRILL_PIPE_SIZES {
+            let mut w = Well::default();
+            w.set("pipe_od_m", s.od_m).unwrap();
+            w.set("pipe_id_m", s.id_m).unwrap();
+            w.validate().unwrap();
+        }
+        for s in COLLAR_SIZES {
+            assert!(s.id_m < s.od_m && s.od_m > 0.05 && s.od_m < 0.65, "{s:?}");
+        }
+        let b = with_bit(&p, BIT_SIZES[5].d_m);
+        assert_eq!((b.hole_d, b.bit_r), (17.5 * INCH, 17.5 * INCH / 2.0));
     }
 }

@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // test code: a panic is a failure
 
 use downhole_model::{
-    BIT_STICK_THRESHOLD, Params, Well, preset, run, torsional_period_s, well_spec,
+    Params, Well, preset, run, stick_slip_period_s, torsional_period_s, well_spec,
 };
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
@@ -71,19 +71,14 @@ fn a_bad_well_is_refused_and_the_parameters_stay() {
 /// Over the second half of 60 s from rest: the bit's mean stick-slip period (s, from the
 /// starts of its sticks; `None` with fewer than two) and the share of the time stuck.
 fn stick_slip(p: &Params) -> (Option<f64>, f64) {
-    let mut onsets = Vec::new();
-    let mut stuck = false;
+    let mut speeds = Vec::new();
     let summary = run(p, 60.0, 10, |s| {
-        let now = s.state.phi_dot < BIT_STICK_THRESHOLD;
-        if now && !stuck && s.t >= 30.0 {
-            onsets.push(s.t);
+        if s.t >= 30.0 {
+            speeds.push((s.t, s.state.phi_dot));
         }
-        stuck = now;
     })
     .unwrap();
-    let period = (onsets.len() >= 2)
-        .then(|| (onsets[onsets.len() - 1] - onsets[0]) / (onsets.len() - 1) as f64);
-    (period, summary.metrics.bit_stick_fraction)
+    (stick_slip_period_s(speeds), summary.metrics.bit_stick_fraction)
 }
 
 #[test]

@@ -129,10 +129,7 @@ impl Key {
 /// Look up a preset by id; `context` says where the id came from.
 pub fn lookup_preset(id: &str, context: &str) -> Result<&'static Preset> {
     preset(id).ok_or_else(|| {
-        CaseError(format!(
-            "{context}: unknown preset '{id}' (known presets: {})",
-            known_presets()
-        ))
+        CaseError(format!("{context}: unknown preset '{id}' (known presets: {})", known_presets()))
     })
 }
 
@@ -560,7 +557,9 @@ pub fn case_toml(case: &Case) -> String {
         ));
     }
     if let Some(w) = &case.well {
-        out.push_str("\n# The well: k_tors and j_bha follow from it (MODEL.md section 9).\n[well]\n");
+        out.push_str(
+            "\n# The well: k_tors and j_bha follow from it (MODEL.md section 9).\n[well]\n",
+        );
         for s in WELL_SPECS {
             out.push_str(&format!(
                 "{} = {}  # {}, {}\n",
@@ -614,7 +613,7 @@ mod tests {
     /// for a well case, a custom string and odd numbers (tiny, huge, many digits).
     #[test]
     fn a_written_case_reads_back_bit_for_bit() {
-        let mut p = downhole_model::preset("horizontal").unwrap().params();
+        let mut p = preset("horizontal").unwrap().params();
         p.rpm = 87.123_456_789_012_34;
         p.dt = 1e-4;
         let mut w = Well::default();

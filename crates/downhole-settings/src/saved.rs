@@ -6,7 +6,9 @@
 //! Format (version 1):
 //! `{"version":1,"params":{"alpha_deg":90,...},"prefs":{"units":"SI","dark":true,"projector":false,"mwd":"vibration","mwd_frame_s":20}}`
 //! (each preference may be missing, then it keeps its default: entries written before
-//! `mwd` and `mwd_frame_s` existed still read).
+//! `mwd` and `mwd_frame_s` existed still read), and, when the string comes from a well,
+//! `"well":{"depth_m":…,"pipe_od_m":…,"pipe_id_m":…,"bha_length_m":…}` after the
+//! parameters (all four keys; `k_tors` and `j_bha` are then derived from it again on reading).
 //!
 //! Reading is strict: anything that is not exactly this shape (not JSON, a wrong type, an
 //! unknown or missing parameter, a value out of range or contradicting another) rejects the
@@ -14,7 +16,7 @@
 //! through the model's one parsing path ([`downhole_model::ParamSpec::parse`]) and the set
 //! through [`Params::validate`].
 
-use downhole_model::{PARAM_SPECS, Params, spec};
+use downhole_model::{PARAM_SPECS, Params, WELL_SPECS, Well, spec, well_spec};
 
 use crate::units::Units;
 use crate::url::{MWD_FRAME_DEFAULT_S, Mwd, parse_mwd_frame_s};
@@ -62,6 +64,8 @@ impl Default for Prefs {
 pub struct Saved {
     /// Every parameter (validated).
     pub params: Params,
+    /// The well the string comes from, if it does.
+    pub well: Option<Well>,
     /// Display preferences.
     pub prefs: Prefs,
 }
@@ -78,8 +82,13 @@ fn units_name(u: Units) -> &'static str {
 pub fn to_json(saved: &Saved) -> String {
     let params: Vec<String> =
         PARAM_SPECS.iter().map(|s| format!("\"{}\":{}", s.name, s.get(&saved.params))).collect();
+    let well = saved.well.map_or_else(String::new, |w| {
+        let keys: Vec<String> =
+            WELL_SPECS.iter().map(|s| format!("\"{}\":{}", s.name, s.get(&w))).collect();
+        format!(",\"well\":{{{}}}", keys.join(","))
+    });
     format!(
-        "{{\"version\":{VERSION},\"params\":{{{}}},\"prefs\":{{\"units\":\"{}\",\"dark\":{},\
+        "{{\"version\":{VERSION},\"params\":{{{}}}{well},\"prefs\":{{\"units\":\"{}\",\"dark\":{},\
          \"projector\":{},\"mwd\":\"{}\",\"mwd_frame_s\":{}}}}}",
         params.join(","),
         units_name(saved.prefs.units),
@@ -97,7 +106,7 @@ pub fn parse(text: &str) -> Result<Saved, String> {
     }
     let obj = json::parse_object(text)?;
     for (k, _) in obj.iter() {
-        if !matches!(k, "version" | "params" | "prefs") {
+        if !matches!(k, "version" | "params" | "prefs" | "well") {
             return Err(format!("unknown key '{}'", clip(k)));
         }
     }
@@ -130,6 +139,15 @@ pub fn parse(text: &str) -> Result<Saved, String> {
         return Err(format!("parameter '{}' is missing", missing.name));
     }
     params.validate().map_err(|e| e.to_string())?;
+    let well = match obj.get("well") {
+        None => None,
+        Some(json::Value::Object(w)) => {
+            let well = read_well(&w)?;
+            params = well.apply(&params).map_err(|e| format!("the well: {e}"))?;
+            Some(well)
+        }
+        Some(_) => return Err("'well' is not an object".into()),
+    };
 
     let mut prefs = Prefs::default();
     if let Some(p) = obj.get("prefs") {
@@ -165,7 +183,29 @@ pub fn parse(text: &str) -> Result<Saved, String> {
             }
         }
     }
-    Ok(Saved { params, prefs })
+    Ok(Saved { params, well, prefs })
+}
+
+/// The saved well: every key once, each a number in its range.
+fn read_well(members: &json::Members) -> Result<Well, String> {
+    let mut well = Well::default();
+    let mut seen = Vec::new();
+    for (name, value) in members.iter() {
+        let s = well_spec(name).ok_or_else(|| format!("unknown well key '{}'", clip(name)))?;
+        let json::Value::Number(text) = value else {
+            return Err(format!("well key '{}' is not a number", s.name));
+        };
+        let v = s.parse(&text).map_err(|e| e.to_string())?;
+        well.set(s.name, v).map_err(|e| e.to_string())?;
+        if seen.contains(&s.name) {
+            return Err(format!("well key '{}' appears twice", s.name));
+        }
+        seen.push(s.name);
+    }
+    if let Some(missing) = WELL_SPECS.iter().find(|s| !seen.contains(&s.name)) {
+        return Err(format!("well key '{}' is missing", missing.name));
+    }
+    Ok(well)
 }
 
 /// The notice for an unusable entry.
@@ -271,7 +311,7 @@ mod tests {
             mwd: Mwd::NoVibration,
             mwd_frame_s: 30,
         };
-        Saved { params, prefs }
+        Saved { params, well: None, prefs }
     }
 
     #[test]
@@ -280,7 +320,7 @@ mod tests {
         let text = to_json(&s);
         assert!(text.starts_with("{\"version\":1,\"params\":{\"alpha_deg\":90,"), "{text}");
         assert_eq!(parse(&text), Ok(s));
-        let d = Saved { params: Params::default(), prefs: Prefs::default() };
+        let d = Saved { params: Params::default(), well: None, prefs: Prefs::default() };
         assert_eq!(parse(&to_json(&d)), Ok(d));
         // White space and missing prefs are fine.
         let spaced = to_json(&d).replace(',', " ,\n ").replace(",\n  \"prefs\"", "");
@@ -330,6 +370,29 @@ mod tests {
         for (from, to, want) in cases {
             let e = parse(&text.replace(from, to)).unwrap_err();
             assert_eq!(e, want, "{to}");
+        }
+    }
+
+    /// Invariant: a well round-trips with the string it gives, and a bad one rejects the
+    /// entry naming the key.
+    #[test]
+    fn a_well_round_trips_and_a_bad_one_is_named() {
+        let mut w = Well::default();
+        w.set("depth_m", 5_000.0).unwrap();
+        let s = Saved { params: w.apply(&Params::default()).unwrap(), well: Some(w), ..valid() };
+        let text = to_json(&s);
+        assert!(text.contains(",\"well\":{\"depth_m\":5000,"), "{text}");
+        assert_eq!(parse(&text), Ok(s));
+        let cases = [
+            ("\"depth_m\":5000", "\"depth_m\":9000", "'depth_m' = 9000"),
+            ("\"depth_m\":5000,", "", "well key 'depth_m' is missing"),
+            ("\"depth_m\":5000", "\"depth\":5000", "unknown well key 'depth'"),
+            ("\"depth_m\":5000", "\"depth_m\":true", "well key 'depth_m' is not a number"),
+            ("\"depth_m\":5000", "\"depth_m\":150", "'depth_m' = 150"),
+        ];
+        for (from, to, want) in cases {
+            let e = parse(&text.replace(from, to)).unwrap_err();
+            assert!(e.contains(want), "{to}: {e}");
         }
     }
 

@@ -87,6 +87,23 @@ impl Units {
         }
     }
 
+    /// Depths and lengths along the hole (measured depth, BHA length) from metres: m or ft.
+    pub fn depth(self) -> Conv {
+        match self {
+            Self::Si => Conv { factor: 1.0, unit: "m" },
+            Self::Field => Conv { factor: FT_PER_M, unit: "ft" },
+        }
+    }
+
+    /// Mud density from kg/m³: specific gravity (SG) or pounds per gallon (ppg), as crews
+    /// weigh mud.
+    pub fn mud_density(self) -> Conv {
+        match self {
+            Self::Si => Conv { factor: 1e-3, unit: "SG" },
+            Self::Field => Conv { factor: PPG_PER_KGM3, unit: "ppg" },
+        }
+    }
+
     /// Torque from N·m.
     pub fn torque(self) -> Conv {
         match self {

@@ -62,7 +62,8 @@ fn clipping_starts_past_40_characters() {
 /// and the reason says so.
 #[test]
 fn a_stored_entry_is_read_up_to_max_len_bytes() {
-    let json = saved::to_json(&Saved { params: Params::default(), prefs: Prefs::default() });
+    let json =
+        saved::to_json(&Saved { params: Params::default(), well: None, prefs: Prefs::default() });
     let padded = |len: usize| format!("{json}{}", " ".repeat(len - json.len()));
     assert!(saved::parse(&padded(MAX_LEN)).is_ok());
     let err = saved::parse(&padded(MAX_LEN + 1)).unwrap_err();
@@ -73,7 +74,8 @@ fn a_stored_entry_is_read_up_to_max_len_bytes() {
 /// a known preference with a bad value, not an unknown one).
 #[test]
 fn a_bad_units_value_is_named_with_the_allowed_ones() {
-    let json = saved::to_json(&Saved { params: Params::default(), prefs: Prefs::default() });
+    let json =
+        saved::to_json(&Saved { params: Params::default(), well: None, prefs: Prefs::default() });
     for bad in ["\"si\"", "\"Imperial\"", "1", "true", "[\"SI\"]"] {
         let text = json.replace("\"units\":\"SI\"", &format!("\"units\":{bad}"));
         assert_ne!(text, json);

@@ -133,7 +133,7 @@ proptest! {
             let _ = params.set_unchecked_relations(s.name, s.min + u * (s.max - s.min));
         }
         if params.validate().is_err() { params = Params::default(); }
-        let entry = Saved { params, prefs: Prefs { dark, ..Prefs::default() } };
+        let entry = Saved { params, well: None, prefs: Prefs { dark, ..Prefs::default() } };
         let json = saved::to_json(&entry);
         prop_assert_eq!(saved::parse(&json), Ok(entry));
         saved_settings(json.as_bytes());
@@ -156,7 +156,7 @@ fn the_valid_seed_is_the_default_entry() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../fuzz/regressions/saved_settings/valid_default.json");
     let seed = std::fs::read_to_string(&path).expect("seed");
-    let default = Saved { params: Params::default(), prefs: Prefs::default() };
+    let default = Saved { params: Params::default(), well: None, prefs: Prefs::default() };
     assert_eq!(seed, saved::to_json(&default));
     assert_eq!(saved::parse(&seed), Ok(default));
 }

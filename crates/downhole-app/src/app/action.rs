@@ -1,7 +1,8 @@
 //! What the user can ask for, from any panel, key or window: the panels return [`Action`]s
 //! and the frame loop applies them here, in one place ([`DownholeApp::apply`]).
 
-use downhole_model::{DriveTuning, Params, Start};
+use downhole_model::{DriveTuning, Params, Start, well_spec};
+use downhole_settings::case_file::{Case, case_toml};
 
 use crate::app::DownholeApp;
 use crate::app::settings::ViewMode;
@@ -37,6 +38,21 @@ pub enum Action {
     SetParam(&'static str, f64),
     /// Every parameter back to its default.
     AllParamsToDefaults,
+    /// Set one key of the well (depth, pipe, BHA length) on the well shown: the string
+    /// follows it (MODEL.md section 9).
+    SetWellKey(&'static str, f64),
+    /// Drill pipe of this outer diameter and bore (m).
+    SetPipe(f64, f64),
+    /// Collars of this outer diameter and bore (m).
+    SetCollars(f64, f64),
+    /// A bit of this diameter (m): the hole and the bit's radius together.
+    SetBit(f64),
+    /// Show the file picker (web) or dialog (desktop) to open a case file.
+    OpenCaseFile,
+    /// Save the case (parameters and well) as a TOML case file.
+    SaveCase,
+    /// Take the case of an opened file: its parameters and well, the motion carrying on.
+    LoadCase(Case),
     /// Forget the wall-wear histogram.
     ResetWear,
     /// Open or close the help window.
@@ -99,6 +115,7 @@ impl Action {
     /// test hooks (panic, fast forward), which are no user's request.
     pub fn of_command(c: Command) -> Option<Vec<Action>> {
         Some(match c {
+            Command::Set(name, v) if well_spec(name).is_some() => vec![Self::SetWellKey(name, v)],
             Command::Set(name, v) => vec![Self::SetParam(name, v)],
             Command::Pause => vec![Self::SetPaused(true)],
             Command::Play => vec![Self::SetPaused(false)],
@@ -131,6 +148,11 @@ impl Action {
                 | Self::LoadPreset(_)
                 | Self::SetParam(..)
                 | Self::AllParamsToDefaults
+                | Self::SetWellKey(..)
+                | Self::SetPipe(..)
+                | Self::SetCollars(..)
+                | Self::SetBit(_)
+                | Self::LoadCase(_)
                 | Self::Lesson(LessonAction::Start(_))
                 | Self::Map(MapAction::LoadCell(_))
                 | Self::SetMwd(_)
@@ -149,6 +171,57 @@ impl DownholeApp {
             Err(e) => {
                 self.session.param_errors.insert(name, e);
             }
+        }
+    }
+
+    /// Change the live parameters to `p` (a collar or bit size); an error is kept beside the
+    /// field `key`.
+    fn set_sizes(&mut self, key: &'static str, p: Params) {
+        match self.lab.set_params(p) {
+            Ok(()) => {
+                self.session.param_errors.remove(key);
+            }
+            Err(e) => {
+                self.session.param_errors.insert(key, e);
+            }
+        }
+    }
+
+    /// Change the well shown (a custom string starts again from the default well) with
+    /// `change`, and take its string; an error is kept beside the field `key`, and nothing
+    /// changes then.
+    fn change_well(
+        &mut self,
+        key: &'static str,
+        change: impl FnOnce(&mut downhole_model::Well) -> Result<(), downhole_model::ParamError>,
+    ) {
+        let mut w = self.lab.string().shown_well();
+        let result = change(&mut w).map_err(|e| e.to_string()).and_then(|()| self.lab.set_well(w));
+        match result {
+            Ok(()) => {
+                for s in downhole_model::WELL_SPECS {
+                    self.session.param_errors.remove(s.name);
+                }
+            }
+            Err(e) => {
+                self.session.param_errors.insert(key, e);
+            }
+        }
+    }
+
+    /// The live case: the parameters, and the well when the string is one's.
+    pub fn case(&self) -> Case {
+        Case { params: *self.lab.params(), well: self.lab.well().copied() }
+    }
+
+    /// Take a case opened from a file; the motion carries on.
+    fn load_case(&mut self, case: Case) {
+        match self.lab.set_case(case.params, case.well) {
+            Ok(()) => {
+                self.session.preset = None;
+                self.session.param_errors.clear();
+            }
+            Err(e) => self.session.notices.push(e),
         }
     }
 
@@ -310,6 +383,29 @@ impl DownholeApp {
                 }
                 self.session.param_errors.clear();
             }
+            Action::SetWellKey(name, v) => self.change_well(name, |w| w.set(name, v)),
+            Action::SetPipe(od, id) => self.change_well("pipe_od_m", |w| {
+                w.set("pipe_od_m", od)?;
+                w.set("pipe_id_m", id)
+            }),
+            Action::SetCollars(od, id) => {
+                let p = Params { collar_od: od, collar_id: id, ..*self.lab.params() };
+                self.set_sizes("collar_od", p);
+            }
+            Action::SetBit(d) => {
+                let p = downhole_model::with_bit(self.lab.params(), d);
+                self.set_sizes("hole_d", p);
+            }
+            Action::OpenCaseFile => {
+                if let Some(note) = crate::platform::open_case_file() {
+                    self.session.notices.push(note);
+                }
+            }
+            Action::SaveCase => {
+                let text = case_toml(&self.case());
+                self.session.action_note = self.exports.case_file(&text);
+            }
+            Action::LoadCase(case) => self.load_case(case),
             Action::ResetWear => self.lab.reset_wear(),
             Action::ToggleHelp => self.ui.show_help = !self.ui.show_help,
             Action::CloseHelp => self.ui.show_help = false,

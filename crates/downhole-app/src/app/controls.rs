@@ -1,5 +1,5 @@
 //! The control panel: the three operation sliders (ranges from the model's parameter table)
-//! with the hole geometry, the metrics readout ([`crate::app::readout`]), the view options
+//! with the hole geometry, the well ([`crate::app::well_panel`]), the metrics readout ([`crate::app::readout`]), the view options
 //! and the advanced parameters ([`crate::app::advanced`]).
 
 use downhole_model::{CriticalSpeed, DriveTuning, Start, spec};
@@ -10,6 +10,7 @@ use crate::app::advanced::advanced;
 use crate::app::lesson_panel::lesson_panel;
 use crate::app::readout::metrics_readout;
 use crate::app::screen::Screen;
+use crate::app::well_panel::well_section;
 use crate::colors;
 use crate::views::CrossOptions;
 
@@ -48,6 +49,7 @@ pub fn controls(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     }
     actions.extend(operation_sliders(ui, s, &["alpha_deg", "wob_kn", "rpm"]));
     actions.extend(drive_and_start(ui, s));
+    actions.extend(well_section(ui, s));
     ui.separator();
     metrics_readout(ui, s.lab, d.units, d.dark);
     ui.separator();

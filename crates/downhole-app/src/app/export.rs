@@ -1,4 +1,4 @@
-//! The exports: the recorded trace as CSV and a picture of the whole screen as PNG (a
+//! The exports: the recorded trace as CSV, the case as a TOML case file, and a picture of the whole screen as PNG (a
 //! screenshot asked of eframe, saved on the next frame), written into a folder natively and
 //! downloaded on the web ([`crate::platform::save_file`]).
 
@@ -28,6 +28,11 @@ impl Exports {
     /// Save the recorded trace as CSV; returns a note for the user.
     pub fn trace_csv(&self, lab: &Lab) -> String {
         save_file(&self.dir, "downhole-trace.csv", "text/csv", lab.trace_csv().as_bytes())
+    }
+
+    /// Save a case file (TOML); returns a note for the user.
+    pub fn case_file(&self, toml: &str) -> String {
+        save_file(&self.dir, "downhole-case.toml", "application/toml", toml.as_bytes())
     }
 
     /// Ask eframe for a screenshot; [`Exports::save_screenshot`] saves it once it is there.

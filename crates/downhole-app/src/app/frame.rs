@@ -1,4 +1,5 @@
-//! The frame loop: every frame the app applies the outside commands and the keyboard,
+//! The frame loop: every frame the app applies the outside commands, the keyboard and the
+//! case files opened or dropped,
 //! saves a screenshot that arrived, steps the physics within [`PHYSICS_BUDGET_S`], draws the
 //! top bar, banners, layout, map window and help, applies what they returned, and publishes
 //! its status, saved settings and page address.
@@ -30,6 +31,7 @@ impl eframe::App for DownholeApp {
         self.drain_commands(&ctx);
         let keys = shortcuts(ui);
         self.apply(&ctx, keys);
+        self.open_cases(&ctx);
         if let Some(note) = self.exports.save_screenshot() {
             self.session.action_note = note;
         }
@@ -176,7 +178,11 @@ impl DownholeApp {
 
     /// Write the saved settings when they changed (browser storage; nothing natively).
     fn save_settings(&mut self) {
-        let now = Saved { params: *self.lab.params(), prefs: self.settings.prefs() };
+        let now = Saved {
+            params: *self.lab.params(),
+            well: self.lab.well().copied(),
+            prefs: self.settings.prefs(),
+        };
         if self.last_saved != Some(now) {
             platform::store_settings(&now);
             self.last_saved = Some(now);
@@ -189,6 +195,7 @@ impl DownholeApp {
         let status = &mut sh.status;
         status.t = self.lab.time();
         status.params = *self.lab.params();
+        status.well = self.lab.well().copied();
         status.lateral_state = self.lab.lateral_state().as_str().to_owned();
         status.torsional_state = self.lab.torsional_state().as_str().to_owned();
         status.motion_phase = self.lab.phase().as_str().to_owned();

@@ -11,6 +11,7 @@
 pub mod action;
 pub mod advanced;
 pub mod banners;
+pub mod case_files;
 pub mod controls;
 pub mod driller;
 pub mod export;
@@ -25,6 +26,7 @@ pub mod screen;
 pub mod settings;
 pub mod style;
 pub mod top_bar;
+pub mod well_panel;
 pub mod yielding;
 
 use downhole_model::PRESETS;

@@ -162,18 +162,38 @@ pub struct LessonStatus {
     pub explained: Vec<String>,
 }
 
+/// A lesson's starting case: the preset (or the defaults) with the lesson's own values,
+/// parameters or keys of the well (`depth_m` …: the string is then that well's), read as a
+/// case file would be ([`downhole_settings::case_file::CaseBuilder`]). The error names the
+/// key, the value and the range.
+pub fn start_case(lesson: &Lesson) -> Result<downhole_settings::case_file::Case, String> {
+    use downhole_settings::case_file::{CaseBuilder, Key, Layer, finish};
+    let context = format!("lesson '{}'", lesson.id);
+    let mut b = CaseBuilder::new();
+    if let Some(id) = &lesson.start.preset {
+        let pr = downhole_model::preset(id).ok_or(format!("{context}: unknown preset '{id}'"))?;
+        b.preset(pr, &context).map_err(|e| e.0)?;
+    }
+    let mut layer = Layer::default();
+    for (name, v) in &lesson.start.set {
+        let key = match (downhole_model::well_spec(name), downhole_model::spec(name)) {
+            (Some(w), _) => Key::Well(w),
+            (None, Some(s)) => Key::Param(s),
+            (None, None) => return Err(format!("{context}: unknown parameter '{name}'")),
+        };
+        b.key(&mut layer, key, *v, &context, &context).map_err(|e| e.0)?;
+    }
+    b.end_layer(layer);
+    let case = b.build().map_err(|e| e.0)?;
+    Ok(downhole_settings::case_file::Case { params: finish(case.params).map_err(|e| e.0)?, ..case })
+}
+
 /// Put `lab` in `lesson`'s starting state: the preset (or the defaults) with the lesson's
 /// own parameters, reset to rest or to steady drilling, running. The error is the model's
 /// text (the built-in lessons are checked, so only a changed file can fail).
 pub fn start_lab(lab: &mut crate::lab::Lab, lesson: &Lesson) -> Result<(), String> {
-    let mut p = match &lesson.start.preset {
-        Some(id) => downhole_model::preset(id).ok_or(format!("unknown preset '{id}'"))?.params(),
-        None => downhole_model::Params::default(),
-    };
-    for (name, v) in &lesson.start.set {
-        p.set_unchecked_relations(name, *v).map_err(|e| e.to_string())?;
-    }
-    lab.set_params(p)?;
+    let case = start_case(lesson)?;
+    lab.set_case(case.params, case.well)?;
     let from = lesson.start.from.as_deref().and_then(downhole_model::Start::from_name);
     lab.set_start(from.unwrap_or_default())?;
     lab.paused = false;

@@ -100,10 +100,7 @@ impl Lesson {
         {
             return Err(err(format!("start from '{f}' is not rest or steady")));
         }
-        let mut p = downhole_model::Params::default();
-        for (name, v) in &self.start.set {
-            p.set_unchecked_relations(name, *v).map_err(|e| err(e.to_string()))?;
-        }
+        crate::lessons::run::start_case(self)?;
         let pr = &self.prediction;
         for text in [&self.goal, &pr.question, &pr.reply].into_iter().chain(&pr.choices) {
             template::check(text, known).map_err(err)?;

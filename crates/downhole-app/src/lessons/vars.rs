@@ -4,7 +4,7 @@
 
 use downhole_model::{
     CriticalSpeed, Derived, DriveTuning, LateralState, Metrics, PARAM_SPECS, Params, Start,
-    TorsionalState,
+    TorsionalState, WELL_SPECS, Well, torsional_period_s,
 };
 
 use crate::units::{Quantity, Units};
@@ -41,6 +41,10 @@ pub struct Sources<'a> {
     pub critical: (CriticalSpeed, CriticalSpeed),
     /// Where a reset starts the run.
     pub start: Start,
+    /// The well shown (the default well for the presets' or a custom string).
+    pub well: Well,
+    /// The bit's stick-slip period measured in the run (s), if it stick-slips.
+    pub stick_slip_period_s: Option<f64>,
 }
 
 fn rpm(rad_s: f64) -> f64 {
@@ -53,6 +57,7 @@ impl Vars {
         let m = s.metrics;
         let mut v: Vec<(&'static str, Value)> = Vec::with_capacity(PARAM_SPECS.len() + 40);
         v.extend(PARAM_SPECS.iter().map(|p| (p.name, Value::Num(p.get(s.params)))));
+        v.extend(WELL_SPECS.iter().map(|w| (w.name, Value::Num(w.get(&s.well)))));
         let num = |name: &'static str, x: f64| (name, Value::Num(x));
         v.extend([
             num("t", s.t),
@@ -82,6 +87,9 @@ impl Vars {
                 f64::from(DriveTuning::of(s.params) == Some(DriveTuning::SoftTorque)),
             ),
             num("start_steady", f64::from(s.start == Start::SteadyDrilling)),
+            num("torsional_period_s", torsional_period_s(s.params)),
+            // 0 while the bit does not stick-slip (a check "> 0" waits for a measurement).
+            num("stick_slip_period_s", s.stick_slip_period_s.unwrap_or(0.0)),
         ]);
         v.push(("lateral_state", Value::Text(LateralState::classify(m).as_str())));
         v.push(("torsional_state", Value::Text(TorsionalState::classify(m).as_str())));
@@ -104,7 +112,7 @@ impl Vars {
         match name {
             "sag_mm" | "clearance_mm" => Some((Quantity::SmallLength, 1e-3)),
             "mean_abs_wall_torque" => Some((Quantity::Torque, 1.0)),
-            "span" => Some((Quantity::Length, 1.0)),
+            "span" | "depth_m" | "bha_length_m" => Some((Quantity::Length, 1.0)),
             _ => {
                 let spec = PARAM_SPECS.iter().find(|p| p.name == name)?;
                 match Quantity::of_unit(spec.unit)? {
@@ -137,6 +145,8 @@ impl Vars {
             derived: &model.derived,
             critical: (lab.critical_speed(), lab.critical_speed_with(DriveTuning::Stiff)),
             start: lab.start(),
+            well: lab.string().shown_well(),
+            stick_slip_period_s: lab.stick_slip_period_s(),
         })
         .with_units(units)
     }
@@ -161,6 +171,8 @@ impl Vars {
             derived: &derived,
             critical: (CriticalSpeed::Never, CriticalSpeed::Never),
             start: Start::Rest,
+            well: Well::default(),
+            stick_slip_period_s: None,
         })
     }
 }

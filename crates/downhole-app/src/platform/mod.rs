@@ -1,5 +1,7 @@
 //! Everything that differs between the desktop app (`native`) and the web page (`web`),
-//! behind one set of names: the wall clock ([`now_s`]), saving an export ([`save_file`]), the
+//! behind one set of names: the wall clock ([`now_s`]), saving an export ([`save_file`]), opening a case file
+//! ([`open_case_file`], [`receive_dropped`], [`take_opened`]: the file input on the web,
+//! the system's dialog natively), the
 //! link that restores the parameters ([`share_url`]) and keeping the page address in step
 //! ([`replace_url_query`]), writing the saved settings ([`store_settings`]), and starting
 //! the pool that computes the regime map's cells ([`start_cell_pool`]: threads natively, Web
@@ -11,18 +13,28 @@
 
 pub mod a11y;
 
+/// A case file the user opened (file picker, dialog): its name and its text, or why it
+/// could not be read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OpenedFile {
+    /// The file's name (its extension gives the format).
+    pub name: String,
+    /// Its text, or the error reading it.
+    pub text: Result<String, String>,
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::{
-    load_progress, now_s, replace_url_query, save_file, share_url, start_cell_pool, store_progress,
-    store_settings, user_prefs,
+    load_progress, now_s, open_case_file, receive_dropped, replace_url_query, save_file, share_url,
+    start_cell_pool, store_progress, store_settings, take_opened, user_prefs,
 };
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 #[cfg(target_arch = "wasm32")]
 pub use web::{
-    load_progress, now_s, replace_url_query, save_file, share_url, start_cell_pool, store_progress,
-    store_settings, user_prefs,
+    load_progress, now_s, open_case_file, receive_dropped, replace_url_query, save_file, share_url,
+    start_cell_pool, store_progress, store_settings, take_opened, user_prefs,
 };

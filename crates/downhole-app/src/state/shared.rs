@@ -19,7 +19,8 @@ use crate::state::status::{MapStatus, Status};
 /// A request from outside the app.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
-    /// Set a parameter (already validated against [`Status::params`]), by its public name.
+    /// Set a parameter or a key of the well (already validated against [`Status::params`]
+    /// and [`Status::well`]), by its public name.
     Set(&'static str, f64),
     /// Stop the clock.
     Pause,
@@ -89,6 +90,17 @@ impl Shared {
     /// Validate and queue a parameter change; the status reflects it at once.
     /// Returns the model's error text when the value is rejected.
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
+        if let Some(spec) = downhole_model::well_spec(name) {
+            // A well key: checked on the well shown (the default one for a string without a
+            // well); the app derives the string and reports it in the next status.
+            let mut w = self.status.well.unwrap_or_default();
+            w.set(name, value).map_err(|e| e.to_string())?;
+            let p = w.apply(&self.status.params).map_err(|e| e.to_string())?;
+            self.status.params = p;
+            self.status.well = Some(w);
+            self.push(Command::Set(spec.name, value));
+            return Ok(());
+        }
         let mut p = self.status.params;
         p.set(name, value).map_err(|e| e.to_string())?;
         self.status.params = p;

@@ -2,7 +2,7 @@
 //! written every frame: the live run's [`Status`] and the regime map's [`MapStatus`], each
 //! with the JSON text the API returns. Plain Rust, tested natively.
 
-use downhole_model::Params;
+use downhole_model::{Params, WELL_SPECS, Well, torsional_period_s};
 
 /// What the app reports every frame.
 #[derive(Clone, Debug, Default)]
@@ -11,6 +11,8 @@ pub struct Status {
     pub t: f64,
     /// Parameters in use (updated at once by an accepted `set`).
     pub params: Params,
+    /// The well the string comes from (`None`: the presets' string or one set by hand).
+    pub well: Option<Well>,
     /// Lateral state label (MODEL.md spelling).
     pub lateral_state: String,
     /// Torsional state label (MODEL.md spelling).
@@ -65,6 +67,14 @@ fn json_num(v: f64) -> String {
     if v.is_finite() { format!("{v}") } else { "null".to_owned() }
 }
 
+/// A well as JSON: `{"depth_m":…,"pipe_od_m":…,"pipe_id_m":…,"bha_length_m":…}`, or `null`.
+fn well_json(well: Option<&Well>) -> String {
+    let Some(w) = well else { return "null".to_owned() };
+    let keys: Vec<String> =
+        WELL_SPECS.iter().map(|s| format!("\"{}\":{}", s.name, json_num(s.get(w)))).collect();
+    format!("{{{}}}", keys.join(","))
+}
+
 impl Status {
     /// The status as a JSON object string.
     pub fn to_json(&self) -> String {
@@ -73,7 +83,8 @@ impl Status {
             "{{\"t\":{},\"alpha_deg\":{},\"wob_kn\":{},\"rpm\":{},\"lateral_state\":{},\
              \"torsional_state\":{},\"motion_phase\":{},\"fps\":{},\"realtime_factor\":{},\
              \"paused\":{},\"notices\":[{}],\"physics_ms\":{},\"ui_ms\":{},\"failure\":{},\
-             \"frames\":{},\"view\":{},\"revealed\":{},\"yielding\":{}}}",
+             \"frames\":{},\"view\":{},\"revealed\":{},\"yielding\":{},\"well\":{},\
+             \"torsional_period_s\":{}}}",
             json_num(self.t),
             json_num(self.params.alpha_deg),
             json_num(self.params.wob_kn),
@@ -91,7 +102,9 @@ impl Status {
             self.frames,
             json_str(if self.view.is_empty() { "lab" } else { self.view }),
             self.revealed,
-            self.yielding
+            self.yielding,
+            well_json(self.well.as_ref()),
+            json_num(torsional_period_s(&self.params))
         )
     }
 }

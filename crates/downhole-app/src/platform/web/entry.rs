@@ -13,7 +13,7 @@ use egui_dom_a11y::web::WebHost;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
-use crate::platform::web::{embed, js_api, storage, workers};
+use crate::platform::web::{case_input, embed, js_api, storage, workers};
 use crate::state::shared::SharedHandle;
 use crate::state::url::{embed_origins, has_params, split_test_hooks};
 
@@ -115,6 +115,9 @@ pub fn start(make_app: MakeApp) {
                 hide("loading");
                 if let Err(e) = js_api::install(&shared, test_hooks) {
                     log::error!("could not install window.downhole: {e:?}");
+                }
+                if let Err(e) = case_input::install(&shared) {
+                    log::error!("could not add the case file input: {e:?}");
                 }
                 if !embedders.is_empty()
                     && let Err(e) = embed::install(&shared, test_hooks, embedders)

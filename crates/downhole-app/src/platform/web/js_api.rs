@@ -118,6 +118,13 @@ fn set(shared: &SharedHandle, name: &JsValue, value: &JsValue) -> JsValue {
                 Ok(v) => v,
                 Err(e) => return JsValue::from_str(&e.to_string()),
             },
+            None if downhole_model::well_spec(&name).is_some() => {
+                match downhole_model::well_spec(&name).map(|s| s.parse(&text)) {
+                    Some(Ok(v)) => v,
+                    Some(Err(e)) => return JsValue::from_str(&e.to_string()),
+                    None => return JsValue::NULL,
+                }
+            }
             None => {
                 let e = downhole_model::ParamError::Unknown {
                     name: downhole_model::NameBuf::new(&name),

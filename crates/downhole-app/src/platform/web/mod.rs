@@ -2,6 +2,7 @@
 //! page address, browser storage, the regime map's cells on Web Workers, the page's entry
 //! point (start, error page, panic watch) and the whole JS API (`window.downhole`).
 
+pub mod case_input;
 pub mod clock;
 mod download;
 pub mod embed;
@@ -12,6 +13,7 @@ mod prefs;
 pub mod storage;
 pub mod workers;
 
+pub use case_input::{open_case_file, receive_dropped, take_opened};
 pub use clock::now_s;
 pub use download::save_file;
 pub use entry::{MakeApp, Startup, start};

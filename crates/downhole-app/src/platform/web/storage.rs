@@ -3,7 +3,7 @@
 //! parameters. An unreadable entry is removed and a notice says the defaults are used.
 
 use crate::state::saved::{self, Prefs, STORAGE_KEY, Saved};
-use crate::state::url::to_query;
+use crate::state::url::to_query_with_well;
 
 fn storage() -> Option<web_sys::Storage> {
     web_sys::window()?.local_storage().ok().flatten()
@@ -22,7 +22,7 @@ pub fn restore_settings(notices: &mut Vec<String>) -> Option<(String, Prefs)> {
     let s = storage()?;
     let text = s.get_item(STORAGE_KEY).ok().flatten()?;
     match saved::parse(&text) {
-        Ok(saved) => Some((to_query(&saved.params), saved.prefs)),
+        Ok(saved) => Some((to_query_with_well(&saved.params, saved.well.as_ref()), saved.prefs)),
         Err(why) => {
             log::warn!("saved settings ignored: {why}");
             let _ = s.remove_item(STORAGE_KEY);
