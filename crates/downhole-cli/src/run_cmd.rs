@@ -154,8 +154,17 @@ pub fn run_case(sources: &ParamSources, operation: &Operation) -> CliResult<Case
     Ok(Case { params: finish(case.params)?, ..case })
 }
 
-/// Execute `downhole run`.
+/// Execute `downhole run`: the CSV, and the summary on standard output with `--summary`.
 pub fn execute(args: &RunArgs) -> CliResult<()> {
+    if let Some(json) = run(args)? {
+        println!("{json}");
+    }
+    Ok(())
+}
+
+/// Run `downhole run`: write the CSV; return the summary's JSON text when `--summary` asks
+/// for it.
+pub fn run(args: &RunArgs) -> CliResult<Option<String>> {
     let integrator = choose(args.integrator, args.rtol.as_deref(), IntegratorChoice::Rk4)?;
     let case = run_case(&args.sources, &args.operation)?;
     let params = case.params;
@@ -195,14 +204,14 @@ pub fn execute(args: &RunArgs) -> CliResult<()> {
     match result {
         Ok(summary) => {
             out.persist()?;
-            if args.summary {
-                let json = serde_json::to_string_pretty(&SummaryJson::new(
-                    &summary, &case, integrator, start, elapsed,
-                ))
-                .map_err(|e| CliError::Io(format!("cannot format the summary: {e}")))?;
-                println!("{json}");
+            if !args.summary {
+                return Ok(None);
             }
-            Ok(())
+            let json = serde_json::to_string_pretty(&SummaryJson::new(
+                &summary, &case, integrator, start, elapsed,
+            ))
+            .map_err(|e| CliError::Io(format!("cannot format the summary: {e}")))?;
+            Ok(Some(json))
         }
         Err(RunError::Diverged { t, reason }) => {
             let rows = out.rows();

@@ -105,93 +105,94 @@ pub fn well_section(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     let p = lab.params();
     let string = lab.string();
     let w = string.shown_well();
-    let title = format!("Well: {}", case_description(p, &string, units));
-    egui::CollapsingHeader::new(RichText::new(title).strong()).id_salt("well").show(ui, |ui| {
+    // The case in words is always on screen; the header opens the controls.
+    ui.label(RichText::new(case_description(p, &string, units)).small());
+    egui::CollapsingHeader::new("Well and string").id_salt("well").show(ui, |ui| {
         let (depth, small) = (units.depth(), units.small_length());
         let small_dp = units.small_length_decimals();
-        egui::Grid::new("well_grid").num_columns(2).spacing([8.0, 4.0]).show(ui, |ui| {
-            // Depth: a slider over the table's range, in m or ft.
-            if let Some(spec) = well_spec("depth_m") {
-                ui.label("Depth (MD)").on_hover_text("Measured depth of the bit");
-                let mut d = w.depth_m;
-                let slider = Slider::new(&mut d, spec.min..=spec.max)
-                    .step_by(10.0 / depth.factor)
-                    .custom_formatter(move |v, _| format!("{} {}", thousands(depth.show(v)), depth.unit))
-                    .custom_parser(move |t| {
-                        t.replace([' ', ','], "").trim_end_matches(depth.unit).parse::<f64>().ok().map(|v| depth.back(v))
-                    });
-                if ui.add(slider).on_hover_text("Measured depth of the bit: the drill pipe is this less the BHA").changed() {
-                    actions.push(Action::SetWellKey("depth_m", d));
-                }
-                ui.end_row();
-            }
-            // Drill pipe: the table, or any OD and bore.
-            ui.label("Drill pipe");
-            ui.vertical(|ui| {
-                let current = tube_size(&DRILL_PIPE_SIZES, w.pipe_od_m, w.pipe_id_m);
-                let shown = current.map_or_else(|| "custom".to_owned(), |c| tube_label(c, false));
-                ComboBox::from_id_salt("pipe_size").selected_text(shown).show_ui(ui, |ui| {
-                    for size in &DRILL_PIPE_SIZES {
-                        if ui.selectable_label(current == Some(size), tube_label(size, false)).clicked() {
-                            actions.push(Action::SetPipe(size.od_m, size.id_m));
-                        }
-                    }
+        // Depth: a slider over the table's range, in m or ft.
+        if let Some(spec) = well_spec("depth_m") {
+            let mut d = w.depth_m;
+            let slider = Slider::new(&mut d, spec.min..=spec.max)
+                .text("Depth")
+                .step_by(10.0 / depth.factor)
+                .custom_formatter(move |v, _| format!("{} {}", thousands(depth.show(v)), depth.unit))
+                .custom_parser(move |t| {
+                    let t = t.replace([' ', ','], "");
+                    t.trim_end_matches(depth.unit).parse::<f64>().ok().map(|v| depth.back(v))
                 });
-                ui.horizontal(|ui| {
-                    let (od, id) = (w.pipe_od_m, w.pipe_id_m);
-                    let od_spec = well_spec("pipe_od_m").map_or((0.06, 0.2), |s| (s.min, s.max));
-                    let id_spec = well_spec("pipe_id_m").map_or((0.02, 0.19), |s| (s.min, s.max));
-                    if let Some(v) = drag_in(ui, od, small, od_spec, small_dp) {
-                        actions.push(Action::SetPipe(v, id));
+            let r = ui.add(slider).on_hover_text(
+                "Measured depth of the bit: the drill pipe is this less the BHA",
+            );
+            if r.changed() {
+                actions.push(Action::SetWellKey("depth_m", d));
+            }
+        }
+        // Drill pipe: the table, or any OD and bore.
+        ui.horizontal_wrapped(|ui| {
+            let current = tube_size(&DRILL_PIPE_SIZES, w.pipe_od_m, w.pipe_id_m);
+            let shown = current.map_or_else(|| "custom".to_owned(), |c| tube_label(c, false));
+            ComboBox::from_label("Drill pipe").selected_text(shown).show_ui(ui, |ui| {
+                for size in &DRILL_PIPE_SIZES {
+                    let r = ui.selectable_label(current == Some(size), tube_label(size, false));
+                    if r.clicked() {
+                        actions.push(Action::SetPipe(size.od_m, size.id_m));
                     }
-                    ui.label("×");
-                    if let Some(v) = drag_in(ui, id, small, id_spec, small_dp) {
-                        actions.push(Action::SetPipe(od, v));
-                    }
-                })
-                .response
-                .on_hover_text("Outer diameter × bore: any value (custom)");
+                }
             });
-            ui.end_row();
+        });
+        ui.horizontal_wrapped(|ui| {
+            let (od, id) = (w.pipe_od_m, w.pipe_id_m);
+            let range = |k: &str| well_spec(k).map_or((0.02, 0.2), |s| (s.min, s.max));
+            ui.label("OD × bore").on_hover_text("The pipe's outer diameter and bore: any value");
+            if let Some(v) = drag_in(ui, od, small, range("pipe_od_m"), small_dp) {
+                actions.push(Action::SetPipe(v, id));
+            }
+            if let Some(v) = drag_in(ui, id, small, range("pipe_id_m"), small_dp) {
+                actions.push(Action::SetPipe(od, v));
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
             ui.label("BHA length").on_hover_text("Length of the collars above the bit");
             let bha = well_spec("bha_length_m").map_or((10.0, 1000.0), |s| (s.min, s.max));
             if let Some(v) = drag_in(ui, w.bha_length_m, depth, bha, 0) {
                 actions.push(Action::SetWellKey("bha_length_m", v));
             }
-            ui.end_row();
-            // Collars and bit: parameters of the span, from their tables.
-            ui.label("Collars");
+        });
+        // Collars and bit: parameters of the span, from their tables.
+        ui.horizontal_wrapped(|ui| {
             let current = tube_size(&COLLAR_SIZES, p.collar_od, p.collar_id);
             let shown = current.map_or_else(
                 || format!("custom ({} × {})", size_text(units, p.collar_od), size_text(units, p.collar_id)),
                 |c| tube_label(c, true),
             );
-            ComboBox::from_id_salt("collar_size").selected_text(shown).show_ui(ui, |ui| {
+            ComboBox::from_label("Collars").selected_text(shown).show_ui(ui, |ui| {
                 for size in &COLLAR_SIZES {
                     if ui.selectable_label(current == Some(size), tube_label(size, true)).clicked() {
                         actions.push(Action::SetCollars(size.od_m, size.id_m));
                     }
                 }
             });
-            ui.end_row();
-            ui.label("Bit / hole");
+        });
+        ui.horizontal_wrapped(|ui| {
             let current = bit_size(p.hole_d);
-            let shown = current.map_or_else(|| format!("custom ({})", size_text(units, p.hole_d)), |b| format!("{} in", b.name_in));
-            ComboBox::from_id_salt("bit_size").selected_text(shown).show_ui(ui, |ui| {
+            let shown = current.map_or_else(
+                || format!("custom ({})", size_text(units, p.hole_d)),
+                |b| format!("{} in", b.name_in),
+            );
+            ComboBox::from_label("Bit").selected_text(shown).show_ui(ui, |ui| {
                 for b in &BIT_SIZES {
                     if ui.selectable_label(current == Some(b), format!("{} in", b.name_in)).clicked() {
                         actions.push(Action::SetBit(b.d_m));
                     }
                 }
             });
-            ui.end_row();
             ui.label("Mud").on_hover_text("Mud density");
             let mud = units.mud_density();
             let rho = downhole_model::spec("rho_mud").map_or((0.0, 2500.0), |s| (s.min, s.max));
             if let Some(v) = drag_in(ui, p.rho_mud, mud, rho, 2) {
                 actions.push(Action::SetParam("rho_mud", v));
             }
-            ui.end_row();
         });
         for key in ["depth_m", "pipe_od_m", "pipe_id_m", "bha_length_m", "collar_od", "hole_d", "rho_mud"] {
             if let Some(e) = errors.get(key) {
@@ -200,10 +201,18 @@ pub fn well_section(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         }
         string_readout(ui, s, &string);
         ui.horizontal_wrapped(|ui| {
-            if ui.button("Open case…").on_hover_text("Open a case file (.toml or .json), or drop one on the window").clicked() {
+            let open = ui.button("Open case…").on_hover_text(
+                "Open a case file (.toml or .json, as `downhole run --scenario` takes), or drop \
+                 one on the window",
+            );
+            if open.clicked() {
                 actions.push(Action::OpenCaseFile);
             }
-            if ui.button("Save case").on_hover_text("Save the parameters and the well as a case file that `downhole run --scenario` runs").clicked() {
+            let save = ui.button("Save case").on_hover_text(
+                "Save the parameters and the well as a case file: `downhole run --scenario` runs \
+                 it unchanged",
+            );
+            if save.clicked() {
                 actions.push(Action::SaveCase);
             }
         });
