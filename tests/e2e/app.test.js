@@ -228,6 +228,46 @@ test('the address follows a slider, and the Share link copies an address that re
   await closePage('shared-link');
 });
 
+test('the depth slider puts the well in the address, the address restores it, and a case file opened in the page is applied', { timeout: TEST_TIMEOUT_MS }, async () => {
+  const { page } = await app('well', '?preset=horizontal');
+  // Open the Well section (its header is a mirrored button), then move the depth slider.
+  const opened = await page.evaluate(() => {
+    const b = [...document.querySelectorAll('[data-egui-dom-a11y] button')].find((x) => x.textContent === 'Well and string');
+    if (!b) return false;
+    b.click();
+    return true;
+  });
+  assert.ok(opened, 'no mirrored button named Well and string');
+  await page.waitForFunction(() => !!document.querySelector('[data-egui-dom-a11y] input[type=range][aria-label="Depth"]'), null, { timeout: 60_000 });
+  assert.ok(await setSlider(page, 'Depth', 4500), 'no mirrored range input named Depth');
+  const s = await h.waitForStatus(page, (st) => st.well && st.well.depth_m === 4500, 'depth 4500 m from the slider', 60_000);
+  assert.ok(s.torsional_period_s > 6 && s.torsional_period_s < 7, `4 500 m swings in about 6.5 s: ${JSON.stringify(s)}`);
+  await page.waitForFunction(() => new URLSearchParams(location.search).get('depth_m') === '4500', null, { timeout: 60_000 });
+  const q = new URLSearchParams(new URL(page.url()).search);
+  assert.equal(q.get('k_tors'), null, `the address carries the well, not the string it gives: ${page.url()}`);
+  // The address restores the well.
+  const restored = await app('well-restored', new URL(page.url()).search);
+  const r = await h.status(restored.page);
+  assert.equal(r.well && r.well.depth_m, 4500, `the address restores the well: ${JSON.stringify(r)}`);
+  assert.equal(r.notices.length, 0, `read without notices: ${JSON.stringify(r.notices)}`);
+  await closePage('well-restored');
+  // A case file given to the page's file input (what "Open case…" shows) is applied whole;
+  // a bad one is named in a notice and changes nothing.
+  const dir = await fsp.mkdtemp(path.join(require('node:os').tmpdir(), 'downhole-case-'));
+  const bad = path.join(dir, 'bad.toml');
+  await fsp.writeFile(bad, 'rpm = 95\nwob_kn = 900\n');
+  await page.setInputFiles('#downhole-case-file', bad);
+  const n = await h.waitForStatus(page, (st) => st.notices.some((x) => x.includes("case file 'bad.toml'")), 'the bad file named in a notice', 60_000);
+  assert.ok(n.notices.some((x) => x.includes("'wob_kn' = 900")), JSON.stringify(n.notices));
+  assert.equal(n.rpm, 60, 'nothing of the bad file was applied');
+  const good = path.join(dir, 'deep.toml');
+  await fsp.writeFile(good, 'preset = "horizontal"\nrpm = 95\n\n[well]\ndepth_m = 6000\n');
+  await page.setInputFiles('#downhole-case-file', good);
+  const g = await h.waitForStatus(page, (st) => st.rpm === 95 && st.well && st.well.depth_m === 6000, 'the case file applied', 60_000);
+  assert.ok(g.torsional_period_s > 8, JSON.stringify(g));
+  await closePage('well');
+});
+
 test("the service worker's cache name is stamped with this build's content hash", { timeout: TEST_TIMEOUT_MS }, async () => {
   // web/stamp-sw.sh names the cache downhole-<UTC time>-<hash of every other file of the
   // bundle>: a build with other content gets another cache, and the old one is deleted on
