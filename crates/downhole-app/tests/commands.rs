@@ -26,9 +26,10 @@ fn harness(query: &str) -> Harness<'static, DownholeApp> {
 /// What a command can change, and what it says back.
 fn observed(app: &DownholeApp) -> String {
     format!(
-        "params {:?}\npaused {} speed {}\nview {:?} revealed {}\nlesson {:?} prediction {:?}\n\
+        "params {:?}\nwell {:?}\npaused {} speed {}\nview {:?} revealed {}\nlesson {:?} prediction {:?}\n\
          quiz {:?}\nmap open {} spec {:?} running {}\nnotices {:?}\nparam errors {:?}",
         app.lab.params(),
+        app.lab.well(),
         app.lab.paused,
         app.lab.speed,
         app.settings.view,
@@ -72,6 +73,8 @@ fn every_command_is_the_panels_request() {
     let cases: &[Case] = &[
         ("", || Command::Set("rpm", 120.0)),
         ("", || Command::Set("collar_od", 0.3)), // bigger than the hole: an error, both ways
+        ("", || Command::Set("depth_m", 4500.0)), // a key of the well: the Well section's
+        ("?depth_m=600", || Command::Set("bha_length_m", 700.0)), // longer than the well
         ("", || Command::Pause),
         ("", || Command::Play),
         ("?alpha_deg=30", || Command::Reset),
@@ -88,6 +91,7 @@ fn every_command_is_the_panels_request() {
         ("?quiz=7", || Command::QuizAnswer(Dysfunction::StickSlip, CrewAction::RaiseRpm)),
         // A quiz keeps its questions as drawn, whichever side asks.
         ("?quiz=7", || Command::Set("rpm", 120.0)),
+        ("?quiz=7", || Command::Set("depth_m", 4500.0)),
         ("?quiz=7", || Command::Reset),
         ("?quiz=7", || Command::LessonStart("hysteresis")),
         ("?quiz=7", || Command::Reveal(true)),

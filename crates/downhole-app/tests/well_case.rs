@@ -102,8 +102,9 @@ fn a_case_saved_by_the_app_runs_in_the_cli_with_the_same_summary() {
     // The CLI, given the file.
     let csv = dir.path().join("run.csv");
     let argv = ["downhole", "run", "--scenario", file.to_str().unwrap(), "--duration", "20"];
-    let cli = Cli::try_parse_from(argv.into_iter().chain(["--summary", "--out", csv.to_str().unwrap()]))
-        .unwrap();
+    let cli =
+        Cli::try_parse_from(argv.into_iter().chain(["--summary", "--out", csv.to_str().unwrap()]))
+            .unwrap();
     let Command::Run(args) = cli.command else { panic!("run") };
     // The file gives the CLI the app's case, bit for bit.
     let read = downhole_cli::run_cmd::run_case(&args.sources, &args.operation).unwrap();
@@ -114,7 +115,8 @@ fn a_case_saved_by_the_app_runs_in_the_cli_with_the_same_summary() {
     let batch = BatchRun::new(&case.params, 20.0, 10, Integrator::Rk4).unwrap();
     let summary = batch.finish(|_| {}).unwrap();
     let cli_case = downhole_cli::scenario::Case { params: case.params, well: case.well };
-    let json = SummaryJson::new(&summary, &cli_case, Integrator::Rk4, Start::Rest, Default::default());
+    let json =
+        SummaryJson::new(&summary, &cli_case, Integrator::Rk4, Start::Rest, Default::default());
     // Both read from their text by the same parser (serde_json's reading of a float is not
     // always the nearest one: compare the texts, not one text with exact values).
     let from_app: serde_json::Value =

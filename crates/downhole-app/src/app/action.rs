@@ -16,6 +16,10 @@ use crate::views::Projection;
 
 /// A request from the user.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "a few actions a frame, copied: a case (about 300 bytes) is cheaper than a box"
+)]
 pub enum Action {
     /// Play or pause the simulation.
     TogglePause,

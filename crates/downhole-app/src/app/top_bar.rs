@@ -10,6 +10,8 @@ use egui::{RichText, Ui};
 use crate::app::action::Action;
 use crate::app::screen::Screen;
 use crate::app::settings::ViewMode;
+use crate::app::well_panel::case_description;
+use crate::lab::StringCase;
 use crate::lessons::LessonAction;
 use crate::quiz::QuizAction;
 use crate::units::Units;
@@ -199,6 +201,9 @@ fn more_time_controls(ui: &mut Ui, s: &Screen<'_>, actions: &mut Vec<Action>) {
             {
                 actions.push(Action::LoadPreset(p.id));
             }
+            // The preset as a well case: "3 220 m, horizontal, 5 in pipe, …".
+            let case = case_description(&p.params(), &StringCase::Presets, s.settings.units);
+            ui.label(RichText::new(case).small().weak());
         }
     });
 }

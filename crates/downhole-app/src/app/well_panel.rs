@@ -32,8 +32,8 @@ pub fn case_description(p: &Params, string: &StringCase, units: Units) -> String
         ),
     };
     let angle = match p.alpha_deg {
-        a if a == 0.0 => "vertical".to_owned(),
-        a if a == 90.0 => "horizontal".to_owned(),
+        0.0 => "vertical".to_owned(),
+        90.0 => "horizontal".to_owned(),
         a => format!("{a:.0}° inclination"),
     };
     let collars = tube_size(&COLLAR_SIZES, p.collar_od, p.collar_id)
@@ -116,14 +116,16 @@ pub fn well_section(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
             let slider = Slider::new(&mut d, spec.min..=spec.max)
                 .text("Depth")
                 .step_by(10.0 / depth.factor)
-                .custom_formatter(move |v, _| format!("{} {}", thousands(depth.show(v)), depth.unit))
+                .custom_formatter(move |v, _| {
+                    format!("{} {}", thousands(depth.show(v)), depth.unit)
+                })
                 .custom_parser(move |t| {
                     let t = t.replace([' ', ','], "");
                     t.trim_end_matches(depth.unit).parse::<f64>().ok().map(|v| depth.back(v))
                 });
-            let r = ui.add(slider).on_hover_text(
-                "Measured depth of the bit: the drill pipe is this less the BHA",
-            );
+            let r = ui
+                .add(slider)
+                .on_hover_text("Measured depth of the bit: the drill pipe is this less the BHA");
             if r.changed() {
                 actions.push(Action::SetWellKey("depth_m", d));
             }
@@ -163,12 +165,19 @@ pub fn well_section(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
         ui.horizontal_wrapped(|ui| {
             let current = tube_size(&COLLAR_SIZES, p.collar_od, p.collar_id);
             let shown = current.map_or_else(
-                || format!("custom ({} × {})", size_text(units, p.collar_od), size_text(units, p.collar_id)),
+                || {
+                    format!(
+                        "custom ({} × {})",
+                        size_text(units, p.collar_od),
+                        size_text(units, p.collar_id)
+                    )
+                },
                 |c| tube_label(c, true),
             );
             ComboBox::from_label("Collars").selected_text(shown).show_ui(ui, |ui| {
                 for size in &COLLAR_SIZES {
-                    if ui.selectable_label(current == Some(size), tube_label(size, true)).clicked() {
+                    if ui.selectable_label(current == Some(size), tube_label(size, true)).clicked()
+                    {
                         actions.push(Action::SetCollars(size.od_m, size.id_m));
                     }
                 }
@@ -182,7 +191,10 @@ pub fn well_section(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
             );
             ComboBox::from_label("Bit").selected_text(shown).show_ui(ui, |ui| {
                 for b in &BIT_SIZES {
-                    if ui.selectable_label(current == Some(b), format!("{} in", b.name_in)).clicked() {
+                    if ui
+                        .selectable_label(current == Some(b), format!("{} in", b.name_in))
+                        .clicked()
+                    {
                         actions.push(Action::SetBit(b.d_m));
                     }
                 }
@@ -194,7 +206,9 @@ pub fn well_section(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
                 actions.push(Action::SetParam("rho_mud", v));
             }
         });
-        for key in ["depth_m", "pipe_od_m", "pipe_id_m", "bha_length_m", "collar_od", "hole_d", "rho_mud"] {
+        for key in
+            ["depth_m", "pipe_od_m", "pipe_id_m", "bha_length_m", "collar_od", "hole_d", "rho_mud"]
+        {
             if let Some(e) = errors.get(key) {
                 ui.colored_label(colors::WALL, e);
             }
@@ -223,7 +237,7 @@ pub fn well_section(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
 /// What the string does: its torsional period, the critical speed (and why depth hardly
 /// moves it here), the lateral frequency; "custom string" when set by hand.
 fn string_readout(ui: &mut Ui, s: &Screen<'_>, string: &StringCase) {
-    let lab = s.lab;
+    let (lab, units) = (s.lab, s.settings.units);
     let p = lab.params();
     if *string == StringCase::Custom {
         ui.colored_label(
@@ -232,6 +246,21 @@ fn string_readout(ui: &mut Ui, s: &Screen<'_>, string: &StringCase) {
              of depth or pipe starts again from the default well",
         );
     }
+    let (k, j) = (units.param("N m/rad"), units.param("kg m2"));
+    let from = if *string == StringCase::Custom { "set by hand" } else { "from the well" };
+    ui.label(
+        RichText::new(format!(
+            "string {from}: k_tors {:.1} {} · j_bha {:.1} {}",
+            k.show(p.k_tors),
+            k.unit,
+            j.show(p.j_bha),
+            j.unit
+        ))
+        .small(),
+    )
+    .on_hover_text(
+        "The model's torsional stiffness and inertia of the string (MODEL.md section 9)",
+    );
     let lateral_hz = lab.sim().model().derived.lateral_frequency() / core::f64::consts::TAU;
     let critical = match lab.critical_speed() {
         CriticalSpeed::Rpm(r) => format!("{r:.0} rpm"),

@@ -190,7 +190,7 @@ mod tests {
         assert!(j.contains("\"paused\":false") && j.contains("\"frames\":7,"));
         assert!(j.contains("\"view\":\"lab\",\"revealed\":false,\"yielding\":false,"), "{j}");
         assert!(j.ends_with(",\"well\":null,\"torsional_period_s\":4.990743330735958}"), "{j}");
-        let w = Status { well: Some(downhole_model::Well::default()), ..Status::default() };
+        let w = Status { well: Some(Well::default()), ..Status::default() };
         let j = w.to_json();
         assert!(j.contains(",\"well\":{\"depth_m\":3220,\"pipe_od_m\":0.127,"), "{j}");
         assert!(j.contains("\"failure\":null,"), "{j}");
