@@ -16,7 +16,7 @@
 //! through the model's one parsing path ([`downhole_model::ParamSpec::parse`]) and the set
 //! through [`Params::validate`].
 
-use downhole_model::{PARAM_SPECS, Params, WELL_SPECS, Well, spec, well_spec};
+use downhole_model::{PARAM_SPECS, ParamSpec, Params, WELL_SPECS, Well};
 
 use crate::units::Units;
 use crate::url::{MWD_FRAME_DEFAULT_S, Mwd, parse_mwd_frame_s};
@@ -121,28 +121,12 @@ pub fn parse(text: &str) -> Result<Saved, String> {
         Some(_) => return Err("'params' is not an object".into()),
         None => return Err("no 'params'".into()),
     };
-    let mut params = Params::default();
-    let mut seen = Vec::new();
-    for (name, value) in pobj.iter() {
-        let s = spec(name).ok_or_else(|| format!("unknown parameter '{}'", clip(name)))?;
-        let json::Value::Number(text) = value else {
-            return Err(format!("parameter '{}' is not a number", s.name));
-        };
-        let v = s.parse(&text).map_err(|e| e.to_string())?;
-        params.set_unchecked_relations(s.name, v).map_err(|e| e.to_string())?;
-        if seen.contains(&s.name) {
-            return Err(format!("parameter '{}' appears twice", s.name));
-        }
-        seen.push(s.name);
-    }
-    if let Some(missing) = PARAM_SPECS.iter().find(|s| !seen.contains(&s.name)) {
-        return Err(format!("parameter '{}' is missing", missing.name));
-    }
+    let mut params: Params = read_table(&pobj, &PARAM_SPECS, "parameter")?;
     params.validate().map_err(|e| e.to_string())?;
     let well = match obj.get("well") {
         None => None,
         Some(json::Value::Object(w)) => {
-            let well = read_well(&w)?;
+            let well: Well = read_table(&w, &WELL_SPECS, "well key")?;
             params = well.apply(&params).map_err(|e| format!("the well: {e}"))?;
             Some(well)
         }
@@ -186,26 +170,34 @@ pub fn parse(text: &str) -> Result<Saved, String> {
     Ok(Saved { params, well, prefs })
 }
 
-/// The saved well: every key once, each a number in its range.
-fn read_well(members: &json::Members) -> Result<Well, String> {
-    let mut well = Well::default();
+/// A table of numbers (the parameters, the well): every key of `specs` once, each a number
+/// in its range (relations are checked by the caller); `kind` names a key in the errors.
+fn read_table<T: Default>(
+    members: &json::Members,
+    specs: &[ParamSpec<T>],
+    kind: &str,
+) -> Result<T, String> {
+    let mut table = T::default();
     let mut seen = Vec::new();
     for (name, value) in members.iter() {
-        let s = well_spec(name).ok_or_else(|| format!("unknown well key '{}'", clip(name)))?;
+        let s = specs
+            .iter()
+            .find(|s| s.name == name)
+            .ok_or_else(|| format!("unknown {kind} '{}'", clip(name)))?;
         let json::Value::Number(text) = value else {
-            return Err(format!("well key '{}' is not a number", s.name));
+            return Err(format!("{kind} '{}' is not a number", s.name));
         };
         let v = s.parse(&text).map_err(|e| e.to_string())?;
-        well.set(s.name, v).map_err(|e| e.to_string())?;
+        s.write_unchecked(&mut table, v);
         if seen.contains(&s.name) {
-            return Err(format!("well key '{}' appears twice", s.name));
+            return Err(format!("{kind} '{}' appears twice", s.name));
         }
         seen.push(s.name);
     }
-    if let Some(missing) = WELL_SPECS.iter().find(|s| !seen.contains(&s.name)) {
-        return Err(format!("well key '{}' is missing", missing.name));
+    if let Some(missing) = specs.iter().find(|s| !seen.contains(&s.name)) {
+        return Err(format!("{kind} '{}' is missing", missing.name));
     }
-    Ok(well)
+    Ok(table)
 }
 
 /// The notice for an unusable entry.
