@@ -121,12 +121,12 @@ pub fn parse(text: &str) -> Result<Saved, String> {
         Some(_) => return Err("'params' is not an object".into()),
         None => return Err("no 'params'".into()),
     };
-    let mut params: Params = read_table(&pobj, &PARAM_SPECS, "parameter")?;
+    let mut params: Params = read_table(&pobj, PARAM_SPECS, "parameter")?;
     params.validate().map_err(|e| e.to_string())?;
     let well = match obj.get("well") {
         None => None,
         Some(json::Value::Object(w)) => {
-            let well: Well = read_table(&w, &WELL_SPECS, "well key")?;
+            let well: Well = read_table(&w, WELL_SPECS, "well key")?;
             params = well.apply(&params).map_err(|e| format!("the well: {e}"))?;
             Some(well)
         }
