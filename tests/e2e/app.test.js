@@ -265,6 +265,17 @@ test('the depth slider puts the well in the address, the address restores it, an
   await page.setInputFiles('#downhole-case-file', good);
   const g = await h.waitForStatus(page, (st) => st.rpm === 95 && st.well && st.well.depth_m === 6000, 'the case file applied', 60_000);
   assert.ok(g.torsional_period_s > 8, JSON.stringify(g));
+  // A case file dropped on the canvas is opened the same way.
+  await page.evaluate(() => {
+    const dt = new DataTransfer();
+    dt.items.add(new File(['rpm = 101\n'], 'dropped.toml', { type: 'application/toml' }));
+    const c = document.getElementById('the_canvas_id');
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      c.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+    }
+  });
+  const d = await h.waitForStatus(page, (st) => st.rpm === 101, 'the dropped case file applied', 60_000);
+  assert.equal(d.well, null, `a file without a well gives the presets' string: ${JSON.stringify(d)}`);
   await closePage('well');
 });
 

@@ -152,6 +152,8 @@ struct LabWatch<'a> {
     telemetry: &'a mut MudPulse,
     trace: &'a mut VecDeque<Rec>,
     trace_cap: usize,
+    /// The well of the string (the soft-torque tuning's critical speed follows it).
+    well: Option<Well>,
     deadline: Option<&'a dyn Fn() -> bool>,
 }
 
@@ -174,7 +176,7 @@ impl Watch for LabWatch<'_> {
         recorder.set_model(sim.model());
         if done {
             *self.ramp = None;
-            *self.critical = critical_speeds(sim.params());
+            *self.critical = critical_speeds(sim.params(), self.well.as_ref());
         }
     }
 
@@ -245,7 +247,7 @@ impl Lab {
             string_since: 0.0,
             well: None,
         };
-        lab.critical = critical_speeds(lab.sim.params());
+        lab.critical = critical_speeds(lab.sim.params(), lab.well.as_ref());
         lab.record_now(); // the initial state is at rest: healthy
         (lab, err)
     }
@@ -492,6 +494,7 @@ impl Lab {
             telemetry: &mut self.telemetry,
             trace: &mut self.trace,
             trace_cap: self.trace_cap,
+            well: self.well,
             deadline,
         };
         (&mut self.sim, &mut self.recorder, watch)
@@ -567,6 +570,7 @@ impl Lab {
         let p = w.apply(self.params()).map_err(|e| e.to_string())?;
         self.set_params(p)?;
         self.well = Some(w);
+        self.critical = critical_speeds(self.sim.params(), self.well.as_ref());
         Ok(())
     }
 
@@ -575,6 +579,7 @@ impl Lab {
     pub fn set_case(&mut self, params: Params, well: Option<Well>) -> Result<(), String> {
         self.set_params(params)?;
         self.well = well;
+        self.critical = critical_speeds(self.sim.params(), self.well.as_ref());
         Ok(())
     }
 
@@ -657,7 +662,7 @@ impl Lab {
         }
         let old_dt = old.dt;
         self.recorder.set_model(self.sim.model());
-        self.critical = critical_speeds(self.sim.params());
+        self.critical = critical_speeds(self.sim.params(), self.well.as_ref());
         if self.params().dt != old_dt {
             let (window_cap, trace_cap) = buffer_caps(self.sim.params());
             self.recorder.resize_window(window_cap);
@@ -711,9 +716,9 @@ impl Lab {
 }
 
 /// The critical speed of `p` as it is, with the stiff and with the soft-torque drive.
-fn critical_speeds(p: &Params) -> [CriticalSpeed; 3] {
+fn critical_speeds(p: &Params, well: Option<&Well>) -> [CriticalSpeed; 3] {
     let with = |t: DriveTuning| {
-        let (kp, ki) = t.gains(p);
+        let (kp, ki) = t.gains_for(p, well);
         critical_speed(&Params { kp, ki, ..*p })
     };
     [critical_speed(p), with(DriveTuning::Stiff), with(DriveTuning::SoftTorque)]

@@ -33,6 +33,8 @@ pub struct Context<'a> {
     pub critical: CriticalSpeed,
     /// The critical speed at this WOB with the stiff drive (for the soft drive's sentence).
     pub critical_stiff: CriticalSpeed,
+    /// The top drive's tuning, if it is one of the two (on the live string).
+    pub tuning: Option<DriveTuning>,
     /// Display units.
     pub units: Units,
 }
@@ -343,7 +345,7 @@ pub fn torsional(s: TorsionalState, c: &Context<'_>) -> String {
                 c.rpm(m.mean_phi_dot),
                 100.0 * m.ssi
             );
-            match (DriveTuning::of(c.params), c.critical.rpm(), c.critical_stiff.rpm()) {
+            match (c.tuning, c.critical.rpm(), c.critical_stiff.rpm()) {
                 (Some(DriveTuning::SoftTorque), Some(soft), Some(stiff)) => format!(
                     "{smooth} The soft-torque drive absorbs the torsional wave instead of \
                      reflecting it. It moves the critical speed little ({soft:.0} against \
@@ -413,6 +415,7 @@ mod tests {
             static_bit_torque: 8_600.0,
             critical: CriticalSpeed::Rpm(38.0),
             critical_stiff: CriticalSpeed::Rpm(38.0),
+            tuning: DriveTuning::of(p),
             units,
         };
         format!("{} {}", lateral(m.lateral_state(), &c), torsional(m.torsional_state(), &c))

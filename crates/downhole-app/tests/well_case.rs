@@ -170,3 +170,30 @@ fn the_well_section_in_field_units() {
     h.run_steps(3);
     h.snapshot("well_section");
 }
+
+/// Invariant: the BHA's inertia follows the collars chosen in the Well section, also from
+/// the presets' string (which becomes the default well's), and a soft-torque drive follows
+/// a change of depth (it is tuned to the string).
+#[test]
+fn the_string_follows_the_collars_and_the_soft_drive_follows_the_string() {
+    use downhole_model::{COLLAR_SIZES, DriveTuning};
+    let mut h = harness("?preset=horizontal");
+    h.run_steps(1);
+    let j0 = h.state().lab.params().j_bha;
+    let c = COLLAR_SIZES.iter().find(|s| s.od_in == "8").unwrap();
+    let ctx = h.ctx.clone();
+    h.state_mut().apply(&ctx, [Action::SetCollars(c.od_m, c.id_m)]);
+    h.run_steps(1);
+    let j = h.state().lab.params().j_bha;
+    assert!(j > 1.5 * j0, "8 in collars: j_bha {j0} -> {j}");
+    assert_eq!(h.state().lab.well(), Some(&Well::default()));
+    h.state_mut().apply(
+        &ctx,
+        [Action::SetDrive(DriveTuning::SoftTorque), Action::SetWellKey("depth_m", 6000.0)],
+    );
+    h.run_steps(1);
+    let lab = &h.state().lab;
+    assert_eq!(DriveTuning::of_for(lab.params(), lab.well()), Some(DriveTuning::SoftTorque));
+    let (kp, ki) = DriveTuning::SoftTorque.gains_for(lab.params(), lab.well());
+    assert_eq!((lab.params().kp, lab.params().ki), (kp, ki));
+}

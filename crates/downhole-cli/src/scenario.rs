@@ -1,19 +1,15 @@
-//! Scenario files and parameter assembly.
+//! Scenario files and parameter assembly: the CLI's layers over the case file
+//! ([`downhole_settings::case_file`], shared with the app).
 //!
 //! A run's parameters are built in layers, later layers winning: defaults, `--preset`, the
-//! scenario file (its `preset` key first, then its values), `--set` in the order given, then
-//! the shorthands `--alpha`, `--rpm`, `--wob`. Every value is range-checked as it arrives
-//! ([`Params::set_unchecked_relations`]); the relations between parameters are checked once at
-//! the end ([`Params::validate`]), so a file may change `hole_d` and `collar_od` together.
-//!
-//! Scenario files are TOML (`.toml`) or JSON (`.json`), chosen by extension: one table /
-//! object whose keys are public parameter names with numeric values, plus an optional
-//! `preset` key naming a preset and an optional `well` table / object (`depth_m`,
-//! `pipe_od_m`, `pipe_id_m`, `bha_length_m`: [`downhole_model::Well`]). `--set depth_m=4500`
-//! sets a well key like a parameter. A well gives `k_tors` and `j_bha` (MODEL.md section 9),
-//! derived once every layer is in, with the final collar and steel; one file, or the command
-//! line, may not set `k_tors` or `j_bha` by hand *and* a well key (a later layer's hand value
-//! wins over an earlier layer's well: a preset or file followed by `--set k_tors=…`).
+//! scenario file (its `preset` key first, then its values and its `[well]`), `--set` in the
+//! order given (a parameter or a well key: `--set depth_m=4500`), then the shorthands
+//! `--alpha`, `--rpm`, `--wob`. Every value is range-checked as it arrives; the relations
+//! between parameters are checked once at the end ([`finish`]), so a file may change `hole_d`
+//! and `collar_od` together. Scenario files are TOML (`.toml`) or JSON (`.json`), chosen by
+//! extension; the format, the well's derivation and the rule that one file or one command
+//! line sets `k_tors` / `j_bha` by hand or by a well, not both, are in
+//! [`downhole_settings::case_file`] and `docs/CASES.md`.
 
 use crate::cli::ParamSources;
 use crate::error::{CliError, CliResult};

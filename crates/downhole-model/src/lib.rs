@@ -134,7 +134,8 @@ pub use telemetry::{
 pub use top_drive::{DriveTuning, PIPE_INERTIA, STICK_SLIP_FREQUENCY, TopDrive};
 pub use well::{
     BIT_SIZES, BitSize, COLLAR_SIZES, DRILL_PIPE_SIZES, POISSON_RATIO, TubeSize, WELL_SPECS, Well,
-    WellSpec, WellTorsion, bit_size, torsional_period_s, tube_size, well_spec, with_bit,
+    WellSpec, WellTorsion, bit_size, stick_slip_frequency, torsional_period_s, tube_size,
+    well_spec, with_bit,
 };
 
 /// Wrap an angle in degrees into (−180°, 180°].

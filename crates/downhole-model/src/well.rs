@@ -11,6 +11,7 @@ use core::f64::consts::PI;
 
 use crate::math::sqrt;
 use crate::params::{ParamError, ParamSpec, Params, spec_table};
+use crate::top_drive::{DriveTuning, STICK_SLIP_FREQUENCY};
 
 /// Poisson's ratio of the steel, for the shear modulus `G = youngs / (2 (1 + ν))`.
 pub const POISSON_RATIO: f64 = 0.3;
@@ -118,6 +119,14 @@ impl Well {
         }
     }
 
+    /// The drill pipe's characteristic torsional impedance `Z = I_p sqrt(G ρ)` (N·m·s/rad),
+    /// with the steel of `p`: what a soft-torque drive matches to absorb the torsional wave.
+    /// It depends on the pipe's size and steel, not on its length.
+    pub fn pipe_impedance(&self, p: &Params) -> f64 {
+        let shear_modulus = p.youngs / (2.0 * (1.0 + POISSON_RATIO));
+        polar_moment(self.pipe_od_m, self.pipe_id_m) * sqrt(shear_modulus * p.rho_steel)
+    }
+
     /// `p` with the `k_tors` and `j_bha` of this well, checked: the well's own keys and
     /// relations first, then the parameter set (a string whose stiffness is outside
     /// `k_tors`'s range, or too stiff for the step, is refused with the model's error).
@@ -129,6 +138,44 @@ impl Well {
         out.set_unchecked_relations("j_bha", t.j_bha)?;
         out.validate()?;
         Ok(out)
+    }
+}
+
+/// The stick-slip frequency of the string of `p` (rad/s): [`STICK_SLIP_FREQUENCY`], the
+/// default string's, scaled by the ratio of the torsional periods (the stick-slip cycle is
+/// 1.1 to 1.16 times the string's first torsional period at 2 000, 3 220 and 6 000 m:
+/// docs/MODEL-NOTES.md, "Soft torque on your well"); exactly [`STICK_SLIP_FREQUENCY`] for
+/// the default string.
+pub fn stick_slip_frequency(p: &Params) -> f64 {
+    STICK_SLIP_FREQUENCY * torsional_period_s(&Params::default()) / torsional_period_s(p)
+}
+
+/// The top drive's tunings on a well's string (MODEL.md sections 8 and 9). Here, not in
+/// `top_drive.rs`, because they need the well: [`DriveTuning::gains`] knows only the
+/// parameters, and its `PIPE_INERTIA` and `STICK_SLIP_FREQUENCY` are the default string's.
+impl DriveTuning {
+    /// The gains `(kp, ki)` of this tuning for the string of `p`, taken from `well` when the
+    /// string is that well's: the soft-torque drive then matches that pipe's own
+    /// characteristic impedance ([`Well::pipe_impedance`], which the pipe's length does not
+    /// change) and the string's own stick-slip frequency ([`stick_slip_frequency`]). Without
+    /// a well (the presets' string, or one set by hand) these are [`DriveTuning::gains`].
+    pub fn gains_for(self, p: &Params, well: Option<&Well>) -> (f64, f64) {
+        match (self, well) {
+            (Self::SoftTorque, Some(w)) => {
+                let ws = stick_slip_frequency(p);
+                (w.pipe_impedance(p), p.j_td * ws * ws)
+            }
+            _ => self.gains(p),
+        }
+    }
+
+    /// The tuning `p` uses on the string of `well` ([`DriveTuning::gains_for`]), if its gains
+    /// are one of them (within 0.5 %, as [`DriveTuning::of`]).
+    pub fn of_for(p: &Params, well: Option<&Well>) -> Option<Self> {
+        Self::ALL.into_iter().find(|t| {
+            let (kp, ki) = t.gains_for(p, well);
+            (p.kp - kp).abs() <= 5e-3 * kp && (p.ki - ki).abs() <= 5e-3 * ki
+        })
     }
 }
 

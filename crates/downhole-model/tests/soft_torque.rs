@@ -38,3 +38,31 @@ fn the_critical_speed_moves_little() {
     eprintln!("critical speed: stiff {stiff:.1} rpm, soft torque {soft:.1} rpm");
     assert!((soft - stiff).abs() < 0.15 * stiff, "{stiff} vs {soft}");
 }
+
+/// On a deeper well the soft-torque drive tuned to that string (its pipe's impedance and its
+/// own stick-slip frequency, `DriveTuning::gains_for`) cures the stick-slip that the stiff
+/// drive has there; the figures of the presets' tuning on the same string are printed beside
+/// it (docs/MODEL-NOTES.md, "Soft torque on your well").
+#[test]
+fn soft_torque_tuned_to_a_deep_well_cures_its_stick_slip() {
+    use downhole_model::Well;
+    for depth in [2000.0, 6000.0] {
+        let mut w = Well::default();
+        w.set("depth_m", depth).unwrap();
+        let stiff = w.apply(&preset("horizontal").unwrap().params()).unwrap();
+        let (kp, ki) = DriveTuning::SoftTorque.gains_for(&stiff, Some(&w));
+        let (kp0, ki0) = DriveTuning::SoftTorque.gains(&stiff);
+        let stuck = |p: &Params| run(p, 60.0, 1000, |_| {}).unwrap().metrics.bit_stick_fraction;
+        let (s, tuned, presets) = (
+            stuck(&stiff),
+            stuck(&Params { kp, ki, ..stiff }),
+            stuck(&Params { kp: kp0, ki: ki0, ..stiff }),
+        );
+        eprintln!(
+            "{depth} m: stiff stuck {s:.3}; soft tuned to the well (kp {kp:.1}, ki {ki:.1}) \
+             {tuned:.3}; the presets' soft gains (kp {kp0:.1}, ki {ki0:.1}) {presets:.3}"
+        );
+        assert!(s > 0.2, "{depth} m: the stiff drive stick-slips ({s})");
+        assert_eq!(tuned, 0.0, "{depth} m: the tuned soft drive cures it");
+    }
+}

@@ -98,3 +98,42 @@ fn a_deeper_well_stick_slips_more_slowly_and_to_a_higher_rpm() {
     assert!(stuck[0] < 0.01 && stuck[1] > 0.1 && stuck[2] > stuck[1], "stuck {stuck:?}");
     assert!(stick_slip(&horizontal_at(6000.0, 110.0)).1 < 0.01, "smooth at 110 rpm");
 }
+
+/// Invariant: on a well, the soft-torque drive matches that pipe's impedance, which the
+/// pipe's length does not change (so a deeper well keeps its kp), and the string's own
+/// stick-slip frequency (slower with depth); on the default well it is the presets' tuning
+/// within half a percent, and without a well it is exactly `DriveTuning::gains`.
+#[test]
+fn soft_torque_on_a_well_follows_its_pipe_and_its_period() {
+    use downhole_model::{DriveTuning, STICK_SLIP_FREQUENCY, stick_slip_frequency};
+    let p = Params::default();
+    let well_at = |depth: f64| {
+        let mut w = Well::default();
+        w.set("depth_m", depth).unwrap();
+        (w, w.apply(&p).unwrap())
+    };
+    let presets = DriveTuning::SoftTorque.gains(&p);
+    assert_eq!(DriveTuning::SoftTorque.gains_for(&p, None), presets);
+    assert_eq!(DriveTuning::Stiff.gains_for(&p, Some(&Well::default())), (5000.0, 1000.0));
+    let (w, q) = well_at(3220.0);
+    let (kp, ki) = DriveTuning::SoftTorque.gains_for(&q, Some(&w));
+    assert_close("kp, default well", kp, presets.0, 5e-3);
+    assert_close("ki, default well", ki, presets.1, 5e-3);
+    let (w6, q6) = well_at(6000.0);
+    let (kp6, ki6) = DriveTuning::SoftTorque.gains_for(&q6, Some(&w6));
+    assert_close("kp does not follow the length", kp6, kp, 1e-12);
+    // ω_s scales as one over the torsional period: ki as its square.
+    let ratio = torsional_period_s(&q) / torsional_period_s(&q6);
+    assert_close("ki follows the period", ki6, ki * ratio * ratio, 1e-9);
+    assert_close("ω_s of the defaults", stick_slip_frequency(&p), STICK_SLIP_FREQUENCY, 0.0);
+    // Z = I_p sqrt(G ρ) of 5 in, 19.5 lb/ft pipe: 1.1877e-5 m⁴ · sqrt(80.77 GPa · 7850).
+    assert_close("Z by hand", w.pipe_impedance(&p), 299.0, 2e-3);
+    assert_eq!(
+        DriveTuning::of_for(&Params { kp: kp6, ki: ki6, ..q6 }, Some(&w6)),
+        Some(DriveTuning::SoftTorque)
+    );
+}
+
+fn assert_close(what: &str, got: f64, want: f64, tol: f64) {
+    assert!((got - want).abs() <= tol * want.abs().max(1.0), "{what}: got {got:e}, want {want:e}");
+}

@@ -5,6 +5,8 @@
 //!
 //! - [`case_file`]: the case file (parameters, preset and well as TOML or JSON), read and
 //!   written for the CLI and the app;
+//! - [`lms`]: what is reported to a learning management system (SCORM 1.2 and 2004 data
+//!   model elements and their formats; issue 22, in progress);
 //! - [`url`]: the URL query, read and written in this one place (parameters, preset, display
 //!   keys, `test_hooks`, the origins allowed to embed the app);
 //! - [`saved`]: the settings saved in the browser (`localStorage["downhole.v1"]`);
@@ -19,6 +21,7 @@
 
 pub mod case_file;
 pub mod fuzz_bodies;
+pub mod lms;
 pub mod saved;
 pub mod units;
 pub mod url;

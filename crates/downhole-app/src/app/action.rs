@@ -200,7 +200,17 @@ impl DownholeApp {
         change: impl FnOnce(&mut downhole_model::Well) -> Result<(), downhole_model::ParamError>,
     ) {
         let mut w = self.lab.string().shown_well();
+        // A soft-torque drive is tuned to the string: it follows the new one.
+        let soft = DriveTuning::of_for(self.lab.params(), self.lab.well())
+            == Some(DriveTuning::SoftTorque);
         let result = change(&mut w).map_err(|e| e.to_string()).and_then(|()| self.lab.set_well(w));
+        let result = result.and_then(|()| {
+            if !soft {
+                return Ok(());
+            }
+            let (kp, ki) = DriveTuning::SoftTorque.gains_for(self.lab.params(), Some(&w));
+            self.lab.set_params(Params { kp, ki, ..*self.lab.params() })
+        });
         match result {
             Ok(()) => {
                 for s in downhole_model::WELL_SPECS {
@@ -368,7 +378,7 @@ impl DownholeApp {
                 }
             }
             Action::SetDrive(tuning) => {
-                let (kp, ki) = tuning.gains(self.lab.params());
+                let (kp, ki) = tuning.gains_for(self.lab.params(), self.lab.well());
                 let p = Params { kp, ki, ..*self.lab.params() };
                 if let Err(e) = self.lab.set_params(p) {
                     self.session.notices.push(e);
@@ -393,8 +403,14 @@ impl DownholeApp {
                 w.set("pipe_id_m", id)
             }),
             Action::SetCollars(od, id) => {
+                // The presets' string becomes the default well's, so that the BHA's inertia
+                // follows the new collars (as it does on any well).
+                let adopt = self.lab.string() == crate::lab::StringCase::Presets;
                 let p = Params { collar_od: od, collar_id: id, ..*self.lab.params() };
                 self.set_sizes("collar_od", p);
+                if adopt && !self.session.param_errors.contains_key("collar_od") {
+                    self.change_well("collar_od", |_| Ok(()));
+                }
             }
             Action::SetBit(d) => {
                 let p = downhole_model::with_bit(self.lab.params(), d);

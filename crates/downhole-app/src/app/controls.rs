@@ -143,7 +143,7 @@ fn operation_sliders(ui: &mut Ui, s: &Screen<'_>, which: &[&str]) -> Vec<Action>
 fn drive_and_start(ui: &mut Ui, s: &Screen<'_>) -> Vec<Action> {
     let lab = s.lab;
     let mut actions = Vec::new();
-    let tuning = DriveTuning::of(lab.params());
+    let tuning = DriveTuning::of_for(lab.params(), lab.well());
     ui.horizontal_wrapped(|ui| {
         ui.label("Top drive:");
         for t in DriveTuning::ALL {

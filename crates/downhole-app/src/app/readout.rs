@@ -106,6 +106,7 @@ pub fn metrics_readout(ui: &mut Ui, lab: &Lab, units: Units, dark: bool) {
         static_bit_torque: model.bit.static_torque(),
         critical: lab.critical_speed(),
         critical_stiff: lab.critical_speed_with(downhole_model::DriveTuning::Stiff),
+        tuning: downhole_model::DriveTuning::of_for(&model.params, lab.well()),
         units,
     };
     ui.add_space(4.0);

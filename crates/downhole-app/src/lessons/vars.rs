@@ -43,6 +43,8 @@ pub struct Sources<'a> {
     pub start: Start,
     /// The well shown (the default well for the presets' or a custom string).
     pub well: Well,
+    /// The well the string comes from, if it does (the soft-torque tuning follows it).
+    pub string_well: Option<Well>,
     /// The bit's stick-slip period measured in the run (s), if it stick-slips.
     pub stick_slip_period_s: Option<f64>,
 }
@@ -84,7 +86,10 @@ impl Vars {
             num("swirl_whirl_rpm", rpm(s.derived.swirl_whirl_speed(s.params.fluid_swirl))),
             num(
                 "soft_torque",
-                f64::from(DriveTuning::of(s.params) == Some(DriveTuning::SoftTorque)),
+                f64::from(
+                    DriveTuning::of_for(s.params, s.string_well.as_ref())
+                        == Some(DriveTuning::SoftTorque),
+                ),
             ),
             num("start_steady", f64::from(s.start == Start::SteadyDrilling)),
             num("torsional_period_s", torsional_period_s(s.params)),
@@ -146,6 +151,7 @@ impl Vars {
             critical: (lab.critical_speed(), lab.critical_speed_with(DriveTuning::Stiff)),
             start: lab.start(),
             well: lab.string().shown_well(),
+            string_well: lab.well().copied(),
             stick_slip_period_s: lab.stick_slip_period_s(),
         })
         .with_units(units)
@@ -172,6 +178,7 @@ impl Vars {
             critical: (CriticalSpeed::Never, CriticalSpeed::Never),
             start: Start::Rest,
             well: Well::default(),
+            string_well: None,
             stick_slip_period_s: None,
         })
     }

@@ -459,7 +459,7 @@ impl Procedure {
                     }
                 }
                 StepKind::Tune(tuning) => {
-                    let (kp, ki) = tuning.gains(lab.params());
+                    let (kp, ki) = tuning.gains_for(lab.params(), lab.well());
                     lab.set_params(Params { kp, ki, ..*lab.params() })?;
                     None
                 }
