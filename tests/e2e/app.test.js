@@ -245,6 +245,9 @@ test('the depth slider puts the well in the address, the address restores it, an
   await page.waitForFunction(() => new URLSearchParams(location.search).get('depth_m') === '4500', null, { timeout: 60_000 });
   const q = new URLSearchParams(new URL(page.url()).search);
   assert.equal(q.get('k_tors'), null, `the address carries the well, not the string it gives: ${page.url()}`);
+  // The JS API sets a key of the well with the same checks.
+  const refused = await page.evaluate(() => window.downhole.set('depth_m', 9000));
+  assert.ok(/'depth_m' = 9000.*500 to 8000 m/.test(refused), `set('depth_m', 9000): ${refused}`);
   // The address restores the well.
   const restored = await app('well-restored', new URL(page.url()).search);
   const r = await h.status(restored.page);

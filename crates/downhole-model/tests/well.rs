@@ -137,3 +137,32 @@ fn soft_torque_on_a_well_follows_its_pipe_and_its_period() {
 fn assert_close(what: &str, got: f64, want: f64, tol: f64) {
     assert!((got - want).abs() <= tol * want.abs().max(1.0), "{what}: got {got:e}, want {want:e}");
 }
+
+/// A tuning on a well is recognised by both its gains, each within half a percent; a size is
+/// a table's only when both its diameters are.
+#[test]
+fn tunings_and_sizes_are_recognised_by_all_their_numbers() {
+    use downhole_model::{DRILL_PIPE_SIZES, DriveTuning, tube_size};
+    let mut w = Well::default();
+    w.set("depth_m", 5000.0).unwrap();
+    let p = w.apply(&Params::default()).unwrap();
+    let (kp, ki) = DriveTuning::SoftTorque.gains_for(&p, Some(&w));
+    let of = |dkp: f64, dki: f64| {
+        DriveTuning::of_for(&Params { kp: kp * dkp, ki: ki * dki, ..p }, Some(&w))
+    };
+    for (dkp, dki, want) in [
+        (1.0, 1.0, Some(DriveTuning::SoftTorque)),
+        (1.004, 0.996, Some(DriveTuning::SoftTorque)),
+        (0.996, 1.004, Some(DriveTuning::SoftTorque)),
+        (1.006, 1.0, None),
+        (0.994, 1.0, None),
+        (1.0, 1.006, None),
+        (1.0, 0.994, None),
+    ] {
+        assert_eq!(of(dkp, dki), want, "kp × {dkp}, ki × {dki}");
+    }
+    let five = DRILL_PIPE_SIZES.iter().find(|s| s.grade == "19.50 lb/ft").unwrap();
+    assert_eq!(tube_size(&DRILL_PIPE_SIZES, five.od_m, five.id_m), Some(five));
+    assert_eq!(tube_size(&DRILL_PIPE_SIZES, five.od_m, 4.1 * 0.0254), None, "the bore too");
+    assert_eq!(tube_size(&DRILL_PIPE_SIZES, 5.2 * 0.0254, five.id_m), None, "the OD too");
+}
