@@ -1,6 +1,6 @@
 //! Case files coming in: from the file picker or dialog ([`crate::platform::take_opened`])
-//! and dropped on the window (egui's dropped files, read by the platform). Each is read whole by the one case-file reader the CLI uses
-//! ([`downhole_settings::case_file::read_case`]); a good one becomes an
+//! and dropped on the window (egui's dropped files, read by the platform). Each is read
+//! whole by the one case-file reader the CLI uses ([`downhole_settings::case_file::read_case`]); a good one becomes an
 //! [`Action::LoadCase`], a bad one a notice with the CLI's error, and nothing of it is
 //! applied.
 

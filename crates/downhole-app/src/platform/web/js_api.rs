@@ -113,25 +113,20 @@ fn set(shared: &SharedHandle, name: &JsValue, value: &JsValue) -> JsValue {
     };
     let v = match (value.as_f64(), value.as_string()) {
         (Some(v), _) => v,
-        (None, Some(text)) => match downhole_model::spec(&name) {
-            Some(s) => match s.parse(&text) {
+        // A parameter or a key of the well, through its spec's one parsing path.
+        (None, Some(text)) => {
+            let parsed = match (downhole_model::spec(&name), downhole_model::well_spec(&name)) {
+                (Some(s), _) => s.parse(&text),
+                (None, Some(w)) => w.parse(&text),
+                (None, None) => Err(downhole_model::ParamError::Unknown {
+                    name: downhole_model::NameBuf::new(&name),
+                }),
+            };
+            match parsed {
                 Ok(v) => v,
                 Err(e) => return JsValue::from_str(&e.to_string()),
-            },
-            None if downhole_model::well_spec(&name).is_some() => {
-                match downhole_model::well_spec(&name).map(|s| s.parse(&text)) {
-                    Some(Ok(v)) => v,
-                    Some(Err(e)) => return JsValue::from_str(&e.to_string()),
-                    None => return JsValue::NULL,
-                }
             }
-            None => {
-                let e = downhole_model::ParamError::Unknown {
-                    name: downhole_model::NameBuf::new(&name),
-                };
-                return JsValue::from_str(&e.to_string());
-            }
-        },
+        }
         (None, None) => {
             return JsValue::from_str(&format!("set('{name}', value): value must be a number"));
         }
